@@ -1,0 +1,22 @@
+# The SPH engine: no gRPC, no protobuf, no sockets (DESIGN.md).
+add_library(sph_core
+  src/scene/scene_builder.cpp
+  src/engine/cpu/make_cpu_solver.cpp
+  src/engine/cpu/cpu_solver_2d.cpp
+  src/engine/cpu/cpu_solver_3d.cpp
+  src/engine/run.cpp
+  src/analysis/reference_check.cpp
+  src/io/frame_writer.cpp
+  src/io/summary_json.cpp
+)
+add_library(sph::core ALIAS sph_core)
+target_include_directories(sph_core
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_features(sph_core PUBLIC cxx_std_20)
+target_link_libraries(sph_core
+  PUBLIC OpenMP::OpenMP_CXX
+  PRIVATE ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json)
+target_include_directories(sph_core PRIVATE ${HDF5_C_INCLUDE_DIRS})
+target_compile_definitions(sph_core PRIVATE ${HDF5_C_DEFINITIONS})
+target_compile_options(sph_core PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wno-unknown-pragmas>)

@@ -1,0 +1,101 @@
+#pragma once
+// The engine's plain C++ configuration of one run. core/ knows nothing of protobuf: spec/
+// translates a user's CaseSpec into this, after validating it field by field.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "sph/physics/density_diffusion.hpp"
+#include "sph/physics/kernels.hpp"
+#include "sph/physics/viscosity.hpp"
+
+namespace sph {
+
+using Vec3d = std::array<double, 3>;
+
+struct Box {
+  Vec3d min{0, 0, 0};  // m
+  Vec3d max{0, 0, 0};  // m
+};
+
+// Prescribed motion of a set of boundary particles: constant velocity between two times.
+struct Motion {
+  Vec3d velocity{0, 0, 0};  // m/s
+  double start_time = 0;    // s
+  double stop_time = 1e300; // s
+};
+
+// A block of fluid particles on the dp lattice, filling `box`.
+struct FluidBlock {
+  Box box;
+  Vec3d velocity{0, 0, 0};  // initial velocity, m/s
+  bool hydrostatic = true;  // initial density from the hydrostatic pressure of the block's column
+};
+
+// A box of boundary particles on the dp lattice (a wall, plate or piston).
+struct WallBlock {
+  Box box;
+  bool moving = false;
+  Motion motion;
+};
+
+// A rectangular tank: walls `layers` deep outside the inner box on the listed sides.
+struct Container {
+  Box inner;
+  std::array<bool, 6> sides{};  // -x, +x, -y, +y, -z, +z
+  int layers = 0;               // 0: enough for the kernel support, ceil(2h/dp)
+};
+
+enum class IntegratorType { kVerlet, kSymplectic };
+
+// Which exact or published answer a run is compared with (analysis/).
+enum class ReferenceKind { kNone, kHydrostatic, kPoiseuille, kCouette, kDamBreakFront };
+
+struct ReferenceConfig {
+  ReferenceKind kind = ReferenceKind::kNone;
+  std::vector<double> sample_times;  // s; errors are evaluated at these times
+  // Dam break: the column (width, height) the front data are scaled to, and the data itself.
+  std::vector<std::array<double, 2>> front_data;  // (t s, x m)
+};
+
+struct SimulationConfig {
+  std::string name = "case";
+  int dims = 2;
+  double dp = 0.01;  // m
+  KernelType kernel = KernelType::kWendlandC2;
+  double coefh = 1.0;
+
+  // One fluid.
+  double rho0 = 1000;      // kg/m³
+  double c0 = 0;           // m/s; 0: from c0_factor
+  double c0_factor = 10;   // c0 = c0_factor · sqrt(|g| · fluid height) when c0 == 0 (DualSPHysics coefsound)
+  double gamma = 7;
+  ViscosityType viscosity = ViscosityType::kArtificial;
+  double alpha = 0.01;     // artificial viscosity α
+  double nu = 1e-6;        // laminar kinematic viscosity, m²/s
+  DensityDiffusionType diffusion = DensityDiffusionType::kNone;
+  double delta = 0.1;
+
+  Vec3d gravity{0, -9.81, 0};  // body acceleration, m/s²
+
+  std::vector<FluidBlock> fluid;
+  std::vector<WallBlock> walls;
+  std::vector<Container> containers;
+
+  Box domain;                        // particles leaving it stop the run; periodic axes wrap on it
+  std::array<bool, 3> periodic{};    // per axis
+
+  IntegratorType integrator = IntegratorType::kVerlet;
+  int verlet_corrector_steps = 40;   // N_s
+  double cfl = 0.2;
+  double dt_fixed = 0;               // s; > 0 replaces the variable step
+  double dt_min = 0;                 // s; 0: 1e-6 of the first step's Δt
+  double end_time = 1;               // s
+  double output_interval = 0.1;      // s; 0: first and last frame only
+  double max_density_error = 0.05;   // stop when |ρ/ρ0 - 1| exceeds it (fluid)
+  long max_steps = 0;                // 0: no limit
+
+  ReferenceConfig reference;
+};
+
+}  // namespace sph

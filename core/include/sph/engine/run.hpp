@@ -1,0 +1,74 @@
+#pragma once
+// Runs one case to its end: scene, solver, output frames, reference errors, stability guard and
+// summary. What a daemon job, `sphctl run --local` and the validation tests all call.
+#include <atomic>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "sph/engine/config.hpp"
+#include "sph/engine/solver.hpp"
+
+namespace sph {
+
+struct Progress {
+  long step = 0;
+  double time = 0;          // s
+  double end_time = 0;      // s
+  double dt = 0;            // s
+  std::string dt_limit;     // governing limit of the last step
+  double wall_s = 0;
+  double eta_s = 0;
+  double particle_steps_per_s = 0;
+  double max_density_error = 0;
+  double kinetic_energy = 0;  // J
+};
+
+struct RunSummary {
+  std::string name;
+  std::string status;  // "completed", "failed", "cancelled"
+  std::string device;
+  int dims = 0;
+  std::size_t particles = 0, fluid_particles = 0, boundary_particles = 0;
+  long steps = 0;
+  double t_end = 0;          // physical time reached, s
+  double wall_s = 0;
+  double particle_steps_per_s = 0;
+  double max_density_error = 0;  // over the whole run (sampled at every progress report)
+  std::string governing_dt_limit;  // the limit that set Δt most often
+  std::map<std::string, long> dt_limit_counts;
+  double h = 0, c0 = 0, dp = 0, mass = 0;
+  double initial_mass = 0, final_mass = 0;
+  double kinetic_energy = 0;
+  std::array<double, 3> momentum{0, 0, 0};
+  std::map<std::string, double> errors;
+  std::optional<GuardFailure> failure;
+  std::optional<double> failure_time;
+  std::optional<long> failure_step;
+  int frames = 0;
+  std::string frames_h5, frames_xdmf;
+};
+
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual void on_progress(const Progress&) {}
+  virtual void on_frame(const Frame&) {}
+  virtual void on_log(const std::string&) {}
+};
+
+struct RunOptions {
+  std::string out_dir;          // frames.h5, frames.xdmf, summary.json go here; empty: none
+  double progress_interval_s = 0.5;  // wall seconds between progress reports
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+// Derives h, c0, mass, domain and Δt floor from the case. Throws std::invalid_argument.
+ResolvedParams resolve_params(const SimulationConfig& cfg, const InitialParticles& scene);
+
+RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObserver* obs = nullptr);
+
+// c0 as the case gives it, or coefsound·sqrt(|g| H) from the fluid height H.
+double resolve_sound_speed(const SimulationConfig& cfg);
+
+}  // namespace sph

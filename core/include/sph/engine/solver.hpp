@@ -1,0 +1,74 @@
+#pragma once
+// The interface the run loop drives, independent of dimension, features and backend. One solver
+// object holds one run's particles: no global state, so one process runs many jobs at once.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sph/engine/config.hpp"
+#include "sph/physics/time_step.hpp"
+#include "sph/scene/scene_builder.hpp"
+
+namespace sph {
+
+// Constants derived once from the case and its scene.
+struct ResolvedParams {
+  double h = 0;          // smoothing length, m
+  double c0 = 0;         // reference sound speed, m/s
+  double mass = 0;       // particle mass, kg
+  double dt_min = 0;     // the floor under which the run stops, s
+  Box domain;            // m
+};
+
+// Why the stability guard stopped a run.
+struct GuardFailure {
+  std::string limit;     // e.g. "density_error", "non_finite", "left_domain", "dt_floor"
+  std::string message;   // one line a user reads
+  std::int64_t particle = -1;  // initial-scene index of the offending particle, -1 if none
+  double value = 0;
+  double threshold = 0;
+};
+
+struct StepResult {
+  double dt = 0;
+  DtLimit limit = DtLimit::kForce;
+  std::optional<GuardFailure> failure;  // set: the step was not taken; the state is the last good one
+};
+
+// Snapshot of the particles, in initial-scene order, 3 components whatever the dimension.
+struct Frame {
+  double time = 0;
+  std::size_t n = 0;
+  std::vector<double> pos;       // 3n, m
+  std::vector<float> vel;        // 3n, m/s
+  std::vector<float> rho;        // n, kg/m³
+  std::vector<float> pressure;   // n, Pa
+  std::vector<std::int32_t> kind;  // n, ParticleKind
+};
+
+struct Diagnostics {
+  double max_density_error = 0;  // max over fluid of |ρ/ρ0 - 1|
+  double kinetic_energy = 0;     // J (per metre of depth in 2D)
+  std::array<double, 3> momentum{0, 0, 0};  // kg m/s, fluid
+  double mass = 0;               // kg, fluid
+};
+
+class Solver {
+ public:
+  virtual ~Solver() = default;
+  // Takes one step no longer than dt_cap (s); the limit reported is the one that set Δt.
+  virtual StepResult step(double dt_cap) = 0;
+  virtual double time() const = 0;
+  virtual long steps() const = 0;
+  virtual Frame frame() const = 0;
+  virtual Diagnostics diagnostics() const = 0;
+  virtual std::string device() const = 0;
+};
+
+// The CPU (OpenMP) backend, instantiated for the case's features.
+std::unique_ptr<Solver> make_cpu_solver(const SimulationConfig& cfg, const ResolvedParams& prm,
+                                        const InitialParticles& scene);
+
+}  // namespace sph

@@ -1,0 +1,38 @@
+#pragma once
+// Frames of a run in one HDF5 file (one group /Step#k per frame) with an XDMF sidecar that
+// ParaView opens as a time series (DEPENDENCIES.md traps 4-5). Each frame carries its own index
+// array, so frames with different particle counts (inlets, outlets) stay readable.
+// The sidecar is rewritten after every frame, so a run still going (or stopped) opens too.
+#include <string>
+#include <vector>
+
+#include "sph/engine/solver.hpp"
+
+namespace sph {
+
+class FrameWriter {
+ public:
+  // Creates (truncates) `dir`/`stem`.h5 and `dir`/`stem`.xdmf.
+  FrameWriter(const std::string& dir, const std::string& stem = "frames");
+  ~FrameWriter();
+  FrameWriter(const FrameWriter&) = delete;
+  FrameWriter& operator=(const FrameWriter&) = delete;
+
+  void write(const Frame& f);
+  int frames() const { return int(times_.size()); }
+  std::string h5_path() const { return h5_path_; }
+  std::string xdmf_path() const { return xdmf_path_; }
+
+ private:
+  void write_xdmf() const;
+
+  std::string dir_, stem_, h5_path_, xdmf_path_;
+  long long file_ = -1;  // hid_t
+  std::vector<double> times_;
+  std::vector<std::size_t> counts_;
+};
+
+// Reads frame k back (tests, restarts, analysis scripts).
+Frame read_frame(const std::string& h5_path, int k);
+
+}  // namespace sph

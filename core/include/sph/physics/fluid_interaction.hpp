@@ -1,0 +1,100 @@
+#pragma once
+// The pair law of single-phase weakly-compressible SPH, written once for every backend
+// (STYLE.md #1): a backend's loop finds pairs (a, b) with |r_ab| < 2h and calls these functions;
+// they never loop and never touch memory beyond their arguments.
+//
+// Momentum (SPEC.md §1; Monaghan 1992, with the minus sign the seed's eq. 9 lost):
+//   dv_a/dt = -Σ_b m_b (P_a/ρ_a² + P_b/ρ_b² + Π_ab) ∇_a W_ab + laminar term + g
+// Continuity: dρ_a/dt = Σ_b m_b v_ab·∇_a W_ab (+ density diffusion).
+// Dynamic boundary particles (Crespo et al. 2007) take part as neighbours b with their own
+// density and pressure; their own density obeys the continuity equation summed over fluid
+// neighbours only (`boundary_fluid_pair`).
+#include "sph/physics/density_diffusion.hpp"
+#include "sph/physics/eos.hpp"
+#include "sph/physics/kernels.hpp"
+#include "sph/physics/vec.hpp"
+#include "sph/physics/viscosity.hpp"
+
+namespace sph {
+
+// The compile-time choice of terms of a scene (DESIGN.md): one instantiation of every backend's
+// interaction loop per combination a case can ask for.
+template <int D, class KernelT, class ViscosityT, class DiffusionT>
+struct Features {
+  static constexpr int dim = D;
+  using Kernel = KernelT;
+  using Viscosity = ViscosityT;
+  using Diffusion = DiffusionT;
+  static constexpr bool has_diffusion = DiffusionT::type != DensityDiffusionType::kNone;
+  static constexpr bool laminar = ViscosityT::type == ViscosityType::kLaminar;
+};
+
+// Constants of the pair law, built once per run from the case.
+template <class F>
+struct PairParams {
+  typename F::Kernel kernel;
+  typename F::Viscosity viscosity;
+  typename F::Diffusion diffusion;
+  float h;
+  float eta2;     // 0.01 h²
+  float c0;       // reference sound speed, m/s
+  float mass;     // particle mass m_b, kg (one phase: all particles alike)
+};
+
+// What a particle gathers from its neighbours.
+template <int D>
+struct FluidAccumulator {
+  Vec<D> acc = Vec<D>::zero();  // m/s², without the body force
+  float drho = 0.f;             // kg/m³/s
+  float visc_max = 0.f;         // max_b |h v_ab·r_ab/(r²+η²)|, m/s: the Δt_cv limit
+};
+
+// State of one particle as a pair term sees it.
+template <int D>
+struct ParticleState {
+  Vec<D> vel;
+  float rho;
+  float pressure;
+};
+
+template <class F>
+SPH_HD void fluid_pair(const PairParams<F>& p, const Vec<F::dim>& r_ab, float r2,
+                       const ParticleState<F::dim>& a, const ParticleState<F::dim>& b,
+                       bool b_is_fluid, FluidAccumulator<F::dim>& out) {
+  constexpr int D = F::dim;
+  const float r = sqrtf(r2);
+  const float fac = p.kernel.grad_factor(r);  // ∇_a W_ab = r_ab fac
+  const Vec<D> v_ab = a.vel - b.vel;
+  const float vr = dot(v_ab, r_ab);
+
+  const float mu = p.h * vr / (r2 + p.eta2);
+  const float amu = mu < 0.f ? -mu : mu;
+  out.visc_max = out.visc_max > amu ? out.visc_max : amu;
+
+  float bracket = a.pressure / (a.rho * a.rho) + b.pressure / (b.rho * b.rho);
+  if constexpr (F::Viscosity::type == ViscosityType::kArtificial) {
+    bracket += p.viscosity.pi_ab(vr, r2, p.h, p.eta2, p.c0, 0.5f * (a.rho + b.rho));
+  }
+  out.acc += (-p.mass * bracket * fac) * r_ab;
+  if constexpr (F::Viscosity::type == ViscosityType::kLaminar) {
+    out.acc += (p.mass * p.viscosity.coefficient(r2, fac, a.rho, b.rho, p.eta2)) * v_ab;
+  }
+
+  float drho = vr * fac;
+  if constexpr (F::Diffusion::type == DensityDiffusionType::kMolteni) {
+    drho += p.diffusion.term(b.rho - a.rho, r2, fac, b.rho, p.eta2);
+  } else if constexpr (F::Diffusion::type == DensityDiffusionType::kFourtakas) {
+    if (b_is_fluid) drho += p.diffusion.term(b.rho - a.rho, r_ab, r2, fac, b.rho, p.eta2);
+  }
+  out.drho += p.mass * drho;
+}
+
+// A dynamic boundary particle a and a fluid neighbour b: continuity only.
+template <class F>
+SPH_HD float boundary_fluid_pair(const PairParams<F>& p, const Vec<F::dim>& r_ab, float r2,
+                                 const Vec<F::dim>& v_ab) {
+  const float fac = p.kernel.grad_factor(sqrtf(r2));
+  return p.mass * dot(v_ab, r_ab) * fac;
+}
+
+}  // namespace sph

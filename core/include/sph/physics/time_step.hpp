@@ -1,0 +1,45 @@
+#pragma once
+// Time-step limits, SPEC.md §1 (Monaghan & Kos 1999; Brackbill et al. 1992):
+//   Δt_f  = min_a sqrt(h / |f_a|)                                  (force)
+//   Δt_cv = min_a h / (c_s + max_b |h v_ab·r_ab / (r² + η²)|)       (sound speed + viscosity)
+//   Δt_ν  = 0.125 h² / ν                                           (laminar viscous diffusion)
+//   Δt    = min(C_CFL · min(Δt_f, Δt_cv), Δt_ν)
+// The limit that gives the minimum is the governing one, reported in every summary.
+#include <cmath>
+#include <limits>
+
+namespace sph {
+
+enum class DtLimit { kForce, kAcoustic, kViscous, kOutputTime, kEndTime, kFixed };
+
+inline const char* to_string(DtLimit l) {
+  switch (l) {
+    case DtLimit::kForce: return "force";
+    case DtLimit::kAcoustic: return "acoustic_viscous";
+    case DtLimit::kViscous: return "viscous_diffusion";
+    case DtLimit::kOutputTime: return "output_time";
+    case DtLimit::kEndTime: return "end_time";
+    case DtLimit::kFixed: return "fixed";
+  }
+  return "?";
+}
+
+struct DtChoice {
+  double dt;
+  DtLimit limit;
+};
+
+// max_force2: max_a |f_a|² over fluid; max_visc: max_a max_b |h v_ab·r_ab/(r²+η²)|.
+inline DtChoice choose_dt(double h, double c_s, double cfl, double max_force2, double max_visc,
+                          double nu_max) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double dt_f = max_force2 > 0 ? std::sqrt(h / std::sqrt(max_force2)) : inf;
+  const double dt_cv = h / (c_s + max_visc);
+  const double dt_nu = nu_max > 0 ? 0.125 * h * h / nu_max : inf;
+  DtChoice c{cfl * dt_f, DtLimit::kForce};
+  if (cfl * dt_cv < c.dt) c = {cfl * dt_cv, DtLimit::kAcoustic};
+  if (dt_nu < c.dt) c = {dt_nu, DtLimit::kViscous};
+  return c;
+}
+
+}  // namespace sph

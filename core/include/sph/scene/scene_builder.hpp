@@ -1,0 +1,34 @@
+#pragma once
+// Geometry → particles: fluid blocks, wall blocks (plates, pistons) and tanks on the dp lattice.
+// Dimension-independent (2D scenes ignore z). The engine copies the result into its own store.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "sph/engine/config.hpp"
+
+namespace sph {
+
+struct InitialParticles {
+  std::vector<Vec3d> pos;             // m
+  std::vector<Vec3d> vel;             // m/s
+  std::vector<float> rho;             // kg/m³
+  std::vector<std::uint8_t> kind;     // ParticleKind
+  std::vector<std::uint16_t> body;    // 0 fixed; k ≥ 1: motions[k-1]
+  std::vector<Motion> motions;
+
+  std::size_t size() const { return pos.size(); }
+  std::size_t count(std::uint8_t k) const;
+};
+
+// Builds the particles of a case. `c0` is the resolved reference sound speed (m/s), used for the
+// hydrostatic initial densities. Throws std::invalid_argument naming what is wrong.
+InitialParticles build_scene(const SimulationConfig& cfg, double h, double c0);
+
+// Boundary layers a wall needs so that a fluid particle at the wall sees a full support.
+int default_wall_layers(double h, double dp);
+
+// The box the particles of the scene occupy (first `dims` axes meaningful).
+Box bounding_box(const InitialParticles& p, int dims);
+
+}  // namespace sph

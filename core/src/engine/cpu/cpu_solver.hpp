@@ -1,0 +1,405 @@
+#pragma once
+// The CPU backend's solver for one combination of features (private to core/).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "sph/engine/cell_list.hpp"
+#include "sph/engine/cpu/interaction_loop.hpp"
+#include "sph/engine/particles.hpp"
+#include "sph/engine/solver.hpp"
+
+namespace sph::cpu {
+
+template <class F>
+PairParams<F> make_pair_params(const SimulationConfig& cfg, const ResolvedParams& r) {
+  constexpr int D = F::dim;
+  const float h = float(r.h);
+  PairParams<F> p{typename F::Kernel(h), {}, {}, h, 0.01f * h * h, float(r.c0), float(r.mass)};
+  if constexpr (F::Viscosity::type == ViscosityType::kArtificial) p.viscosity.alpha = float(cfg.alpha);
+  if constexpr (F::Viscosity::type == ViscosityType::kLaminar) p.viscosity.nu = float(cfg.nu);
+  const float dhc2 = float(2.0 * cfg.delta * r.h * r.c0);
+  if constexpr (F::Diffusion::type == DensityDiffusionType::kMolteni) p.diffusion.delta_h_c0_2 = dhc2;
+  if constexpr (F::Diffusion::type == DensityDiffusionType::kFourtakas) {
+    const TaitEos eos(float(cfg.rho0), float(r.c0), float(cfg.gamma));
+    p.diffusion.delta_h_c0_2 = dhc2;
+    p.diffusion.rho0 = float(cfg.rho0);
+    p.diffusion.inv_gamma = float(1.0 / cfg.gamma);
+    for (int d = 0; d < D; ++d)
+      p.diffusion.minus_rho0_g_over_b[d] = float(-cfg.rho0 * cfg.gravity[d] / eos.b);
+  }
+  return p;
+}
+
+template <class F>
+class CpuSolver final : public Solver {
+  static constexpr int D = F::dim;
+
+ public:
+  CpuSolver(const SimulationConfig& cfg, const ResolvedParams& prm, const InitialParticles& scene)
+      : cfg_(cfg), prm_(prm), pair_(make_pair_params<F>(cfg, prm)),
+        eos_(float(cfg.rho0), float(prm.c0), float(cfg.gamma)) {
+    const std::size_t n = scene.size();
+    for (int d = 0; d < D; ++d) {
+      s_.pos[d].resize(n);
+      s_.vel[d].resize(n);
+      gravity_[d] = float(cfg.gravity[d]);
+    }
+    s_.rho = scene.rho;
+    s_.kind = scene.kind;
+    s_.body = scene.body;
+    s_.id.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (int d = 0; d < D; ++d) {
+        s_.pos[d][i] = scene.pos[i][d];
+        s_.vel[d][i] = float(scene.vel[i][d]);
+      }
+      s_.id[i] = std::uint32_t(i);
+    }
+    motions_ = scene.motions;
+    for (const auto& k : s_.kind) n_fluid_ += (k == std::uint8_t(ParticleKind::kFluid));
+    // Verlet's n-1 state starts equal to the initial state; Symplectic's start-of-step copy.
+    for (int d = 0; d < D; ++d) s_.vel_old[d] = s_.vel[d];
+    s_.rho_old = s_.rho;
+    if (cfg.integrator == IntegratorType::kSymplectic)
+      for (int d = 0; d < D; ++d) s_.pos_old[d] = s_.pos[d];
+
+    std::array<double, D> lo, hi;
+    std::array<bool, D> per;
+    for (int d = 0; d < D; ++d) {
+      lo[d] = prm.domain.min[d];
+      hi[d] = prm.domain.max[d];
+      per[d] = cfg.periodic[d];
+    }
+    cells_.grid = CellGrid<D>::make(lo, hi, per, 2.0 * prm.h);
+    nu_max_ = F::laminar ? cfg.nu : 0.0;
+  }
+
+  double time() const override { return t_; }
+  long steps() const override { return steps_; }
+  std::string device() const override { return "cpu"; }
+
+  StepResult step(double dt_cap) override {
+    return cfg_.integrator == IntegratorType::kVerlet ? verlet_step(dt_cap) : symplectic_step(dt_cap);
+  }
+
+  Frame frame() const override {
+    Frame f;
+    f.time = t_;
+    const std::size_t n = s_.size();
+    f.n = n;
+    f.pos.assign(3 * n, 0.0);
+    f.vel.assign(3 * n, 0.f);
+    f.rho.resize(n);
+    f.pressure.resize(n);
+    f.kind.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t k = s_.id[i];
+      for (int d = 0; d < D; ++d) {
+        f.pos[3 * k + d] = s_.pos[d][i];
+        f.vel[3 * k + d] = s_.vel[d][i];
+      }
+      f.rho[k] = s_.rho[i];
+      f.pressure[k] = eos_.pressure(s_.rho[i]);
+      f.kind[k] = s_.kind[i];
+    }
+    return f;
+  }
+
+  Diagnostics diagnostics() const override {
+    Diagnostics g;
+    const double m = prm_.mass;
+    for (std::size_t i = 0; i < s_.size(); ++i) {
+      if (s_.kind[i] != std::uint8_t(ParticleKind::kFluid)) continue;
+      g.max_density_error = std::max(g.max_density_error, std::abs(s_.rho[i] / cfg_.rho0 - 1.0));
+      double v2 = 0;
+      for (int d = 0; d < D; ++d) {
+        v2 += double(s_.vel[d][i]) * s_.vel[d][i];
+        g.momentum[d] += m * s_.vel[d][i];
+      }
+      g.kinetic_energy += 0.5 * m * v2;
+      g.mass += m;
+    }
+    return g;
+  }
+
+ private:
+  bool is_fluid(std::size_t i) const { return s_.kind[i] == std::uint8_t(ParticleKind::kFluid); }
+
+  void sort_and_evaluate() {
+    permuter_.apply(s_, cells_.sort_order(s_));
+    compute_pressure<F>(s_, eos_, pressure_);
+    compute_interactions<F>(s_, pressure_, cells_, pair_, gravity_, der_);
+  }
+
+  // Δt from the derivatives just computed; the first failure found, if any, before any update.
+  StepResult choose_step(double dt_cap) {
+    double max_f2 = 0, max_visc = 0;
+    long bad = -1;
+    const std::ptrdiff_t n = std::ptrdiff_t(s_.size());
+#pragma omp parallel for reduction(max : max_f2, max_visc) schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      double f2 = 0;
+      for (int d = 0; d < D; ++d) f2 += double(der_.acc[d][i]) * der_.acc[d][i];
+      if (!std::isfinite(f2) || !std::isfinite(der_.drho[i])) {
+#pragma omp atomic write
+        bad = long(i);
+      }
+      if (is_fluid(i)) {
+        max_f2 = std::max(max_f2, f2);
+        max_visc = std::max(max_visc, double(der_.visc_max[i]));
+      }
+    }
+    StepResult r;
+    if (bad >= 0) {
+      r.failure = GuardFailure{"non_finite", "non-finite force or density rate", long(s_.id[bad]),
+                               0, 0};
+      return r;
+    }
+    DtChoice c{cfg_.dt_fixed, DtLimit::kFixed};
+    if (cfg_.dt_fixed <= 0) c = choose_dt(prm_.h, prm_.c0, cfg_.cfl, max_f2, max_visc, nu_max_);
+    r.limit = c.limit;
+    r.dt = c.dt;
+    if (r.dt < prm_.dt_min) {
+      r.failure = GuardFailure{"dt_floor",
+                               "time step " + std::to_string(r.dt) + " s fell under the floor " +
+                                   std::to_string(prm_.dt_min) + " s (limit: " + to_string(c.limit) + ")",
+                               -1, r.dt, prm_.dt_min};
+      return r;
+    }
+    if (dt_cap < r.dt) {
+      r.dt = dt_cap;
+      r.limit = DtLimit::kOutputTime;
+    }
+    return r;
+  }
+
+  // Velocity of boundary body k at time t.
+  Vec3d body_velocity(std::uint16_t body, double t) const {
+    if (body == 0) return {0, 0, 0};
+    const Motion& m = motions_[body - 1];
+    if (t < m.start_time || t >= m.stop_time) return {0, 0, 0};
+    return m.velocity;
+  }
+  // Displacement of body k over [t, t + dt].
+  double body_displacement(std::uint16_t body, double t, double dt, int d) const {
+    if (body == 0) return 0;
+    const Motion& m = motions_[body - 1];
+    const double a = std::max(t, m.start_time), b = std::min(t + dt, m.stop_time);
+    return b > a ? m.velocity[d] * (b - a) : 0.0;
+  }
+
+  double wrap(int d, double x) const {
+    if (!cfg_.periodic[d]) return x;
+    const double lo = prm_.domain.min[d], len = prm_.domain.max[d] - lo;
+    if (x < lo) return x + len;
+    if (x >= lo + len) return x - len;
+    return x;
+  }
+
+  // Checks the new state written into the alternate buffers; the first failure found.
+  std::optional<GuardFailure> check_new_state() const {
+    const std::ptrdiff_t n = std::ptrdiff_t(s_.size());
+    long bad = -1;
+    int what = 0;  // 1 non-finite, 2 density, 3 domain
+    double value = 0;
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      if (!is_fluid(i)) continue;
+      int w = 0;
+      double v = 0;
+      bool finite = std::isfinite(rho_alt_[i]);
+      for (int d = 0; d < D; ++d) finite = finite && std::isfinite(pos_alt_[d][i]) && std::isfinite(vel_alt_[d][i]);
+      if (!finite) {
+        w = 1;
+      } else if (std::abs(rho_alt_[i] / cfg_.rho0 - 1.0) > cfg_.max_density_error) {
+        w = 2;
+        v = std::abs(rho_alt_[i] / cfg_.rho0 - 1.0);
+      } else {
+        for (int d = 0; d < D; ++d)
+          if (!cfg_.periodic[d] && (pos_alt_[d][i] < prm_.domain.min[d] || pos_alt_[d][i] > prm_.domain.max[d])) {
+            w = 3;
+            v = pos_alt_[d][i];
+          }
+      }
+      if (w) {
+#pragma omp critical(sph_guard)
+        if (bad < 0 || w < what) {
+          bad = long(i);
+          what = w;
+          value = v;
+        }
+      }
+    }
+    if (bad < 0) return std::nullopt;
+    const long pid = long(s_.id[bad]);
+    if (what == 1) return GuardFailure{"non_finite", "non-finite position, velocity or density", pid, 0, 0};
+    if (what == 2)
+      return GuardFailure{"density_error",
+                          "|rho/rho0 - 1| = " + std::to_string(value) + " exceeds the case's limit " +
+                              std::to_string(cfg_.max_density_error),
+                          pid, value, cfg_.max_density_error};
+    return GuardFailure{"left_domain", "particle left the domain (coordinate " + std::to_string(value) + " m)",
+                        pid, value, 0};
+  }
+
+  void ensure_alt() {
+    const std::size_t n = s_.size();
+    for (int d = 0; d < D; ++d) {
+      pos_alt_[d].resize(n);
+      vel_alt_[d].resize(n);
+    }
+    rho_alt_.resize(n);
+  }
+
+  // Verlet (Verlet 1967; seed §3.4.1 with its typo corrected; SPEC.md §1):
+  //   v^{n+1} = v^{n-1} + 2Δt F^n,  r^{n+1} = r^n + Δt v^n + ½Δt² F^n,  ρ^{n+1} = ρ^{n-1} + 2Δt R^n;
+  // every N_s-th step the Euler step v^{n+1} = v^n + Δt F^n, ρ^{n+1} = ρ^n + Δt R^n.
+  StepResult verlet_step(double dt_cap) {
+    sort_and_evaluate();
+    StepResult r = choose_step(dt_cap);
+    if (r.failure) return r;
+    ensure_alt();
+    const double dt = r.dt;
+    const bool euler = cfg_.verlet_corrector_steps > 0 && (steps_ + 1) % cfg_.verlet_corrector_steps == 0;
+    const float dtf = float(dt), dt2 = float(2 * dt);
+    const float half_dt2 = float(0.5 * dt * dt);
+    const float rho0 = float(cfg_.rho0);
+    const std::ptrdiff_t n = std::ptrdiff_t(s_.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      if (is_fluid(i)) {
+        for (int d = 0; d < D; ++d) {
+          const float a = der_.acc[d][i];
+          pos_alt_[d][i] = wrap(d, s_.pos[d][i] + dt * s_.vel[d][i] + double(half_dt2 * a));
+          vel_alt_[d][i] = euler ? s_.vel[d][i] + dtf * a : s_.vel_old[d][i] + dt2 * a;
+        }
+        rho_alt_[i] = euler ? s_.rho[i] + dtf * der_.drho[i] : s_.rho_old[i] + dt2 * der_.drho[i];
+      } else {
+        // Dynamic boundary: density from continuity, never below ρ0 (as DualSPHysics does, so a
+        // wall never pulls fluid); motion prescribed.
+        const float rn = euler ? s_.rho[i] + dtf * der_.drho[i] : s_.rho_old[i] + dt2 * der_.drho[i];
+        rho_alt_[i] = std::max(rn, rho0);
+        const std::uint16_t b = s_.body[i];
+        const Vec3d v = body_velocity(b, t_ + dt);
+        for (int d = 0; d < D; ++d) {
+          pos_alt_[d][i] = wrap(d, s_.pos[d][i] + body_displacement(b, t_, dt, d));
+          vel_alt_[d][i] = float(v[d]);
+        }
+      }
+    }
+    if (auto f = check_new_state()) {
+      r.failure = f;
+      return r;
+    }
+    for (int d = 0; d < D; ++d) {
+      s_.pos[d].swap(pos_alt_[d]);
+      s_.vel_old[d].swap(s_.vel[d]);   // old ← n
+      s_.vel[d].swap(vel_alt_[d]);     // n ← n+1
+    }
+    s_.rho_old.swap(s_.rho);
+    s_.rho.swap(rho_alt_);
+    t_ += dt;
+    ++steps_;
+    return r;
+  }
+
+  // Symplectic position-Verlet predictor-corrector (Leimkuhler et al. 1996; Monaghan 2005):
+  //   r^{n+½} = r^n + ½Δt v^n,  v^{n+½} = v^n + ½Δt F^n,  ρ^{n+½} = ρ^n + ½Δt R^n;
+  //   v^{n+1} = v^n + Δt F^{n+½},  r^{n+1} = r^n + ½Δt (v^n + v^{n+1}),  ρ^{n+1} = ρ^n + Δt R^{n+½}.
+  StepResult symplectic_step(double dt_cap) {
+    sort_and_evaluate();
+    StepResult r = choose_step(dt_cap);
+    if (r.failure) return r;
+    ensure_alt();
+    const double dt = r.dt;
+    const float hdt = float(0.5 * dt);
+    const float rho0 = float(cfg_.rho0);
+    const std::ptrdiff_t n = std::ptrdiff_t(s_.size());
+    // Predictor: keep the state at n in *_old, move the current state to n+½.
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      for (int d = 0; d < D; ++d) {
+        s_.pos_old[d][i] = s_.pos[d][i];
+        s_.vel_old[d][i] = s_.vel[d][i];
+      }
+      s_.rho_old[i] = s_.rho[i];
+      if (is_fluid(i)) {
+        for (int d = 0; d < D; ++d) {
+          s_.pos[d][i] = wrap(d, s_.pos[d][i] + double(hdt) * s_.vel[d][i]);
+          s_.vel[d][i] += hdt * der_.acc[d][i];
+        }
+        s_.rho[i] += hdt * der_.drho[i];
+      } else {
+        s_.rho[i] = std::max(s_.rho[i] + hdt * der_.drho[i], rho0);
+        const std::uint16_t b = s_.body[i];
+        const Vec3d v = body_velocity(b, t_ + 0.5 * dt);
+        for (int d = 0; d < D; ++d) {
+          s_.pos[d][i] = wrap(d, s_.pos[d][i] + body_displacement(b, t_, 0.5 * dt, d));
+          s_.vel[d][i] = float(v[d]);
+        }
+      }
+    }
+    sort_and_evaluate();
+    const float dtf = float(dt);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      if (is_fluid(i)) {
+        for (int d = 0; d < D; ++d) {
+          const float v1 = s_.vel_old[d][i] + dtf * der_.acc[d][i];
+          vel_alt_[d][i] = v1;
+          pos_alt_[d][i] = wrap(d, s_.pos_old[d][i] + 0.5 * dt * (double(s_.vel_old[d][i]) + v1));
+        }
+        rho_alt_[i] = s_.rho_old[i] + dtf * der_.drho[i];
+      } else {
+        rho_alt_[i] = std::max(s_.rho_old[i] + dtf * der_.drho[i], rho0);
+        const std::uint16_t b = s_.body[i];
+        const Vec3d v = body_velocity(b, t_ + dt);
+        for (int d = 0; d < D; ++d) {
+          pos_alt_[d][i] = wrap(d, s_.pos_old[d][i] + body_displacement(b, t_, dt, d));
+          vel_alt_[d][i] = float(v[d]);
+        }
+      }
+    }
+    if (auto f = check_new_state()) {
+      // Back to the last good state, n.
+      for (int d = 0; d < D; ++d) {
+        s_.pos[d].swap(s_.pos_old[d]);
+        s_.vel[d].swap(s_.vel_old[d]);
+      }
+      s_.rho.swap(s_.rho_old);
+      r.failure = f;
+      return r;
+    }
+    for (int d = 0; d < D; ++d) {
+      s_.pos[d].swap(pos_alt_[d]);
+      s_.vel[d].swap(vel_alt_[d]);
+    }
+    s_.rho.swap(rho_alt_);
+    t_ += dt;
+    ++steps_;
+    return r;
+  }
+
+  SimulationConfig cfg_;
+  ResolvedParams prm_;
+  PairParams<F> pair_;
+  TaitEos eos_;
+  std::array<float, D> gravity_{};
+  ParticleStore<D> s_;
+  ParticlePermuter<D> permuter_;
+  CellList<D> cells_;
+  Derivatives<D> der_;
+  std::vector<float> pressure_;
+  std::array<std::vector<double>, D> pos_alt_;
+  std::array<std::vector<float>, D> vel_alt_;
+  std::vector<float> rho_alt_;
+  std::vector<Motion> motions_;
+  std::size_t n_fluid_ = 0;
+  double nu_max_ = 0;
+  double t_ = 0;
+  long steps_ = 0;
+};
+
+}  // namespace sph::cpu

@@ -1,0 +1,17 @@
+// Instantiates the CPU solver for every 2D feature combination (one translation unit per
+// dimension, so the two compile in parallel).
+#include <memory>
+
+#include "cpu_solver.hpp"
+#include "sph/engine/feature_dispatch.hpp"
+
+namespace sph::cpu {
+
+std::unique_ptr<Solver> make_cpu_solver_2d(const SimulationConfig& cfg, const ResolvedParams& prm,
+                                          const InitialParticles& scene) {
+  return dispatch_features<2>(cfg, [&](auto features) -> std::unique_ptr<Solver> {
+    return std::make_unique<CpuSolver<decltype(features)>>(cfg, prm, scene);
+  });
+}
+
+}  // namespace sph::cpu

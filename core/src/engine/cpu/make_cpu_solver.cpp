@@ -1,0 +1,21 @@
+#include <memory>
+#include <stdexcept>
+
+#include "sph/engine/solver.hpp"
+
+namespace sph {
+namespace cpu {
+std::unique_ptr<Solver> make_cpu_solver_2d(const SimulationConfig&, const ResolvedParams&,
+                                           const InitialParticles&);
+std::unique_ptr<Solver> make_cpu_solver_3d(const SimulationConfig&, const ResolvedParams&,
+                                           const InitialParticles&);
+}  // namespace cpu
+
+std::unique_ptr<Solver> make_cpu_solver(const SimulationConfig& cfg, const ResolvedParams& prm,
+                                        const InitialParticles& scene) {
+  if (cfg.dims == 2) return cpu::make_cpu_solver_2d(cfg, prm, scene);
+  if (cfg.dims == 3) return cpu::make_cpu_solver_3d(cfg, prm, scene);
+  throw std::invalid_argument("dims must be 2 or 3");
+}
+
+}  // namespace sph

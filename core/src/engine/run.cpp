@@ -1,0 +1,248 @@
+#include "sph/engine/run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <set>
+#include <stdexcept>
+
+#include "sph/analysis/reference_check.hpp"
+#include "sph/engine/particles.hpp"
+#include "sph/io/frame_writer.hpp"
+#include "sph/io/summary_json.hpp"
+#include "sph/physics/kernels.hpp"
+#include "sph/scene/scene_builder.hpp"
+
+namespace sph {
+namespace {
+
+bool box_empty(const Box& b, int dims) {
+  for (int d = 0; d < dims; ++d)
+    if (!(b.max[d] > b.min[d])) return true;
+  return false;
+}
+
+// Height of fluid along gravity: the c0 = coefsound·sqrt(|g| H) scale.
+double fluid_height(const SimulationConfig& cfg) {
+  const double gnorm = std::sqrt(cfg.gravity[0] * cfg.gravity[0] + cfg.gravity[1] * cfg.gravity[1] +
+                                 cfg.gravity[2] * cfg.gravity[2]);
+  double hmax = 0;
+  for (const auto& f : cfg.fluid) {
+    double hh = 0;
+    for (int d = 0; d < cfg.dims; ++d) hh += std::abs(cfg.gravity[d]) / gnorm * (f.box.max[d] - f.box.min[d]);
+    hmax = std::max(hmax, hh);
+  }
+  return hmax;
+}
+
+}  // namespace
+
+double resolve_sound_speed(const SimulationConfig& cfg) {
+  if (cfg.c0 > 0) return cfg.c0;
+  const double g = std::sqrt(cfg.gravity[0] * cfg.gravity[0] + cfg.gravity[1] * cfg.gravity[1] +
+                             cfg.gravity[2] * cfg.gravity[2]);
+  const double H = g > 0 ? fluid_height(cfg) : 0;
+  if (g <= 0 || H <= 0)
+    throw std::invalid_argument("fluid.sound_speed: must be set when there is no gravity to scale it from");
+  return cfg.c0_factor * std::sqrt(g * H);
+}
+
+ResolvedParams resolve_params(const SimulationConfig& cfg, const InitialParticles& scene) {
+  ResolvedParams r;
+  r.h = smoothing_length(cfg.dims, cfg.dp, cfg.coefh);
+  r.c0 = resolve_sound_speed(cfg);
+  r.mass = cfg.rho0 * std::pow(cfg.dp, cfg.dims);
+  r.dt_min = cfg.dt_min > 0 ? cfg.dt_min : 1e-4 * cfg.cfl * r.h / r.c0;
+  if (cfg.dt_fixed > 0 && cfg.dt_min <= 0) r.dt_min = 0;
+  r.domain = cfg.domain;
+  if (box_empty(r.domain, cfg.dims)) {
+    // Default domain: the scene's box, widened by half its size on every closed side so that a
+    // splash has room; leaving it still stops the run.
+    const Box bb = bounding_box(scene, cfg.dims);
+    r.domain = bb;
+    for (int d = 0; d < cfg.dims; ++d) {
+      const double ext = std::max(bb.max[d] - bb.min[d], 4 * r.h);
+      r.domain.min[d] = bb.min[d] - 0.5 * ext;
+      r.domain.max[d] = bb.max[d] + 0.5 * ext;
+    }
+  }
+  for (int d = 0; d < cfg.dims; ++d)
+    if (cfg.periodic[d] && box_empty(cfg.domain, cfg.dims))
+      throw std::invalid_argument("domain: a periodic axis needs the domain box set (it defines the period)");
+  return r;
+}
+
+RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObserver* obs) {
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  auto wall = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
+  auto log = [&](const std::string& m) {
+    if (obs) obs->on_log(m);
+  };
+
+  const double h = smoothing_length(cfg.dims, cfg.dp, cfg.coefh);
+  const InitialParticles scene = build_scene(cfg, h, resolve_sound_speed(cfg));
+  const ResolvedParams prm = resolve_params(cfg, scene);
+  auto solver = make_cpu_solver(cfg, prm, scene);
+  auto reference = make_reference_check(cfg, prm);
+
+  RunSummary s;
+  s.name = cfg.name;
+  s.device = solver->device();
+  s.dims = cfg.dims;
+  s.particles = scene.size();
+  s.fluid_particles = scene.count(std::uint8_t(ParticleKind::kFluid));
+  s.boundary_particles = s.particles - s.fluid_particles;
+  s.h = prm.h;
+  s.c0 = prm.c0;
+  s.dp = cfg.dp;
+  s.mass = prm.mass;
+
+  std::unique_ptr<FrameWriter> writer;
+  if (!opt.out_dir.empty()) {
+    std::filesystem::create_directories(opt.out_dir);
+    writer = std::make_unique<FrameWriter>(opt.out_dir);
+    s.frames_h5 = writer->h5_path();
+    s.frames_xdmf = writer->xdmf_path();
+  }
+  log("particles " + std::to_string(s.particles) + " (fluid " + std::to_string(s.fluid_particles) +
+      "), h " + std::to_string(prm.h) + " m, c0 " + std::to_string(prm.c0) + " m/s");
+
+  // Times at which the run must land exactly: output frames and reference samples.
+  std::set<double> stops;
+  if (cfg.output_interval > 0)
+    for (long k = 1; k * cfg.output_interval < cfg.end_time * (1 - 1e-12); ++k) stops.insert(k * cfg.output_interval);
+  std::set<double> samples;
+  for (double t : cfg.reference.sample_times)
+    if (t > 0 && t <= cfg.end_time) samples.insert(t), stops.insert(t);
+  stops.insert(cfg.end_time);
+  std::set<double> frame_times;
+  if (cfg.output_interval > 0)
+    for (double t : stops)
+      if (!samples.count(t) || std::fmod(t, cfg.output_interval) < 1e-12) frame_times.insert(t);
+  frame_times.insert(cfg.end_time);
+
+  const Diagnostics d0 = solver->diagnostics();
+  s.initial_mass = d0.mass;
+  double max_rho_err = d0.max_density_error;
+  auto emit_frame = [&](const Frame& f) {
+    if (writer) writer->write(f);
+    if (obs) obs->on_frame(f);
+  };
+  {
+    const Frame f0 = solver->frame();
+    emit_frame(f0);
+    if (reference && samples.count(0.0)) reference->sample(f0);
+  }
+
+  double last_report = 0;
+  Progress p;
+  p.end_time = cfg.end_time;
+  s.status = "completed";
+  if (d0.max_density_error > cfg.max_density_error) {
+    // E.g. a hydrostatic start whose c0 is too low for the depth: P = ρ0 g H needs B ≫ ρ0 g H.
+    s.status = "failed";
+    s.failure = GuardFailure{"density_error",
+                             "initial state: |rho/rho0 - 1| = " + std::to_string(d0.max_density_error) +
+                                 " exceeds the case's limit " + std::to_string(cfg.max_density_error) +
+                                 " (the sound speed is too low for the hydrostatic pressure)",
+                             -1, d0.max_density_error, cfg.max_density_error};
+    s.failure_time = 0.0;
+    s.failure_step = 0;
+    log(s.failure->message);
+  }
+  auto next_stop = stops.begin();
+  while (s.status == "completed" && solver->time() < cfg.end_time * (1 - 1e-12)) {
+    if (opt.cancel && opt.cancel->load()) {
+      s.status = "cancelled";
+      break;
+    }
+    if (cfg.max_steps > 0 && solver->steps() >= cfg.max_steps) break;
+    while (next_stop != stops.end() && *next_stop <= solver->time() * (1 + 1e-12) + 1e-300) ++next_stop;
+    const double target = next_stop != stops.end() ? *next_stop : cfg.end_time;
+    const double cap = target - solver->time();
+    const StepResult r = solver->step(cap);
+    if (r.failure) {
+      s.status = "failed";
+      s.failure = r.failure;
+      s.failure_time = solver->time();
+      s.failure_step = solver->steps() + 1;
+      log("stopped at step " + std::to_string(*s.failure_step) + ", t = " + std::to_string(solver->time()) +
+          " s: " + r.failure->limit + ": " + r.failure->message +
+          (r.failure->particle >= 0 ? " (particle " + std::to_string(r.failure->particle) + ")" : ""));
+      break;
+    }
+    s.dt_limit_counts[to_string(r.limit)]++;
+    p.dt = r.dt;
+    p.dt_limit = to_string(r.limit);
+    const double t = solver->time();
+    const bool at_stop = std::abs(t - target) <= 1e-9 * std::max(1.0, target);
+    if (at_stop) {
+      const bool is_frame = frame_times.count(target) > 0;
+      const bool is_sample = reference && samples.count(target) > 0;
+      if (is_frame || is_sample) {
+        Frame f = solver->frame();
+        f.time = target;
+        if (is_sample) reference->sample(f);
+        if (is_frame) emit_frame(f);
+      }
+    }
+    const double w = wall();
+    if (w - last_report >= opt.progress_interval_s || at_stop) {
+      const Diagnostics dg = solver->diagnostics();
+      max_rho_err = std::max(max_rho_err, dg.max_density_error);
+      if (w - last_report >= opt.progress_interval_s && obs) {
+        p.step = solver->steps();
+        p.time = t;
+        p.wall_s = w;
+        p.particle_steps_per_s = w > 0 ? double(s.particles) * solver->steps() / w : 0;
+        p.eta_s = t > 0 ? w * (cfg.end_time - t) / t : 0;
+        p.max_density_error = dg.max_density_error;
+        p.kinetic_energy = dg.kinetic_energy;
+        obs->on_progress(p);
+      }
+      if (w - last_report >= opt.progress_interval_s) last_report = w;
+    }
+  }
+
+  // The last good state is always the last frame (a failed step was never applied).
+  if (writer && (s.status != "completed" || writer->frames() == 0 ||
+                 solver->time() < cfg.end_time * (1 - 1e-12))) {
+    emit_frame(solver->frame());
+  }
+  const Diagnostics dg = solver->diagnostics();
+  max_rho_err = std::max(max_rho_err, dg.max_density_error);
+  s.steps = solver->steps();
+  s.t_end = solver->time();
+  s.wall_s = wall();
+  s.particle_steps_per_s = s.wall_s > 0 ? double(s.particles) * s.steps / s.wall_s : 0;
+  s.max_density_error = max_rho_err;
+  s.final_mass = dg.mass;
+  s.kinetic_energy = dg.kinetic_energy;
+  s.momentum = dg.momentum;
+  long best = -1;
+  for (const auto& [k, v] : s.dt_limit_counts)
+    if (k != "output_time" && v > best) best = v, s.governing_dt_limit = k;
+  if (reference) s.errors = reference->errors();
+  if (writer) s.frames = writer->frames();
+  if (obs) {
+    p.step = s.steps;
+    p.time = s.t_end;
+    p.wall_s = s.wall_s;
+    p.eta_s = 0;
+    p.particle_steps_per_s = s.particle_steps_per_s;
+    p.max_density_error = dg.max_density_error;
+    p.kinetic_energy = dg.kinetic_energy;
+    obs->on_progress(p);
+  }
+  if (!opt.out_dir.empty()) {
+    std::ofstream(opt.out_dir + "/summary.json") << summary_json(s) << "\n";
+  }
+  return s;
+}
+
+}  // namespace sph

@@ -1,0 +1,145 @@
+#include "sph/scene/scene_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "sph/engine/particles.hpp"
+#include "sph/physics/eos.hpp"
+
+namespace sph {
+namespace {
+
+// Lattice points of a box: min + (i + 1/2) dp along each of the first `dims` axes. A box side
+// that is not a whole number of dp (within 1e-6 dp) is rounded down.
+template <class Fn>
+void for_each_lattice_point(const Box& b, int dims, double dp, Fn&& fn) {
+  std::array<long, 3> n{1, 1, 1};
+  for (int d = 0; d < dims; ++d) {
+    const double len = b.max[d] - b.min[d];
+    n[d] = len > 0 ? long(std::floor(len / dp + 1e-6)) : 0;
+  }
+  for (long k = 0; k < n[2]; ++k)
+    for (long j = 0; j < n[1]; ++j)
+      for (long i = 0; i < n[0]; ++i) {
+        Vec3d p{b.min[0] + (i + 0.5) * dp, b.min[1] + (j + 0.5) * dp, 0.0};
+        if (dims == 3) p[2] = b.min[2] + (k + 0.5) * dp;
+        fn(p);
+      }
+}
+
+bool inside(const Box& b, const Vec3d& p, int dims) {
+  for (int d = 0; d < dims; ++d)
+    if (p[d] < b.min[d] || p[d] > b.max[d]) return false;
+  return true;
+}
+
+// Hydrostatic pressure at p under the free surface of block `f`: ρ0 g·(p - s), s the corner of
+// the block against gravity; 0 above the surface.
+double hydrostatic_pressure(const FluidBlock& f, const Vec3d& p, const Vec3d& g, double rho0,
+                            int dims) {
+  double pr = 0;
+  for (int d = 0; d < dims; ++d) {
+    if (g[d] < 0) pr += rho0 * g[d] * (p[d] - f.box.max[d]);
+    if (g[d] > 0) pr += rho0 * g[d] * (p[d] - f.box.min[d]);
+  }
+  return std::max(0.0, pr);
+}
+
+// Is p under block f, seen along gravity (within `margin` across it)?
+bool under_column(const FluidBlock& f, const Vec3d& p, const Vec3d& g, int dims, double margin) {
+  for (int d = 0; d < dims; ++d) {
+    if (g[d] != 0) continue;
+    if (p[d] < f.box.min[d] - margin || p[d] > f.box.max[d] + margin) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::size_t InitialParticles::count(std::uint8_t k) const {
+  return std::size_t(std::count(kind.begin(), kind.end(), k));
+}
+
+int default_wall_layers(double h, double dp) { return int(std::ceil(2.0 * h / dp - 1e-9)); }
+
+InitialParticles build_scene(const SimulationConfig& cfg, double h, double c0) {
+  InitialParticles out;
+  const int dims = cfg.dims;
+  const double dp = cfg.dp;
+  const TaitEos eos(float(cfg.rho0), float(c0), float(cfg.gamma));
+  const auto fluid_kind = std::uint8_t(ParticleKind::kFluid);
+  const auto wall_kind = std::uint8_t(ParticleKind::kBoundary);
+
+  auto add = [&](const Vec3d& p, const Vec3d& v, double rho, std::uint8_t kind,
+                 std::uint16_t body) {
+    out.pos.push_back(p);
+    out.vel.push_back(v);
+    out.rho.push_back(float(rho));
+    out.kind.push_back(kind);
+    out.body.push_back(body);
+  };
+  // Density of a boundary particle: the hydrostatic value of the deepest column above it, so
+  // walls under standing water start in balance with it; ρ0 elsewhere.
+  auto wall_density = [&](const Vec3d& p) {
+    double pr = 0;
+    for (const auto& f : cfg.fluid)
+      if (f.hydrostatic && under_column(f, p, cfg.gravity, dims, 2 * h))
+        pr = std::max(pr, hydrostatic_pressure(f, p, cfg.gravity, cfg.rho0, dims));
+    return double(eos.density(float(pr)));
+  };
+
+  for (const auto& f : cfg.fluid) {
+    for_each_lattice_point(f.box, dims, dp, [&](const Vec3d& p) {
+      const double pr = f.hydrostatic ? hydrostatic_pressure(f, p, cfg.gravity, cfg.rho0, dims) : 0;
+      add(p, f.velocity, eos.density(float(pr)), fluid_kind, 0);
+    });
+  }
+  for (const auto& w : cfg.walls) {
+    std::uint16_t body = 0;
+    if (w.moving) {
+      out.motions.push_back(w.motion);
+      body = std::uint16_t(out.motions.size());
+    }
+    const Vec3d v0 = (w.moving && w.motion.start_time <= 0) ? w.motion.velocity : Vec3d{0, 0, 0};
+    for_each_lattice_point(w.box, dims, dp,
+                           [&](const Vec3d& p) { add(p, v0, wall_density(p), wall_kind, body); });
+  }
+  for (const auto& c : cfg.containers) {
+    const int layers = c.layers > 0 ? c.layers : default_wall_layers(h, dp);
+    Box outer = c.inner;
+    for (int d = 0; d < dims; ++d) {
+      if (c.sides[2 * d]) outer.min[d] -= layers * dp;
+      if (c.sides[2 * d + 1]) outer.max[d] += layers * dp;
+    }
+    // Lattice aligned with the inner box, so fluid filling it continues the same lattice.
+    for_each_lattice_point(outer, dims, dp, [&](const Vec3d& p) {
+      if (inside(c.inner, p, dims)) return;
+      add(p, {0, 0, 0}, wall_density(p), wall_kind, 0);
+    });
+  }
+  if (out.size() == 0) throw std::invalid_argument("the scene has no particles");
+  if (out.count(fluid_kind) == 0) throw std::invalid_argument("the scene has no fluid particles");
+  if (out.size() > std::numeric_limits<std::uint32_t>::max())
+    throw std::invalid_argument("the scene has more than 2^32 particles");
+  return out;
+}
+
+Box bounding_box(const InitialParticles& p, int dims) {
+  Box b;
+  for (int d = 0; d < 3; ++d) {
+    b.min[d] = std::numeric_limits<double>::infinity();
+    b.max[d] = -std::numeric_limits<double>::infinity();
+  }
+  for (const auto& x : p.pos)
+    for (int d = 0; d < dims; ++d) {
+      b.min[d] = std::min(b.min[d], x[d]);
+      b.max[d] = std::max(b.max[d], x[d]);
+    }
+  for (int d = dims; d < 3; ++d) b.min[d] = b.max[d] = 0;
+  return b;
+}
+
+}  // namespace sph

@@ -1,0 +1,185 @@
+// The engine as a whole on small scenes: conservation, the stability guard, output files.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "sph/engine/run.hpp"
+#include "sph/io/frame_writer.hpp"
+
+namespace {
+
+// A fully periodic box of fluid, no walls, no gravity, random initial velocities.
+sph::SimulationConfig periodic_box(int dims, sph::ViscosityType visc, sph::IntegratorType integ) {
+  sph::SimulationConfig c;
+  c.dims = dims;
+  c.dp = 0.01;
+  c.coefh = 1.2;
+  c.c0 = 10;
+  c.viscosity = visc;
+  c.alpha = 0.05;
+  c.nu = 1e-3;
+  c.diffusion = sph::DensityDiffusionType::kMolteni;
+  c.gravity = {0, 0, 0};
+  const double L = dims == 2 ? 0.2 : 0.15;
+  sph::FluidBlock f;
+  f.box.max = {L, L, dims == 3 ? L : 0};
+  f.hydrostatic = false;
+  c.fluid.push_back(f);
+  c.domain = f.box;
+  c.periodic = {true, true, dims == 3};
+  c.integrator = integ;
+  c.end_time = 0.01;
+  c.output_interval = 0;
+  return c;
+}
+
+TEST(Engine, PeriodicBoxConservesMomentum) {
+  for (int dims : {2, 3})
+    for (auto visc : {sph::ViscosityType::kArtificial, sph::ViscosityType::kLaminar})
+      for (auto integ : {sph::IntegratorType::kVerlet, sph::IntegratorType::kSymplectic}) {
+        auto c = periodic_box(dims, visc, integ);
+        // Random velocities with zero mean are not needed: any start conserves Σ m v.
+        c.fluid[0].velocity = {0.3, -0.2, 0.1};
+        sph::RunOptions o;
+        const sph::RunSummary s = sph::run_case(c, o);
+        ASSERT_EQ(s.status, "completed");
+        const double p0 = s.initial_mass * 0.3;
+        // Uniform flow in a periodic box stays uniform; the momentum must stay put to round-off.
+        EXPECT_NEAR(s.momentum[0], p0, 1e-5 * std::abs(p0)) << dims << "D";
+        EXPECT_EQ(s.final_mass, s.initial_mass);
+      }
+}
+
+// Random perturbations make every pair force non-zero; Σ m v is still conserved.
+TEST(Engine, PeriodicBoxConservesMomentumUnderRandomForces) {
+  auto c = periodic_box(2, sph::ViscosityType::kArtificial, sph::IntegratorType::kSymplectic);
+  // Squeeze the block: a density jump drives real pressure forces.
+  c.fluid[0].box.max[0] = 0.1;
+  c.fluid.push_back(c.fluid[0]);
+  c.fluid[1].box.min[0] = 0.1;
+  c.fluid[1].box.max[0] = 0.2;
+  c.fluid[1].velocity = {-0.2, 0.1, 0};
+  c.fluid[0].velocity = {0.2, -0.1, 0};
+  c.max_density_error = 0.2;
+  c.end_time = 0.02;
+  const sph::RunSummary s = sph::run_case(c, {});
+  ASSERT_EQ(s.status, "completed");
+  const double scale = s.initial_mass * 0.2;
+  EXPECT_NEAR(s.momentum[0], 0.0, 1e-5 * scale);
+  EXPECT_NEAR(s.momentum[1], 0.0, 1e-5 * scale);
+  EXPECT_GT(s.steps, 10);
+}
+
+// A column falling in a tank whose sound speed is far too low: the guard stops it, names the
+// limit, and the output holds no NaN.
+TEST(Engine, GuardStopsLowSoundSpeed) {
+  sph::SimulationConfig c;
+  c.dims = 2;
+  c.dp = 0.02;
+  c.c0 = 2;  // free fall alone reaches ~4 m/s; a 0.8 m column needs c0 > 12 m/s
+  c.diffusion = sph::DensityDiffusionType::kNone;
+  c.alpha = 0.02;
+  sph::FluidBlock f;
+  f.box.max = {0.4, 0.8, 0};
+  f.hydrostatic = false;  // start at ρ0, so the initial state is within the limit
+  c.fluid.push_back(f);
+  sph::Container t;
+  t.inner.max = {1.2, 1.2, 0};
+  t.sides = {true, true, true, false, false, false};
+  c.containers.push_back(t);
+  c.end_time = 1.0;
+  c.output_interval = 0.05;
+  c.max_density_error = 0.05;
+  const auto dir = std::filesystem::temp_directory_path() / "sph_guard_test";
+  std::filesystem::remove_all(dir);
+  sph::RunOptions o;
+  o.out_dir = dir.string();
+  const sph::RunSummary s = sph::run_case(c, o);
+  EXPECT_EQ(s.status, "failed");
+  ASSERT_TRUE(s.failure.has_value());
+  EXPECT_EQ(s.failure->limit, "density_error");
+  EXPECT_GE(s.failure->particle, 0);
+  EXPECT_LT(s.t_end, 1.0);
+  // The last frame is the last good state: finite, and within the limit.
+  const sph::Frame last = sph::read_frame(s.frames_h5, s.frames - 1);
+  for (std::size_t i = 0; i < last.n; ++i) {
+    ASSERT_TRUE(std::isfinite(last.rho[i]));
+    ASSERT_TRUE(std::isfinite(last.pos[3 * i]) && std::isfinite(last.pos[3 * i + 1]));
+    if (last.kind[i] == 1) ASSERT_LE(std::abs(last.rho[i] / 1000.0 - 1), 0.05 + 1e-6);
+  }
+  std::ifstream js(dir / "summary.json");
+  std::string text((std::istreambuf_iterator<char>(js)), {});
+  EXPECT_NE(text.find("\"density_error\""), std::string::npos);
+  EXPECT_EQ(text.find("NaN"), std::string::npos);
+}
+
+// A hydrostatic start that already breaks the density limit (c0 far too low for the depth) is
+// refused before the first step.
+TEST(Engine, GuardRefusesInitialStateBeyondLimit) {
+  sph::SimulationConfig c;
+  c.dims = 2;
+  c.dp = 0.02;
+  c.c0 = 2;
+  sph::FluidBlock f;
+  f.box.max = {0.4, 0.8, 0};
+  c.fluid.push_back(f);
+  sph::Container t;
+  t.inner.max = {1.2, 1.2, 0};
+  t.sides = {true, true, true, false, false, false};
+  c.containers.push_back(t);
+  c.end_time = 1.0;
+  const sph::RunSummary s = sph::run_case(c, {});
+  EXPECT_EQ(s.status, "failed");
+  ASSERT_TRUE(s.failure.has_value());
+  EXPECT_EQ(s.failure->limit, "density_error");
+  EXPECT_EQ(s.steps, 0);
+  EXPECT_NE(s.failure->message.find("initial"), std::string::npos);
+}
+
+// Fluid thrown out of an open box stops the run with `left_domain`.
+TEST(Engine, GuardStopsParticlesLeavingTheDomain) {
+  sph::SimulationConfig c;
+  c.dims = 2;
+  c.dp = 0.02;
+  c.c0 = 20;
+  c.gravity = {0, 0, 0};
+  sph::FluidBlock f;
+  f.box.max = {0.2, 0.2, 0};
+  f.velocity = {5, 0, 0};
+  f.hydrostatic = false;
+  c.fluid.push_back(f);
+  c.domain.max = {0.4, 0.4, 0};
+  c.end_time = 1.0;
+  c.output_interval = 0;
+  const sph::RunSummary s = sph::run_case(c, {});
+  EXPECT_EQ(s.status, "failed");
+  ASSERT_TRUE(s.failure.has_value());
+  EXPECT_EQ(s.failure->limit, "left_domain");
+  EXPECT_NEAR(s.t_end, 0.2 / 5, 0.02);
+}
+
+TEST(Engine, FramesRoundTripAndXdmf) {
+  auto c = periodic_box(2, sph::ViscosityType::kLaminar, sph::IntegratorType::kVerlet);
+  c.end_time = 0.004;
+  c.output_interval = 0.002;
+  const auto dir = std::filesystem::temp_directory_path() / "sph_frames_test";
+  std::filesystem::remove_all(dir);
+  sph::RunOptions o;
+  o.out_dir = dir.string();
+  const sph::RunSummary s = sph::run_case(c, o);
+  ASSERT_EQ(s.status, "completed");
+  EXPECT_EQ(s.frames, 3);
+  const sph::Frame f = sph::read_frame(s.frames_h5, 2);
+  EXPECT_NEAR(f.time, 0.004, 1e-12);
+  EXPECT_EQ(f.n, s.particles);
+  std::ifstream x(s.frames_xdmf);
+  std::string text((std::istreambuf_iterator<char>(x)), {});
+  EXPECT_NE(text.find("CollectionType=\"Temporal\""), std::string::npos);
+  EXPECT_NE(text.find("frames.h5:/Step#2/Position"), std::string::npos);
+  EXPECT_NE(text.find("<Time Value=\"0.004\"/>"), std::string::npos);
+}
+
+}  // namespace
