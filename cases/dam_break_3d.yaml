@@ -1,0 +1,25 @@
+# 3D dam break with an obstacle: DualSPHysics' example CaseDambreak, as in ../shared/ANCHORS.md.
+# Water 0.4 × 0.67 × 0.3 m in the corner of an open tank 1.6 × 0.67 × 0.4 m; a square column
+# 0.12 × 0.12 m, 0.45 m tall, at x = 0.9, y = 0.24.
+name: dam_break_3d
+description: 3D dam break against a square column
+dimensions: 3
+particle_spacing: 0.0085
+smoothing: { kernel: KERNEL_CUBIC_SPLINE, coef_h: 1.0 }
+fluid:
+  density: 1000
+  sound_speed_factor: 20        # c0 = 20·sqrt(g·0.3 m)
+  viscosity: { artificial: { alpha: 0.1 } }
+density_diffusion: { kind: DENSITY_DIFFUSION_FOURTAKAS, delta: 0.1 }
+gravity: { z: -9.81 }
+fluid_blocks:
+  - box: { min: { x: 0, y: 0, z: 0 }, max: { x: 0.4, y: 0.67, z: 0.3 } }
+containers:
+  - inner: { min: { x: 0, y: 0, z: 0 }, max: { x: 1.6, y: 0.67, z: 0.4 } }
+    walls: [X_MIN, X_MAX, Y_MIN, Y_MAX, Z_MIN]
+    layers: 1
+walls:
+  - box: { min: { x: 0.9, y: 0.24, z: 0 }, max: { x: 1.02, y: 0.36, z: 0.45 } }
+domain: { box: { min: { x: -0.1, y: -0.1, z: -0.1 }, max: { x: 1.7, y: 0.77, z: 1.2 } } }
+time: { end_time: 1.0, output_interval: 0.05 }
+stability: { max_density_error: 0.2 }

@@ -1,0 +1,26 @@
+#pragma once
+// Progress of a run as a user sees it: a redrawn bar with ETA on a terminal, plain lines
+// otherwise (logs, CI, pipes).
+#include <cstdio>
+#include <string>
+
+#include "sph/engine/run.hpp"
+
+namespace sph::cli {
+
+class ProgressDisplay final : public RunObserver {
+ public:
+  explicit ProgressDisplay(std::FILE* out, bool force_plain = false);
+  void on_progress(const Progress& p) override;
+  void on_log(const std::string& line) override;
+  void finish();
+
+ private:
+  std::FILE* out_;
+  bool tty_;
+  bool bar_drawn_ = false;
+};
+
+std::string format_duration(double s);
+
+}  // namespace sph::cli

@@ -1,0 +1,1 @@
+# sphd, the gRPC simulation service, is built here once it lands (issue: sphd and sphctl).

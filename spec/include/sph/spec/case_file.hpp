@@ -1,0 +1,47 @@
+#pragma once
+// Case files: YAML or JSON text → sph.v1.CaseSpec (protobuf's JSON mapping) → validated →
+// the engine's SimulationConfig. Every rejection names the field's path, the value and why,
+// before anything runs (DESIGN.md). Used by sphctl's local run and by sphd.
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sph/engine/config.hpp"
+#include "sph/v1/case.pb.h"
+
+namespace sph::spec {
+
+struct FieldError {
+  std::string path;    // e.g. "fluid_blocks[0].box.max.y"
+  std::string value;   // as written, or "" when missing
+  std::string reason;
+  std::string to_string() const;
+};
+
+// Thrown for any bad case: parse errors and validation errors alike.
+class CaseError : public std::invalid_argument {
+ public:
+  explicit CaseError(std::vector<FieldError> errors);
+  const std::vector<FieldError>& errors() const { return errors_; }
+
+ private:
+  std::vector<FieldError> errors_;
+};
+
+// Parses YAML or JSON text (JSON is YAML too; both go through protobuf's JSON parser).
+v1::CaseSpec parse_case(const std::string& text);
+v1::CaseSpec load_case_file(const std::string& path);
+
+// Sets one field by its path (proto or JSON names, dots between levels, [i] for list items) to a
+// YAML/JSON value, e.g. set_field(c, "particle_spacing", "0.02"). Throws CaseError.
+void set_field(v1::CaseSpec& c, const std::string& path, const std::string& value);
+
+// All problems of a case, empty when it can run.
+std::vector<FieldError> validate(const v1::CaseSpec& c);
+
+// Validates, then translates. Throws CaseError.
+SimulationConfig to_config(const v1::CaseSpec& c);
+
+std::string to_json(const v1::CaseSpec& c);
+
+}  // namespace sph::spec

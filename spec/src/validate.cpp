@@ -1,0 +1,307 @@
+// Field-by-field validation of a CaseSpec, and its translation to the engine's configuration.
+// The limits here are the ones proto/sph/v1/case.proto documents.
+#include <cmath>
+#include <regex>
+#include <sstream>
+
+#include "sph/spec/case_file.hpp"
+
+namespace sph::spec {
+namespace {
+
+std::string num(double v) {
+  std::ostringstream o;
+  o.precision(10);
+  o << v;
+  return o.str();
+}
+
+class Checker {
+ public:
+  std::vector<FieldError> errors;
+
+  void fail(const std::string& path, const std::string& value, const std::string& why) {
+    errors.push_back({path, value, why});
+  }
+  void finite(const std::string& path, double v) {
+    if (!std::isfinite(v)) fail(path, num(v), "must be a finite number");
+  }
+  void positive(const std::string& path, double v) {
+    if (!(v > 0) || !std::isfinite(v)) fail(path, num(v), "must be > 0");
+  }
+  void range(const std::string& path, double v, double lo, double hi, bool lo_open = false) {
+    if (!std::isfinite(v) || v > hi || (lo_open ? v <= lo : v < lo))
+      fail(path, num(v), "must be in " + std::string(lo_open ? "(" : "[") + num(lo) + ", " + num(hi) + "]");
+  }
+  void vec(const std::string& path, const v1::Vec3& v, int dims) {
+    finite(path + ".x", v.x());
+    finite(path + ".y", v.y());
+    finite(path + ".z", v.z());
+    if (dims == 2 && v.z() != 0) fail(path + ".z", num(v.z()), "must be 0 in a 2D case");
+  }
+  void box(const std::string& path, bool present, const v1::Box& b, int dims, double dp) {
+    if (!present) return fail(path, "", "required");
+    vec(path + ".min", b.min(), dims);
+    vec(path + ".max", b.max(), dims);
+    const char* ax[3] = {"x", "y", "z"};
+    const double lo[3] = {b.min().x(), b.min().y(), b.min().z()};
+    const double hi[3] = {b.max().x(), b.max().y(), b.max().z()};
+    for (int d = 0; d < dims; ++d) {
+      if (!(hi[d] > lo[d])) {
+        fail(path + ".max." + ax[d], num(hi[d]), "must exceed min." + std::string(ax[d]) + " = " + num(lo[d]));
+      } else if (dp > 0 && (hi[d] - lo[d]) < dp * (1 - 1e-6)) {
+        fail(path + ".max." + ax[d], num(hi[d]),
+             "the box is thinner than one particle_spacing (" + num(dp) + " m) along " + ax[d]);
+      }
+    }
+  }
+};
+
+Vec3d to_vec(const v1::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+Box to_box(const v1::Box& b) { return {to_vec(b.min()), to_vec(b.max())}; }
+
+}  // namespace
+
+std::vector<FieldError> validate(const v1::CaseSpec& c) {
+  Checker k;
+  if (!c.name().empty() && !std::regex_match(c.name(), std::regex("[A-Za-z0-9_.-]{1,128}")))
+    k.fail("name", c.name(), "use 1-128 letters, digits, '_', '-' or '.'");
+  const int dims = c.dimensions();
+  if (dims != 2 && dims != 3) k.fail("dimensions", std::to_string(dims), "must be 2 or 3");
+  const double dp = c.particle_spacing();
+  k.positive("particle_spacing", dp);
+  if (c.has_smoothing() && c.smoothing().coef_h() != 0) k.range("smoothing.coef_h", c.smoothing().coef_h(), 0.5, 3);
+
+  if (!c.has_fluid()) {
+    k.fail("fluid", "", "required: density and viscosity of the fluid");
+  } else {
+    const auto& f = c.fluid();
+    k.positive("fluid.density", f.density());
+    if (f.sound_speed() != 0) k.positive("fluid.sound_speed", f.sound_speed());
+    if (f.sound_speed_factor() != 0) k.positive("fluid.sound_speed_factor", f.sound_speed_factor());
+    if (f.gamma() != 0 && !(f.gamma() > 1 && f.gamma() <= 20)) k.fail("fluid.gamma", num(f.gamma()), "must be in (1, 20]");
+    if (!f.has_viscosity() || f.viscosity().law_case() == v1::Viscosity::LAW_NOT_SET) {
+      k.fail("fluid.viscosity", "", "required: artificial { alpha } or laminar { kinematic_viscosity }");
+    } else if (f.viscosity().has_artificial()) {
+      k.range("fluid.viscosity.artificial.alpha", f.viscosity().artificial().alpha(), 0, 10);
+    } else {
+      k.positive("fluid.viscosity.laminar.kinematic_viscosity", f.viscosity().laminar().kinematic_viscosity());
+    }
+    const double g2 = c.gravity().x() * c.gravity().x() + c.gravity().y() * c.gravity().y() +
+                      c.gravity().z() * c.gravity().z();
+    if (f.sound_speed() == 0 && g2 == 0)
+      k.fail("fluid.sound_speed", "0", "must be set when gravity is 0 (there is no depth to scale it from)");
+  }
+  if (c.has_density_diffusion()) {
+    const auto& d = c.density_diffusion();
+    if (d.delta() != 0) k.range("density_diffusion.delta", d.delta(), 0, 1, true);
+    if (d.kind() == v1::DENSITY_DIFFUSION_FOURTAKAS) {
+      const double g2 = c.gravity().x() * c.gravity().x() + c.gravity().y() * c.gravity().y() + c.gravity().z() * c.gravity().z();
+      (void)g2;  // Fourtakas without gravity is Molteni; allowed.
+    }
+  }
+  if (dims == 2 || dims == 3) k.vec("gravity", c.gravity(), dims);
+
+  const int ndim = (dims == 2 || dims == 3) ? dims : 3;
+  const double dpv = dp > 0 ? dp : 0;
+  if (c.fluid_blocks_size() == 0) k.fail("fluid_blocks", "", "at least one block of fluid is required");
+  for (int i = 0; i < c.fluid_blocks_size(); ++i) {
+    const std::string p = "fluid_blocks[" + std::to_string(i) + "]";
+    k.box(p + ".box", c.fluid_blocks(i).has_box(), c.fluid_blocks(i).box(), ndim, dpv);
+    k.vec(p + ".velocity", c.fluid_blocks(i).velocity(), ndim);
+  }
+  for (int i = 0; i < c.walls_size(); ++i) {
+    const std::string p = "walls[" + std::to_string(i) + "]";
+    const auto& w = c.walls(i);
+    k.box(p + ".box", w.has_box(), w.box(), ndim, dpv);
+    if (w.has_motion()) {
+      k.vec(p + ".motion.velocity", w.motion().velocity(), ndim);
+      if (w.motion().start_time() < 0) k.fail(p + ".motion.start_time", num(w.motion().start_time()), "must be ≥ 0");
+      if (w.motion().stop_time() != 0 && w.motion().stop_time() <= w.motion().start_time())
+        k.fail(p + ".motion.stop_time", num(w.motion().stop_time()), "must exceed start_time (or be 0: never)");
+    }
+  }
+  for (int i = 0; i < c.containers_size(); ++i) {
+    const std::string p = "containers[" + std::to_string(i) + "]";
+    const auto& t = c.containers(i);
+    k.box(p + ".inner", t.has_inner(), t.inner(), ndim, dpv);
+    if (t.walls_size() == 0) k.fail(p + ".walls", "", "list at least one side (X_MIN, X_MAX, Y_MIN, ...)");
+    for (int j = 0; j < t.walls_size(); ++j) {
+      const int s = t.walls(j);
+      if (s == v1::SIDE_UNSPECIFIED) k.fail(p + ".walls[" + std::to_string(j) + "]", "SIDE_UNSPECIFIED", "name a side");
+      if (dims == 2 && (s == v1::Z_MIN || s == v1::Z_MAX))
+        k.fail(p + ".walls[" + std::to_string(j) + "]", v1::Side_Name(v1::Side(s)), "a 2D case has no z sides");
+    }
+    if (t.layers() < 0 || t.layers() > 20) k.range(p + ".layers", t.layers(), 0, 20);
+  }
+  const auto& dom = c.domain();
+  const bool any_periodic = dom.periodic_x() || dom.periodic_y() || dom.periodic_z();
+  if (c.has_domain() && dom.has_box()) k.box("domain.box", true, dom.box(), ndim, dpv);
+  if (any_periodic && !dom.has_box()) k.fail("domain.box", "", "required with a periodic axis: it defines the period");
+  if (dims == 2 && dom.periodic_z()) k.fail("domain.periodic_z", "true", "a 2D case has no z axis");
+  if (any_periodic && dom.has_box() && dp > 0) {
+    const double lo[3] = {dom.box().min().x(), dom.box().min().y(), dom.box().min().z()};
+    const double hi[3] = {dom.box().max().x(), dom.box().max().y(), dom.box().max().z()};
+    const bool per[3] = {dom.periodic_x(), dom.periodic_y(), dom.periodic_z()};
+    const char* ax[3] = {"x", "y", "z"};
+    const double coefh = c.smoothing().coef_h() > 0 ? c.smoothing().coef_h() : 1.0;
+    const double support = 2 * coefh * std::sqrt(double(ndim)) * dp;
+    for (int d = 0; d < ndim; ++d) {
+      if (!per[d]) continue;
+      const double L = hi[d] - lo[d];
+      const double n = L / dp;
+      if (std::abs(n - std::round(n)) > 1e-6 * n)
+        k.fail("domain.box.max." + std::string(ax[d]), num(hi[d]),
+               "a periodic length (" + num(L) + " m) must be a whole number of particle_spacing");
+      if (L < 3 * support)
+        k.fail("domain.box.max." + std::string(ax[d]), num(hi[d]),
+               "a periodic length must be at least 3 kernel supports (" + num(3 * support) + " m)");
+    }
+  }
+  if (!c.has_time()) {
+    k.fail("time", "", "required: end_time at least");
+  } else {
+    const auto& t = c.time();
+    k.positive("time.end_time", t.end_time());
+    if (t.output_interval() < 0 || !std::isfinite(t.output_interval()))
+      k.fail("time.output_interval", num(t.output_interval()), "must be ≥ 0");
+    if (t.output_interval() > 0 && t.end_time() > 0 && t.end_time() / t.output_interval() > 100000)
+      k.fail("time.output_interval", num(t.output_interval()), "more than 100000 frames: raise the interval");
+    if (t.verlet_corrector_steps() < 0) k.fail("time.verlet_corrector_steps", std::to_string(t.verlet_corrector_steps()), "must be ≥ 1");
+    if (t.cfl() != 0) k.range("time.cfl", t.cfl(), 0, 1, true);
+    if (t.fixed_dt() < 0) k.fail("time.fixed_dt", num(t.fixed_dt()), "must be ≥ 0");
+    if (t.min_dt() < 0) k.fail("time.min_dt", num(t.min_dt()), "must be ≥ 0");
+    if (t.max_steps() < 0) k.fail("time.max_steps", std::to_string(t.max_steps()), "must be ≥ 0");
+  }
+  if (c.has_stability() && c.stability().max_density_error() != 0)
+    k.range("stability.max_density_error", c.stability().max_density_error(), 0, 1, true);
+
+  // References: the scene must fit them.
+  const double end = c.time().end_time();
+  auto times = [&](const std::string& p, const auto& ts, bool required) {
+    if (required && ts.empty()) k.fail(p, "", "list at least one time");
+    for (int i = 0; i < ts.size(); ++i)
+      if (!(ts[i] > 0 && ts[i] <= end)) k.fail(p + "[" + std::to_string(i) + "]", num(ts[i]), "must be in (0, end_time]");
+  };
+  const auto& r = c.reference();
+  switch (r.kind_case()) {
+    case v1::Reference::kHydrostatic: times("reference.hydrostatic.sample_times", r.hydrostatic().sample_times(), false); break;
+    case v1::Reference::kPoiseuille:
+      times("reference.poiseuille.sample_times", r.poiseuille().sample_times(), true);
+      if (!c.fluid().viscosity().has_laminar()) k.fail("reference.poiseuille", "", "needs fluid.viscosity.laminar");
+      if (c.gravity().x() == 0) k.fail("gravity.x", "0", "reference.poiseuille needs a body force along x");
+      break;
+    case v1::Reference::kCouette: {
+      times("reference.couette.sample_times", r.couette().sample_times(), true);
+      if (!c.fluid().viscosity().has_laminar()) k.fail("reference.couette", "", "needs fluid.viscosity.laminar");
+      bool moving = false;
+      for (const auto& w : c.walls()) moving = moving || w.has_motion();
+      if (!moving) k.fail("reference.couette", "", "needs a wall with motion (the sliding plate)");
+      break;
+    }
+    case v1::Reference::kDamBreakFront: {
+      const auto& d = r.dam_break_front().data();
+      if (d.empty()) k.fail("reference.dam_break_front.data", "", "list at least one {t, x} point");
+      for (int i = 0; i < d.size(); ++i)
+        if (!(d[i].t() > 0 && d[i].t() <= end))
+          k.fail("reference.dam_break_front.data[" + std::to_string(i) + "].t", num(d[i].t()), "must be in (0, end_time]");
+      break;
+    }
+    default: break;
+  }
+  return k.errors;
+}
+
+SimulationConfig to_config(const v1::CaseSpec& c) {
+  auto errors = validate(c);
+  if (!errors.empty()) throw CaseError(std::move(errors));
+  SimulationConfig s;
+  s.name = c.name().empty() ? "case" : c.name();
+  s.dims = c.dimensions();
+  s.dp = c.particle_spacing();
+  s.kernel = c.smoothing().kernel() == v1::KERNEL_CUBIC_SPLINE ? KernelType::kCubicSpline : KernelType::kWendlandC2;
+  s.coefh = c.smoothing().coef_h() > 0 ? c.smoothing().coef_h() : 1.0;
+  const auto& f = c.fluid();
+  s.rho0 = f.density();
+  s.c0 = f.sound_speed();
+  s.c0_factor = f.sound_speed_factor() > 0 ? f.sound_speed_factor() : 10.0;
+  s.gamma = f.gamma() > 0 ? f.gamma() : 7.0;
+  if (f.viscosity().has_laminar()) {
+    s.viscosity = ViscosityType::kLaminar;
+    s.nu = f.viscosity().laminar().kinematic_viscosity();
+  } else {
+    s.viscosity = ViscosityType::kArtificial;
+    s.alpha = f.viscosity().artificial().alpha();
+  }
+  switch (c.density_diffusion().kind()) {
+    case v1::DENSITY_DIFFUSION_MOLTENI: s.diffusion = DensityDiffusionType::kMolteni; break;
+    case v1::DENSITY_DIFFUSION_FOURTAKAS: s.diffusion = DensityDiffusionType::kFourtakas; break;
+    default: s.diffusion = DensityDiffusionType::kNone;
+  }
+  s.delta = c.density_diffusion().delta() > 0 ? c.density_diffusion().delta() : 0.1;
+  s.gravity = to_vec(c.gravity());
+  const bool has_gravity = s.gravity[0] != 0 || s.gravity[1] != 0 || s.gravity[2] != 0;
+  for (const auto& b : c.fluid_blocks()) {
+    FluidBlock fb;
+    fb.box = to_box(b.box());
+    fb.velocity = to_vec(b.velocity());
+    fb.hydrostatic = b.has_hydrostatic() ? b.hydrostatic() : has_gravity;
+    s.fluid.push_back(fb);
+  }
+  for (const auto& w : c.walls()) {
+    WallBlock wb;
+    wb.box = to_box(w.box());
+    wb.moving = w.has_motion();
+    wb.motion.velocity = to_vec(w.motion().velocity());
+    wb.motion.start_time = w.motion().start_time();
+    wb.motion.stop_time = w.motion().stop_time() > 0 ? w.motion().stop_time() : 1e300;
+    s.walls.push_back(wb);
+  }
+  for (const auto& t : c.containers()) {
+    Container ct;
+    ct.inner = to_box(t.inner());
+    for (int side : t.walls())
+      if (side >= v1::X_MIN && side <= v1::Z_MAX) ct.sides[side - 1] = true;
+    ct.layers = t.layers();
+    s.containers.push_back(ct);
+  }
+  if (c.domain().has_box()) s.domain = to_box(c.domain().box());
+  s.periodic = {c.domain().periodic_x(), c.domain().periodic_y(), c.domain().periodic_z()};
+  const auto& t = c.time();
+  s.integrator = t.integrator() == v1::INTEGRATOR_SYMPLECTIC ? IntegratorType::kSymplectic : IntegratorType::kVerlet;
+  s.verlet_corrector_steps = t.verlet_corrector_steps() > 0 ? t.verlet_corrector_steps() : 40;
+  s.cfl = t.cfl() > 0 ? t.cfl() : 0.2;
+  s.dt_fixed = t.fixed_dt();
+  s.dt_min = t.min_dt();
+  s.end_time = t.end_time();
+  s.output_interval = t.output_interval();
+  s.max_steps = t.max_steps();
+  s.max_density_error = c.stability().max_density_error() > 0 ? c.stability().max_density_error() : 0.05;
+  const auto& r = c.reference();
+  switch (r.kind_case()) {
+    case v1::Reference::kHydrostatic:
+      s.reference.kind = ReferenceKind::kHydrostatic;
+      s.reference.sample_times.assign(r.hydrostatic().sample_times().begin(), r.hydrostatic().sample_times().end());
+      if (s.reference.sample_times.empty()) s.reference.sample_times.push_back(s.end_time);
+      break;
+    case v1::Reference::kPoiseuille:
+      s.reference.kind = ReferenceKind::kPoiseuille;
+      s.reference.sample_times.assign(r.poiseuille().sample_times().begin(), r.poiseuille().sample_times().end());
+      break;
+    case v1::Reference::kCouette:
+      s.reference.kind = ReferenceKind::kCouette;
+      s.reference.sample_times.assign(r.couette().sample_times().begin(), r.couette().sample_times().end());
+      break;
+    case v1::Reference::kDamBreakFront:
+      s.reference.kind = ReferenceKind::kDamBreakFront;
+      for (const auto& p : r.dam_break_front().data()) {
+        s.reference.front_data.push_back({p.t(), p.x()});
+        s.reference.sample_times.push_back(p.t());
+      }
+      break;
+    default: break;
+  }
+  return s;
+}
+
+}  // namespace sph::spec
