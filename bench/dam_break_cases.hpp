@@ -26,6 +26,7 @@ inline SimulationConfig dam_break_2d(double dp, double end_time) {
   Container t;
   t.inner.max = {4.0, 3.0, 0};
   t.sides = {true, true, true, false, false, false};
+  t.layers = 1;  // as the DualSPHysics comparison case (21,001 particles)
   c.containers.push_back(t);
   c.domain.min = {-0.1, -0.1, 0};
   c.domain.max = {4.1, 6.0, 0};

@@ -9,15 +9,15 @@ fluid:
   sound_speed: 0.05             # m/s: 50 × the plate velocity
   viscosity: { laminar: { kinematic_viscosity: 1.0e-6 } }
 fluid_blocks:
-  - box: { min: { x: 0, y: 0 }, max: { x: 1.0e-3, y: 1.0e-3 } }
+  - box: { min: { x: 0, y: 0 }, max: { x: 1.2e-3, y: 1.0e-3 } }
 containers:
-  - inner: { min: { x: 0, y: 0 }, max: { x: 1.0e-3, y: 1.0e-3 } }
+  - inner: { min: { x: 0, y: 0 }, max: { x: 1.2e-3, y: 1.0e-3 } }
     walls: [Y_MIN]
 walls:
-  - box: { min: { x: 0, y: 1.0e-3 }, max: { x: 1.0e-3, y: 1.4e-3 } }   # the sliding plate
+  - box: { min: { x: 0, y: 1.0e-3 }, max: { x: 1.2e-3, y: 1.4e-3 } }   # the sliding plate
     motion: { velocity: { x: 1.0e-3 } }
 domain:
-  box: { min: { x: 0, y: -0.5e-3 }, max: { x: 1.0e-3, y: 1.5e-3 } }
+  box: { min: { x: 0, y: -0.5e-3 }, max: { x: 1.2e-3, y: 1.5e-3 } }
   periodic_x: true
 time: { end_time: 1.0, output_interval: 0.1, integrator: INTEGRATOR_SYMPLECTIC }
 reference: { couette: { sample_times: [0.05, 0.2, 1.0] } }

@@ -8,7 +8,7 @@ particle_spacing: 0.01          # m; about 20,000 fluid particles
 smoothing: { kernel: KERNEL_WENDLAND_C2, coef_h: 1.0 }
 fluid:
   density: 1000                 # kg/m³
-  sound_speed_factor: 20        # c0 = 20·sqrt(g·2 m) = 62.6 m/s
+  sound_speed_factor: 20        # c0 = 20·sqrt(g·2 m) = 88.6 m/s
   viscosity: { artificial: { alpha: 0.02 } }
 density_diffusion: { kind: DENSITY_DIFFUSION_FOURTAKAS, delta: 0.1 }
 gravity: { y: -9.81 }

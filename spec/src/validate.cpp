@@ -203,8 +203,8 @@ std::vector<FieldError> validate(const v1::CaseSpec& c) {
       const auto& d = r.dam_break_front().data();
       if (d.empty()) k.fail("reference.dam_break_front.data", "", "list at least one {t, x} point");
       for (int i = 0; i < d.size(); ++i)
-        if (!(d[i].t() > 0 && d[i].t() <= end))
-          k.fail("reference.dam_break_front.data[" + std::to_string(i) + "].t", num(d[i].t()), "must be in (0, end_time]");
+        if (!(d[i].t() > 0) || !std::isfinite(d[i].t()))
+          k.fail("reference.dam_break_front.data[" + std::to_string(i) + "].t", num(d[i].t()), "must be > 0");
       break;
     }
     default: break;
@@ -294,7 +294,9 @@ SimulationConfig to_config(const v1::CaseSpec& c) {
       break;
     case v1::Reference::kDamBreakFront:
       s.reference.kind = ReferenceKind::kDamBreakFront;
+      // Data after end_time are not compared (a shortened run keeps its case's data).
       for (const auto& p : r.dam_break_front().data()) {
+        if (p.t() > s.end_time) continue;
         s.reference.front_data.push_back({p.t(), p.x()});
         s.reference.sample_times.push_back(p.t());
       }

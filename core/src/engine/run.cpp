@@ -30,6 +30,7 @@ bool box_empty(const Box& b, int dims) {
 double fluid_height(const SimulationConfig& cfg) {
   const double gnorm = std::sqrt(cfg.gravity[0] * cfg.gravity[0] + cfg.gravity[1] * cfg.gravity[1] +
                                  cfg.gravity[2] * cfg.gravity[2]);
+  if (gnorm == 0) return 0;
   double hmax = 0;
   for (const auto& f : cfg.fluid) {
     double hh = 0;

@@ -37,7 +37,8 @@ bool inside(const Box& b, const Vec3d& p, int dims) {
 }
 
 // Hydrostatic pressure at p under the free surface of block `f`: ρ0 g·(p - s), s the corner of
-// the block against gravity; 0 above the surface.
+// the block against gravity; 0 above the surface. `g` has its periodic components removed: a
+// body force along a periodic axis (a driven channel) builds no hydrostatic gradient.
 double hydrostatic_pressure(const FluidBlock& f, const Vec3d& p, const Vec3d& g, double rho0,
                             int dims) {
   double pr = 0;
@@ -72,6 +73,9 @@ InitialParticles build_scene(const SimulationConfig& cfg, double h, double c0) {
   const TaitEos eos(float(cfg.rho0), float(c0), float(cfg.gamma));
   const auto fluid_kind = std::uint8_t(ParticleKind::kFluid);
   const auto wall_kind = std::uint8_t(ParticleKind::kBoundary);
+  Vec3d g = cfg.gravity;
+  for (int d = 0; d < 3; ++d)
+    if (cfg.periodic[d]) g[d] = 0;
 
   auto add = [&](const Vec3d& p, const Vec3d& v, double rho, std::uint8_t kind,
                  std::uint16_t body) {
@@ -86,14 +90,14 @@ InitialParticles build_scene(const SimulationConfig& cfg, double h, double c0) {
   auto wall_density = [&](const Vec3d& p) {
     double pr = 0;
     for (const auto& f : cfg.fluid)
-      if (f.hydrostatic && under_column(f, p, cfg.gravity, dims, 2 * h))
-        pr = std::max(pr, hydrostatic_pressure(f, p, cfg.gravity, cfg.rho0, dims));
+      if (f.hydrostatic && under_column(f, p, g, dims, 2 * h))
+        pr = std::max(pr, hydrostatic_pressure(f, p, g, cfg.rho0, dims));
     return double(eos.density(float(pr)));
   };
 
   for (const auto& f : cfg.fluid) {
     for_each_lattice_point(f.box, dims, dp, [&](const Vec3d& p) {
-      const double pr = f.hydrostatic ? hydrostatic_pressure(f, p, cfg.gravity, cfg.rho0, dims) : 0;
+      const double pr = f.hydrostatic ? hydrostatic_pressure(f, p, g, cfg.rho0, dims) : 0;
       add(p, f.velocity, eos.density(float(pr)), fluid_kind, 0);
     });
   }

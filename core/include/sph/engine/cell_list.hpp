@@ -71,11 +71,75 @@ struct CellGrid {
 
 // The sorted cell index: begin[2c] .. begin[2c+1] boundary particles of cell c,
 // begin[2c+1] .. begin[2c+2] fluid particles of cell c.
+//
+// Pair separations come from cell-relative float offsets: off = x - (origin + c·cell_size), so
+// r_ab = off_a - off_b - δ·cell_size for a neighbour in cell c_a + δ. That is exact in float
+// whatever the size of the domain (DESIGN.md: a 3 m duct at dp = 5e-4 m), and it holds across a
+// periodic wrap too, because a periodic axis is a whole number of cells (n·cell_size = L).
 template <int D>
 class CellList {
  public:
   CellGrid<D> grid;
   std::vector<std::uint32_t> begin;  // size 2·cells + 1
+  std::array<std::vector<float>, D> offset;  // m, cell-relative position of each sorted particle
+  std::array<std::vector<std::int32_t>, D> cell;  // cell coordinate of each sorted particle
+
+  // After the store is sorted: offsets and cell coordinates of every particle.
+  void compute_offsets(const ParticleStore<D>& s) {
+    const std::ptrdiff_t n = std::ptrdiff_t(s.size());
+    for (int d = 0; d < D; ++d) {
+      offset[d].resize(s.size());
+      cell[d].resize(s.size());
+    }
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      for (int d = 0; d < D; ++d) {
+        const int c = grid.coord(d, s.pos[d][i]);
+        cell[d][i] = c;
+        offset[d][i] = float(s.pos[d][i] - (grid.origin[d] + c * grid.cell_size[d]));
+      }
+    }
+  }
+
+  // Calls visit(first, last, shift) for each neighbour cell of cell `c` (3^D of them, fewer at a
+  // closed edge), with shift[d] = -δ_d · cell_size_d to add to off_a - off_b.
+  template <class Visit>
+  void for_each_cell(const std::array<int, D>& c, bool fluid_only, Visit&& visit) const {
+    const std::uint32_t kind_lo = fluid_only ? 1 : 0;
+    std::array<int, D> nb;
+    std::array<float, D> shift;
+    auto emit = [&]() {
+      const std::size_t lin = grid.linear(nb);
+      const std::uint32_t b0 = begin[2 * lin + kind_lo], b1 = begin[2 * lin + 2];
+      if (b0 < b1) visit(b0, b1, shift);
+    };
+    auto axis = [&](int d, int delta) {
+      int cc = c[d] + delta;
+      if (cc < 0 || cc >= grid.n[d]) {
+        if (!grid.periodic[d]) return false;
+        cc = cc < 0 ? cc + grid.n[d] : cc - grid.n[d];
+      }
+      nb[d] = cc;
+      shift[d] = -float(delta * grid.cell_size[d]);
+      return true;
+    };
+    if constexpr (D == 2) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        if (!axis(1, dy)) continue;
+        for (int dx = -1; dx <= 1; ++dx)
+          if (axis(0, dx)) emit();
+      }
+    } else {
+      for (int dz = -1; dz <= 1; ++dz) {
+        if (!axis(2, dz)) continue;
+        for (int dy = -1; dy <= 1; ++dy) {
+          if (!axis(1, dy)) continue;
+          for (int dx = -1; dx <= 1; ++dx)
+            if (axis(0, dx)) emit();
+        }
+      }
+    }
+  }
 
   // Computes the order that sorts `s` by (cell, kind) with a counting sort. The caller applies it
   // to every array (ParticlePermuter), then `begin` indexes the sorted store.

@@ -9,6 +9,13 @@
 // Dynamic boundary particles (Crespo et al. 2007) take part as neighbours b with their own
 // density and pressure; their own density obeys the continuity equation summed over fluid
 // neighbours only (`boundary_fluid_pair`).
+//
+// No-slip for laminar viscosity (Adami, Hu & Adams 2012, eq. 22-23): a boundary particle w
+// enters the viscous term with the extrapolated velocity v_w = 2 v_wall - ṽ_w, where
+// ṽ_w = Σ_f v_f W_wf / Σ_f W_wf is the Shepard average of its fluid neighbours. The no-slip line then
+// sits midway between the fluid and the first boundary layer, where the geometry puts the wall;
+// with v_w = v_wall instead, the dynamic boundary slips by about one spacing (measured: the
+// Poiseuille peak 27% high at 10 particles across). Pressure and continuity keep v_wall.
 #include "sph/physics/density_diffusion.hpp"
 #include "sph/physics/eos.hpp"
 #include "sph/physics/kernels.hpp"
@@ -57,10 +64,13 @@ struct ParticleState {
   float pressure;
 };
 
+// `b_visc_vel` is the velocity b shows to the viscous term: its own for fluid, the
+// extrapolated no-slip velocity for a boundary particle under laminar viscosity.
 template <class F>
 SPH_HD void fluid_pair(const PairParams<F>& p, const Vec<F::dim>& r_ab, float r2,
                        const ParticleState<F::dim>& a, const ParticleState<F::dim>& b,
-                       bool b_is_fluid, FluidAccumulator<F::dim>& out) {
+                       bool b_is_fluid, FluidAccumulator<F::dim>& out,
+                       const Vec<F::dim>* b_visc_vel = nullptr) {
   constexpr int D = F::dim;
   const float r = sqrtf(r2);
   const float fac = p.kernel.grad_factor(r);  // ∇_a W_ab = r_ab fac
@@ -77,7 +87,8 @@ SPH_HD void fluid_pair(const PairParams<F>& p, const Vec<F::dim>& r_ab, float r2
   }
   out.acc += (-p.mass * bracket * fac) * r_ab;
   if constexpr (F::Viscosity::type == ViscosityType::kLaminar) {
-    out.acc += (p.mass * p.viscosity.coefficient(r2, fac, a.rho, b.rho, p.eta2)) * v_ab;
+    const Vec<D> v_visc = b_visc_vel ? a.vel - *b_visc_vel : v_ab;
+    out.acc += (p.mass * p.viscosity.coefficient(r2, fac, a.rho, b.rho, p.eta2)) * v_visc;
   }
 
   float drho = vr * fac;
@@ -95,6 +106,28 @@ SPH_HD float boundary_fluid_pair(const PairParams<F>& p, const Vec<F::dim>& r_ab
                                  const Vec<F::dim>& v_ab) {
   const float fac = p.kernel.grad_factor(sqrtf(r2));
   return p.mass * dot(v_ab, r_ab) * fac;
+}
+
+// Adami et al. (2012) no-slip: what a boundary particle gathers from one fluid neighbour.
+template <int D>
+struct NoSlipAccumulator {
+  Vec<D> vw = Vec<D>::zero();  // Σ_f v_f W_wf
+  float w = 0.f;               // Σ_f W_wf
+};
+
+template <class F>
+SPH_HD void no_slip_pair(const PairParams<F>& p, float r2, const Vec<F::dim>& v_f,
+                         NoSlipAccumulator<F::dim>& acc) {
+  const float w = p.kernel.value(sqrtf(r2));
+  acc.vw += w * v_f;
+  acc.w += w;
+}
+
+// v_w = 2 v_wall - ṽ_w; a boundary particle with no fluid neighbour keeps its wall velocity.
+template <int D>
+SPH_HD Vec<D> no_slip_velocity(const Vec<D>& v_wall, const NoSlipAccumulator<D>& acc) {
+  if (acc.w <= 0.f) return v_wall;
+  return 2.f * v_wall - (1.f / acc.w) * acc.vw;
 }
 
 }  // namespace sph

@@ -27,7 +27,7 @@ PairParams<F> make_pair_params(const SimulationConfig& cfg, const ResolvedParams
     p.diffusion.rho0 = float(cfg.rho0);
     p.diffusion.inv_gamma = float(1.0 / cfg.gamma);
     for (int d = 0; d < D; ++d)
-      p.diffusion.minus_rho0_g_over_b[d] = float(-cfg.rho0 * cfg.gravity[d] / eos.b);
+      p.diffusion.minus_rho0_g_over_b[d] = cfg.periodic[d] ? 0.f : float(-cfg.rho0 * cfg.gravity[d] / eos.b);
   }
   return p;
 }
@@ -129,6 +129,7 @@ class CpuSolver final : public Solver {
 
   void sort_and_evaluate() {
     permuter_.apply(s_, cells_.sort_order(s_));
+    cells_.compute_offsets(s_);
     compute_pressure<F>(s_, eos_, pressure_);
     compute_interactions<F>(s_, pressure_, cells_, pair_, gravity_, der_);
   }

@@ -2,6 +2,10 @@
 // The OpenMP loop over particle pairs. It owns iteration and memory; every formula it applies
 // is in physics/fluid_interaction.hpp. Each particle gathers from its neighbours (no scatter),
 // so threads never write the same particle and the result does not depend on the thread count.
+//
+// Per particle, candidates of each neighbour cell are first screened branch-free into a small
+// buffer of (index, r_ab, r²) for those inside the support, then the pair law runs over that
+// buffer: the screening loop is short and predictable, and only true neighbours pay for the law.
 #include <cstddef>
 #include <vector>
 
@@ -17,11 +21,15 @@ struct Derivatives {
   std::array<std::vector<float>, D> acc;  // m/s², body force included for fluid
   std::vector<float> drho;                // kg/m³/s
   std::vector<float> visc_max;            // m/s (fluid; 0 for boundary)
+  // Laminar scenes only: the no-slip velocity each boundary particle shows the viscous term.
+  std::array<std::vector<float>, D> wall_vel;
 
-  void resize(std::size_t n) {
+  void resize(std::size_t n, bool no_slip) {
     for (auto& a : acc) a.resize(n);
     drho.resize(n);
     visc_max.resize(n);
+    if (no_slip)
+      for (auto& w : wall_vel) w.resize(n);
   }
 };
 
@@ -34,79 +42,152 @@ void compute_pressure(const ParticleStore<F::dim>& s, const TaitEos& eos,
   for (std::ptrdiff_t i = 0; i < n; ++i) pressure[i] = eos.pressure(s.rho[i]);
 }
 
+namespace detail {
+
+// Neighbours of one particle found inside the support.
+template <int D>
+struct NeighbourBuffer {
+  static constexpr std::uint32_t kCapacity = 2048;
+  std::uint32_t index[kCapacity];
+  float r[D][kCapacity];
+  float r2[kCapacity];
+  std::uint32_t n = 0;
+};
+
+// Screens the candidates of every neighbour cell of particle a; calls flush(buf) whenever the
+// buffer could overflow and once at the end.
+template <int D, class Flush>
+void gather_neighbours(const CellList<D>& cells, std::ptrdiff_t a, bool fluid_only, float support2,
+                       NeighbourBuffer<D>& buf, Flush&& flush) {
+  std::array<int, D> c;
+  float oa[D];
+  for (int d = 0; d < D; ++d) {
+    c[d] = cells.cell[d][a];
+    oa[d] = cells.offset[d][a];
+  }
+  const float* off[D];
+  for (int d = 0; d < D; ++d) off[d] = cells.offset[d].data();
+  buf.n = 0;
+  cells.for_each_cell(c, fluid_only, [&](std::uint32_t b0, std::uint32_t b1, const std::array<float, D>& shift) {
+    std::uint32_t first = b0;
+    while (first < b1) {
+      if (buf.n + (b1 - first) > NeighbourBuffer<D>::kCapacity) {
+        flush(buf);
+        buf.n = 0;
+      }
+      const std::uint32_t last = std::min(b1, first + (NeighbourBuffer<D>::kCapacity - buf.n));
+      float base[D];
+      for (int d = 0; d < D; ++d) base[d] = oa[d] + shift[d];
+      std::uint32_t m = buf.n;
+      for (std::uint32_t b = first; b < last; ++b) {
+        float rr[D];
+        float r2 = 0.f;
+        for (int d = 0; d < D; ++d) {
+          rr[d] = base[d] - off[d][b];
+          r2 += rr[d] * rr[d];
+        }
+        buf.index[m] = b;
+        for (int d = 0; d < D; ++d) buf.r[d][m] = rr[d];
+        buf.r2[m] = r2;
+        m += (r2 < support2) & (std::ptrdiff_t(b) != a);
+      }
+      buf.n = m;
+      first = last;
+    }
+  });
+  flush(buf);
+}
+
+}  // namespace detail
+
 template <class F>
 void compute_interactions(const ParticleStore<F::dim>& s, const std::vector<float>& pressure,
                           const CellList<F::dim>& cells, const PairParams<F>& prm,
                           const std::array<float, F::dim>& gravity, Derivatives<F::dim>& out) {
   constexpr int D = F::dim;
   const std::ptrdiff_t n = std::ptrdiff_t(s.size());
-  out.resize(s.size());
+  out.resize(s.size(), F::laminar);
   const float support2 = 4.f * prm.h * prm.h;
 
-  const double* px[D];
   const float* vx[D];
-  for (int d = 0; d < D; ++d) {
-    px[d] = s.pos[d].data();
-    vx[d] = s.vel[d].data();
-  }
+  for (int d = 0; d < D; ++d) vx[d] = s.vel[d].data();
   const float* rho = s.rho.data();
   const float* prs = pressure.data();
   const std::uint8_t* kind = s.kind.data();
+  constexpr auto kFluid = std::uint8_t(ParticleKind::kFluid);
 
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t a = 0; a < n; ++a) {
-    std::array<int, D> c;
-    double pa[D];
-    for (int d = 0; d < D; ++d) {
-      pa[d] = px[d][a];
-      c[d] = cells.grid.coord(d, pa[d]);
-    }
-    ParticleState<D> sa;
-    for (int d = 0; d < D; ++d) sa.vel[d] = vx[d][a];
-    sa.rho = rho[a];
-    sa.pressure = prs[a];
-    const bool a_fluid = kind[a] == std::uint8_t(ParticleKind::kFluid);
-
-    if (a_fluid) {
-      FluidAccumulator<D> acc;
-      cells.for_each_range(c, false, [&](std::uint32_t b0, std::uint32_t b1,
-                                         const std::array<double, D>& shift) {
-        double base[D];
-        for (int d = 0; d < D; ++d) base[d] = pa[d] + shift[d];
-        for (std::uint32_t b = b0; b < b1; ++b) {
-          Vec<D> r;
-          for (int d = 0; d < D; ++d) r[d] = float(base[d] - px[d][b]);
-          const float r2 = dot(r, r);
-          if (r2 >= support2 || std::ptrdiff_t(b) == a) continue;
-          ParticleState<D> sb;
-          for (int d = 0; d < D; ++d) sb.vel[d] = vx[d][b];
-          sb.rho = rho[b];
-          sb.pressure = prs[b];
-          fluid_pair<F>(prm, r, r2, sa, sb, kind[b] == std::uint8_t(ParticleKind::kFluid), acc);
-        }
-      });
-      for (int d = 0; d < D; ++d) out.acc[d][a] = acc.acc[d] + gravity[d];
-      out.drho[a] = acc.drho;
-      out.visc_max[a] = acc.visc_max;
-    } else {
+  // Boundary particles: continuity from fluid neighbours, and (laminar) the no-slip velocity.
+  // Done first, because the fluid pass reads the no-slip velocities.
+#pragma omp parallel
+  {
+    detail::NeighbourBuffer<D> buf;
+#pragma omp for schedule(dynamic, 64)
+    for (std::ptrdiff_t a = 0; a < n; ++a) {
+      if (kind[a] == kFluid) continue;
+      Vec<D> va;
+      for (int d = 0; d < D; ++d) va[d] = vx[d][a];
       float drho = 0.f;
-      cells.for_each_range(c, true, [&](std::uint32_t b0, std::uint32_t b1,
-                                        const std::array<double, D>& shift) {
-        double base[D];
-        for (int d = 0; d < D; ++d) base[d] = pa[d] + shift[d];
-        for (std::uint32_t b = b0; b < b1; ++b) {
-          Vec<D> r;
-          for (int d = 0; d < D; ++d) r[d] = float(base[d] - px[d][b]);
-          const float r2 = dot(r, r);
-          if (r2 >= support2) continue;
-          Vec<D> v_ab;
-          for (int d = 0; d < D; ++d) v_ab[d] = sa.vel[d] - vx[d][b];
-          drho += boundary_fluid_pair<F>(prm, r, r2, v_ab);
+      NoSlipAccumulator<D> ns;
+      detail::gather_neighbours<D>(cells, a, true, support2, buf, [&](const detail::NeighbourBuffer<D>& nb) {
+        for (std::uint32_t k = 0; k < nb.n; ++k) {
+          const std::uint32_t b = nb.index[k];
+          Vec<D> r, vb;
+          for (int d = 0; d < D; ++d) {
+            r[d] = nb.r[d][k];
+            vb[d] = vx[d][b];
+          }
+          drho += boundary_fluid_pair<F>(prm, r, nb.r2[k], va - vb);
+          if constexpr (F::laminar) no_slip_pair<F>(prm, nb.r2[k], vb, ns);
         }
       });
       for (int d = 0; d < D; ++d) out.acc[d][a] = 0.f;
       out.drho[a] = drho;
       out.visc_max[a] = 0.f;
+      if constexpr (F::laminar) {
+        const Vec<D> vw = no_slip_velocity(va, ns);
+        for (int d = 0; d < D; ++d) out.wall_vel[d][a] = vw[d];
+      }
+    }
+  }
+
+  // Fluid particles: momentum and continuity from all neighbours.
+#pragma omp parallel
+  {
+    detail::NeighbourBuffer<D> buf;
+#pragma omp for schedule(dynamic, 64)
+    for (std::ptrdiff_t a = 0; a < n; ++a) {
+      if (kind[a] != kFluid) continue;
+      ParticleState<D> sa;
+      for (int d = 0; d < D; ++d) sa.vel[d] = vx[d][a];
+      sa.rho = rho[a];
+      sa.pressure = prs[a];
+      FluidAccumulator<D> acc;
+      detail::gather_neighbours<D>(cells, a, false, support2, buf, [&](const detail::NeighbourBuffer<D>& nb) {
+        for (std::uint32_t k = 0; k < nb.n; ++k) {
+          const std::uint32_t b = nb.index[k];
+          Vec<D> r;
+          ParticleState<D> sb;
+          for (int d = 0; d < D; ++d) {
+            r[d] = nb.r[d][k];
+            sb.vel[d] = vx[d][b];
+          }
+          sb.rho = rho[b];
+          sb.pressure = prs[b];
+          const bool b_fluid = kind[b] == kFluid;
+          if constexpr (F::laminar) {
+            if (!b_fluid) {
+              Vec<D> vw;
+              for (int d = 0; d < D; ++d) vw[d] = out.wall_vel[d][b];
+              fluid_pair<F>(prm, r, nb.r2[k], sa, sb, false, acc, &vw);
+              continue;
+            }
+          }
+          fluid_pair<F>(prm, r, nb.r2[k], sa, sb, b_fluid, acc);
+        }
+      });
+      for (int d = 0; d < D; ++d) out.acc[d][a] = acc.acc[d] + gravity[d];
+      out.drho[a] = acc.drho;
+      out.visc_max[a] = acc.visc_max;
     }
   }
 }
