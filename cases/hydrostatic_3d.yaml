@@ -2,7 +2,7 @@
 name: hydrostatic_3d
 dimensions: 3
 particle_spacing: 0.01
-smoothing: { kernel: KERNEL_WENDLAND_C2, coef_h: 1.2 }
+smoothing: { kernel: KERNEL_WENDLAND_C2, coef_h: 1.0 }
 fluid:
   density: 1000
   sound_speed_factor: 10

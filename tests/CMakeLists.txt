@@ -10,7 +10,8 @@ add_executable(sph_unit_tests
   unit/engine_test.cpp
 )
 target_link_libraries(sph_unit_tests PRIVATE sph::core GTest::gtest_main)
-gtest_discover_tests(sph_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+# Unit tests are small: one thread each, so `ctest -j2` runs two at once without oversubscribing.
+gtest_discover_tests(sph_unit_tests PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
 
 if(SPH_BUILD_SPEC)
   add_subdirectory(validation)

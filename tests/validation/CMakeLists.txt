@@ -1,0 +1,13 @@
+# Validation against exact and published answers (ctest label `validation`). They run one at a
+# time with both cores (RUN_SERIAL): two OpenMP runs sharing two cores slow each other down far
+# more than twice.
+add_executable(sph_validation_tests validation_test.cpp)
+target_link_libraries(sph_validation_tests PRIVATE sph::spec sph::core GTest::gtest_main)
+set(_fine 0)
+if(SPH_TEST_RESOLUTION STREQUAL "fine")
+  set(_fine 1)
+endif()
+target_compile_definitions(sph_validation_tests PRIVATE
+  SPH_CASES_DIR="${PROJECT_SOURCE_DIR}/cases" SPH_FINE=${_fine})
+gtest_discover_tests(sph_validation_tests
+  PROPERTIES LABELS validation RUN_SERIAL TRUE TIMEOUT 1800 DISCOVERY_TIMEOUT 60)
