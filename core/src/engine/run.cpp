@@ -114,18 +114,14 @@ RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObser
       "), h " + std::to_string(prm.h) + " m, c0 " + std::to_string(prm.c0) + " m/s");
 
   // Times at which the run must land exactly: output frames and reference samples.
-  std::set<double> stops;
+  std::set<double> frame_times, samples, stops;
   if (cfg.output_interval > 0)
-    for (long k = 1; k * cfg.output_interval < cfg.end_time * (1 - 1e-12); ++k) stops.insert(k * cfg.output_interval);
-  std::set<double> samples;
-  for (double t : cfg.reference.sample_times)
-    if (t > 0 && t <= cfg.end_time) samples.insert(t), stops.insert(t);
-  stops.insert(cfg.end_time);
-  std::set<double> frame_times;
-  if (cfg.output_interval > 0)
-    for (double t : stops)
-      if (!samples.count(t) || std::fmod(t, cfg.output_interval) < 1e-12) frame_times.insert(t);
+    for (long k = 1; k * cfg.output_interval < cfg.end_time * (1 - 1e-12); ++k) frame_times.insert(k * cfg.output_interval);
   frame_times.insert(cfg.end_time);
+  for (double t : cfg.reference.sample_times)
+    if (t > 0 && t <= cfg.end_time) samples.insert(t);
+  stops = frame_times;
+  stops.insert(samples.begin(), samples.end());
 
   const Diagnostics d0 = solver->diagnostics();
   s.initial_mass = d0.mass;
