@@ -1,6 +1,6 @@
 // Throughput of the engine on the dam breaks of ../shared/ANCHORS.md, printed as particle-steps
 // per second (particles × steps / wall seconds).
-//   sph_bench_dam_break [2d|3d|all] [--dp M] [--time S] [--threads N]
+//   sph_bench_dam_break [2d|3d|all] [--dp M] [--time S] [--steps N] [--threads N] [--device cpu|cuda|auto]
 // 2D: a water column 1 m × 2 m at the left wall of a 4 m tank (bottom, left, right walls),
 //     Wendland, h = 1.0·sqrt(2)·dp, Verlet (N_s = 40), α = 0.02, Fourtakas δ = 0.1, CFL 0.2,
 //     c0 = 20·sqrt(g·2 m); 0.75 s at dp = 0.01 (the DualSPHysics comparison case).
@@ -20,23 +20,36 @@
 int main(int argc, char** argv) {
   std::string which = "all";
   double dp = 0, t = 0;
+  long max_steps = 0;
+  sph::DeviceChoice device = sph::DeviceChoice::kCpu;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--dp" && i + 1 < argc) dp = std::atof(argv[++i]);
     else if (a == "--time" && i + 1 < argc) t = std::atof(argv[++i]);
     else if (a == "--threads" && i + 1 < argc) omp_set_num_threads(std::atoi(argv[++i]));
+    else if (a == "--steps" && i + 1 < argc) max_steps = std::atol(argv[++i]);
+    else if (a == "--device" && i + 1 < argc) {
+      const std::string d = argv[++i];
+      device = d == "cuda" ? sph::DeviceChoice::kCuda : d == "auto" ? sph::DeviceChoice::kAuto : sph::DeviceChoice::kCpu;
+    }
     else if (a == "2d" || a == "3d" || a == "all") which = a;
     else {
-      std::fprintf(stderr, "usage: %s [2d|3d|all] [--dp M] [--time S] [--threads N]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [2d|3d|all] [--dp M] [--time S] [--steps N] [--threads N] [--device cpu|cuda|auto]\n",
+                   argv[0]);
       return 2;
     }
   }
   std::printf("%-22s %10s %10s %8s %10s %10s %14s %s\n", "case", "dp_m", "particles", "steps",
               "t_end_s", "wall_s", "part_steps/s", "status");
   auto run = [&](const char* name, sph::SimulationConfig c) {
-    const sph::RunSummary s = sph::run_case(c, {});
-    std::printf("%-22s %10.5g %10zu %8ld %10.4g %10.4g %14.4g %s (threads %d)\n", name, c.dp, s.particles,
-                s.steps, s.t_end, s.wall_s, s.particle_steps_per_s, s.status.c_str(), omp_get_max_threads());
+    c.max_steps = max_steps;
+    sph::RunOptions opt;
+    opt.device = device;
+    opt.progress_interval_s = 1e9;  // no diagnostics during the timed run
+    const sph::RunSummary s = sph::run_case(c, opt);
+    std::printf("%-22s %10.5g %10zu %8ld %10.4g %10.4g %14.4g %s on %s (%.1f steps/s, threads %d)\n", name, c.dp,
+                s.particles, s.steps, s.t_end, s.wall_s, s.particle_steps_per_s, s.status.c_str(), s.device.c_str(),
+                s.steps / s.wall_s, omp_get_max_threads());
     std::fflush(stdout);
   };
   if (which == "2d" || which == "all") run("dam_break_2d", sph::bench::dam_break_2d(dp > 0 ? dp : 0.01, t > 0 ? t : 0.75));

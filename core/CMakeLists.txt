@@ -10,6 +10,21 @@ add_library(sph_core
   src/io/summary_json.cpp
 )
 add_library(sph::core ALIAS sph_core)
+if(SPH_HAVE_CUDA)
+  # The CUDA backend: the same physics headers, compiled by nvcc for sm_90 (CMAKE_CUDA_ARCHITECTURES).
+  find_package(CUDAToolkit REQUIRED)
+  target_sources(sph_core PRIVATE
+    src/engine/cuda/cuda_device.cu
+    src/engine/cuda/cuda_solver_2d.cu
+    src/engine/cuda/cuda_solver_3d.cu)
+  target_link_libraries(sph_core PUBLIC CUDA::cudart)
+  target_compile_definitions(sph_core PUBLIC SPH_WITH_CUDA=1)
+  target_compile_options(sph_core PRIVATE
+    $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr -lineinfo -Xcompiler=-Wall,-Wno-unknown-pragmas>)
+  set_target_properties(sph_core PROPERTIES CUDA_SEPARABLE_COMPILATION OFF POSITION_INDEPENDENT_CODE ON)
+else()
+  target_sources(sph_core PRIVATE src/engine/cuda/no_cuda.cpp)
+endif()
 target_include_directories(sph_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

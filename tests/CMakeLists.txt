@@ -8,6 +8,7 @@ add_executable(sph_unit_tests
   unit/pair_terms_test.cpp
   unit/cell_list_test.cpp
   unit/engine_test.cpp
+  unit/precision_test.cpp
 )
 target_link_libraries(sph_unit_tests PRIVATE sph::core GTest::gtest_main)
 # Unit tests are small: one thread each, so `ctest -j2` runs two at once without oversubscribing.
@@ -15,4 +16,7 @@ gtest_discover_tests(sph_unit_tests PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_T
 
 if(SPH_BUILD_SPEC)
   add_subdirectory(validation)
+endif()
+if(SPH_HAVE_CUDA)
+  add_subdirectory(gpu)
 endif()

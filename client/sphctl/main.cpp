@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
   std::string case_path, out_dir;
   std::vector<std::string> sets;
   bool local = false, json = false, plain = false;
+  std::string device = "auto";
 
   auto* run = app.add_subcommand("run", "Run a case");
   run->add_option("case", case_path, "Case file (YAML or JSON)")->required();
@@ -62,6 +63,8 @@ int main(int argc, char** argv) {
   run->add_option("--set", sets, "Override a field: PATH=VALUE (repeatable)");
   run->add_flag("--json", json, "Print the summary as JSON on stdout");
   run->add_flag("--plain", plain, "Plain progress lines even on a terminal");
+  run->add_option("--device", device, "auto (GPU when present), cpu or cuda")
+      ->check(CLI::IsMember({"auto", "cpu", "cuda"}));
 
   auto* val = app.add_subcommand("validate", "Check a case file and print what is wrong");
   val->add_option("case", case_path, "Case file (YAML or JSON)")->required();
@@ -96,6 +99,8 @@ int main(int argc, char** argv) {
     sph::RunOptions opt;
     opt.out_dir = out_dir;
     opt.cancel = &g_cancel;
+    opt.device = device == "cpu" ? sph::DeviceChoice::kCpu
+                 : device == "cuda" ? sph::DeviceChoice::kCuda : sph::DeviceChoice::kAuto;
     const sph::RunSummary s = sph::run_case(cfg, opt, &display);
     display.finish();
     if (json) {
@@ -103,6 +108,7 @@ int main(int argc, char** argv) {
     } else {
       std::printf("status: %s\n", s.status.c_str());
       if (s.failure) std::printf("stopped by: %s (%s)\n", s.failure->limit.c_str(), s.failure->message.c_str());
+      std::printf("device: %s\n", s.device.c_str());
       std::printf("particles: %zu (fluid %zu)  steps: %ld  t_end: %.6g s  wall: %.2f s  particle-steps/s: %.4g\n",
                   s.particles, s.fluid_particles, s.steps, s.t_end, s.wall_s, s.particle_steps_per_s);
       std::printf("max |rho/rho0 - 1|: %.3e  governing dt limit: %s\n", s.max_density_error,

@@ -11,3 +11,8 @@ target_compile_definitions(sph_validation_tests PRIVATE
   SPH_CASES_DIR="${PROJECT_SOURCE_DIR}/cases" SPH_FINE=${_fine})
 gtest_discover_tests(sph_validation_tests
   PROPERTIES LABELS validation RUN_SERIAL TRUE TIMEOUT 1800 DISCOVERY_TIMEOUT 60)
+if(SPH_HAVE_CUDA)
+  gtest_discover_tests(sph_validation_tests TEST_PREFIX "gpu."
+    PROPERTIES LABELS gpu ENVIRONMENT SPH_TEST_DEVICE=cuda RUN_SERIAL TRUE TIMEOUT 1800
+               SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" DISCOVERY_TIMEOUT 60)
+endif()

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <utility>
@@ -24,15 +25,25 @@ namespace {
 
 using Overrides = std::vector<std::pair<std::string, std::string>>;
 
+// SPH_TEST_DEVICE=cuda runs the cases on the GPU (the `gpu` label registers them so).
+sph::DeviceChoice test_device() {
+  const char* d = std::getenv("SPH_TEST_DEVICE");
+  return d && std::string(d) == "cuda" ? sph::DeviceChoice::kCuda : sph::DeviceChoice::kCpu;
+}
+
+#define SKIP_IF_NO_DEVICE() \
+  if (test_device() == sph::DeviceChoice::kCuda && !sph::cuda_available()) GTEST_SKIP() << "no CUDA GPU visible"
+
 sph::RunSummary run_case_file(const std::string& file, const Overrides& sets) {
   auto spec = sph::spec::load_case_file(std::string(SPH_CASES_DIR) + "/" + file);
   for (const auto& [k, v] : sets) sph::spec::set_field(spec, k, v);
   const sph::SimulationConfig cfg = sph::spec::to_config(spec);
   sph::RunOptions opt;
+  opt.device = test_device();
   opt.out_dir = (std::filesystem::temp_directory_path() / ("sph_validation_" + cfg.name)).string();
   const sph::RunSummary s = sph::run_case(cfg, opt);
-  std::printf("[validation] %s: dp %g, %zu particles (%zu fluid), %ld steps, wall %.2f s, status %s\n",
-              file.c_str(), cfg.dp, s.particles, s.fluid_particles, s.steps, s.wall_s, s.status.c_str());
+  std::printf("[validation] %s on %s: dp %g, %zu particles (%zu fluid), %ld steps, wall %.2f s, status %s\n",
+              file.c_str(), s.device.c_str(), cfg.dp, s.particles, s.fluid_particles, s.steps, s.wall_s, s.status.c_str());
   for (const auto& [k, v] : s.errors) std::printf("[validation]   %s = %.6g\n", k.c_str(), v);
   return s;
 }
@@ -46,6 +57,7 @@ double err(const sph::RunSummary& s, const std::string& key) {
 // Still water: pressure against ρ g (H - y), relative L2 over all fluid particles after 1.5 s.
 // Coarse (dp 0.02, 25 layers): measured 0.021 (L2), 0.030 (max/ρgH).
 TEST(Validation, Hydrostatic2D) {
+  SKIP_IF_NO_DEVICE();
   const auto s = run_case_file("hydrostatic_2d.yaml", SPH_FINE ? Overrides{} : Overrides{{"particle_spacing", "0.02"}});
   ASSERT_EQ(s.status, "completed");
   EXPECT_LT(err(s, "pressure_rel_l2"), SPH_FINE ? 0.02 : 0.03);
@@ -55,6 +67,7 @@ TEST(Validation, Hydrostatic2D) {
 // The same in 3D, a 0.3 m cube of water after 1 s. Coarse (dp 0.02, 15 layers): measured
 // 0.023 (L2), 0.025 (max/ρgH).
 TEST(Validation, Hydrostatic3D) {
+  SKIP_IF_NO_DEVICE();
   const auto s = run_case_file("hydrostatic_3d.yaml", SPH_FINE ? Overrides{} : Overrides{{"particle_spacing", "0.02"}});
   ASSERT_EQ(s.status, "completed");
   EXPECT_LT(err(s, "pressure_rel_l2"), 0.033);
@@ -66,6 +79,7 @@ TEST(Validation, Hydrostatic3D) {
 // measured 0.0245. The floor near 2% comes from the η² = 0.01h² regularisation of the laminar
 // term, which lowers the effective viscosity by about that much at every resolution.
 TEST(Validation, Poiseuille2D) {
+  SKIP_IF_NO_DEVICE();
   const auto s = run_case_file("poiseuille_2d.yaml", SPH_FINE ? Overrides{{"particle_spacing", "2.5e-5"}} : Overrides{});
   ASSERT_EQ(s.status, "completed");
   EXPECT_LT(err(s, "velocity_rel_l2_max"), 0.035);
@@ -75,6 +89,7 @@ TEST(Validation, Poiseuille2D) {
 // Start-up Couette with a sliding plate: series solution at t = 0.05, 0.2, 1 s.
 // Coarse (dp 1e-4, 10 across): measured 0.0253 (t = 0.05), 0.0013 (t = 1, steady).
 TEST(Validation, Couette2D) {
+  SKIP_IF_NO_DEVICE();
   const auto s = run_case_file("couette_2d.yaml", SPH_FINE ? Overrides{} : Overrides{{"particle_spacing", "1e-4"}});
   ASSERT_EQ(s.status, "completed");
   EXPECT_LT(err(s, "velocity_rel_l2_max"), 0.036);
@@ -86,6 +101,7 @@ TEST(Validation, Couette2D) {
 // experiment after t ≈ 0.2 s (DualSPHysics 5.4 on the same case: mean 0.25 m over 14 points).
 // Coarse (dp 0.02): measured mean 0.223 m, max 0.284 m.
 TEST(Validation, DamBreak2D) {
+  SKIP_IF_NO_DEVICE();
   const auto s = run_case_file("dam_break_2d.yaml", SPH_FINE ? Overrides{{"time.end_time", "0.67"}}
                                                              : Overrides{{"particle_spacing", "0.02"}, {"time.end_time", "0.67"}});
   ASSERT_EQ(s.status, "completed");

@@ -88,7 +88,7 @@ RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObser
   const double h = smoothing_length(cfg.dims, cfg.dp, cfg.coefh);
   const InitialParticles scene = build_scene(cfg, h, resolve_sound_speed(cfg));
   const ResolvedParams prm = resolve_params(cfg, scene);
-  auto solver = make_cpu_solver(cfg, prm, scene);
+  auto solver = make_solver(opt.device, cfg, prm, scene);
   auto reference = make_reference_check(cfg, prm);
 
   RunSummary s;

@@ -60,6 +60,8 @@ class RunObserver {
 struct RunOptions {
   std::string out_dir;          // frames.h5, frames.xdmf, summary.json go here; empty: none
   double progress_interval_s = 0.5;  // wall seconds between progress reports
+  // kAuto: the GPU when the build has CUDA and a GPU is present, else the CPU.
+  DeviceChoice device = DeviceChoice::kAuto;
   const std::atomic<bool>* cancel = nullptr;
 };
 

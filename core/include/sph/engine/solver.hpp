@@ -48,6 +48,14 @@ struct Frame {
   std::vector<std::int32_t> kind;  // n, ParticleKind
 };
 
+// One force evaluation of the current state, in initial-scene order (3 components always):
+// what the CPU-vs-GPU tests compare.
+struct ForceSnapshot {
+  std::size_t n = 0;
+  std::vector<float> acc;   // 3n, m/s² (fluid: body force included; boundary: 0)
+  std::vector<float> drho;  // n, kg/m³/s
+};
+
 struct Diagnostics {
   double max_density_error = 0;  // max over fluid of |ρ/ρ0 - 1|
   double kinetic_energy = 0;     // J (per metre of depth in 2D)
@@ -64,11 +72,30 @@ class Solver {
   virtual long steps() const = 0;
   virtual Frame frame() const = 0;
   virtual Diagnostics diagnostics() const = 0;
+  // Evaluates the forces of the current state without stepping.
+  virtual ForceSnapshot forces() = 0;
+  // "cpu", or "cuda:N (card name)".
   virtual std::string device() const = 0;
 };
 
 // The CPU (OpenMP) backend, instantiated for the case's features.
 std::unique_ptr<Solver> make_cpu_solver(const SimulationConfig& cfg, const ResolvedParams& prm,
                                         const InitialParticles& scene);
+
+// The CUDA backend on GPU `device_index`. Throws std::runtime_error when the build has no CUDA
+// or no GPU is present.
+std::unique_ptr<Solver> make_cuda_solver(const SimulationConfig& cfg, const ResolvedParams& prm,
+                                         const InitialParticles& scene, int device_index = 0);
+
+// Whether this build has the CUDA backend and at least one GPU is visible.
+bool cuda_available();
+// The GPU's name ("" without CUDA).
+std::string cuda_device_name(int device_index = 0);
+
+enum class DeviceChoice { kAuto, kCpu, kCuda };
+
+// kAuto: the GPU when cuda_available(), else the CPU.
+std::unique_ptr<Solver> make_solver(DeviceChoice choice, const SimulationConfig& cfg,
+                                    const ResolvedParams& prm, const InitialParticles& scene);
 
 }  // namespace sph

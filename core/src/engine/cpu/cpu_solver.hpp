@@ -7,30 +7,11 @@
 
 #include "sph/engine/cell_list.hpp"
 #include "sph/engine/cpu/interaction_loop.hpp"
+#include "sph/engine/pair_params.hpp"
 #include "sph/engine/particles.hpp"
 #include "sph/engine/solver.hpp"
 
 namespace sph::cpu {
-
-template <class F>
-PairParams<F> make_pair_params(const SimulationConfig& cfg, const ResolvedParams& r) {
-  constexpr int D = F::dim;
-  const float h = float(r.h);
-  PairParams<F> p{typename F::Kernel(h), {}, {}, h, 0.01f * h * h, float(r.c0), float(r.mass)};
-  if constexpr (F::Viscosity::type == ViscosityType::kArtificial) p.viscosity.alpha = float(cfg.alpha);
-  if constexpr (F::Viscosity::type == ViscosityType::kLaminar) p.viscosity.nu = float(cfg.nu);
-  const float dhc2 = float(2.0 * cfg.delta * r.h * r.c0);
-  if constexpr (F::Diffusion::type == DensityDiffusionType::kMolteni) p.diffusion.delta_h_c0_2 = dhc2;
-  if constexpr (F::Diffusion::type == DensityDiffusionType::kFourtakas) {
-    const TaitEos eos(float(cfg.rho0), float(r.c0), float(cfg.gamma));
-    p.diffusion.delta_h_c0_2 = dhc2;
-    p.diffusion.rho0 = float(cfg.rho0);
-    p.diffusion.inv_gamma = float(1.0 / cfg.gamma);
-    for (int d = 0; d < D; ++d)
-      p.diffusion.minus_rho0_g_over_b[d] = cfg.periodic[d] ? 0.f : float(-cfg.rho0 * cfg.gravity[d] / eos.b);
-  }
-  return p;
-}
 
 template <class F>
 class CpuSolver final : public Solver {
@@ -103,6 +84,21 @@ class CpuSolver final : public Solver {
       f.rho[k] = s_.rho[i];
       f.pressure[k] = eos_.pressure(s_.rho[i]);
       f.kind[k] = s_.kind[i];
+    }
+    return f;
+  }
+
+  ForceSnapshot forces() override {
+    sort_and_evaluate();
+    ForceSnapshot f;
+    const std::size_t n = s_.size();
+    f.n = n;
+    f.acc.assign(3 * n, 0.f);
+    f.drho.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t k = s_.id[i];
+      for (int d = 0; d < D; ++d) f.acc[3 * k + d] = der_.acc[d][i];
+      f.drho[k] = der_.drho[i];
     }
     return f;
   }

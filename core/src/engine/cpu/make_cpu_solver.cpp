@@ -18,4 +18,11 @@ std::unique_ptr<Solver> make_cpu_solver(const SimulationConfig& cfg, const Resol
   throw std::invalid_argument("dims must be 2 or 3");
 }
 
+std::unique_ptr<Solver> make_solver(DeviceChoice choice, const SimulationConfig& cfg,
+                                    const ResolvedParams& prm, const InitialParticles& scene) {
+  if (choice == DeviceChoice::kCuda || (choice == DeviceChoice::kAuto && cuda_available()))
+    return make_cuda_solver(cfg, prm, scene);
+  return make_cpu_solver(cfg, prm, scene);
+}
+
 }  // namespace sph

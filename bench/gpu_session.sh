@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# One GPU-machine session (the device tool): build natively with CUDA (no gRPC there), run the
+# `gpu` tests, then the GPU benchmarks. Logs go to $OUT (or ./gpu-out).
+#   bench/gpu_session.sh [tests|bench|all] [BENCH ARGS FILE]
+set -uo pipefail
+out="${OUT:-gpu-out}"
+mkdir -p "$out"
+what="${1:-all}"
+{
+  nvidia-smi --query-gpu=name,memory.total,driver_version,clocks.max.sm --format=csv
+  nvcc --version | tail -1
+  cmake --version | head -1
+} > "$out/machine.txt" 2>&1
+
+build=build/gpu
+spec=ON
+for p in protoc; do command -v $p >/dev/null || spec=OFF; done
+if ! cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSPH_BUILD_SERVER=OFF -DSPH_BUILD_SPEC=$spec \
+     -DCMAKE_CUDA_ARCHITECTURES=90 > "$out/configure.log" 2>&1; then
+  spec=OFF
+  cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSPH_BUILD_SERVER=OFF -DSPH_BUILD_SPEC=OFF \
+        -DCMAKE_CUDA_ARCHITECTURES=90 >> "$out/configure.log" 2>&1 || { tail -30 "$out/configure.log"; exit 1; }
+fi
+echo "spec=$spec" >> "$out/machine.txt"
+cmake --build "$build" -j 16 > "$out/build.log" 2>&1 || { grep -E "error" -A5 "$out/build.log" | head -60; exit 1; }
+echo "build ok ($(date +%T))"
+
+if [ "$what" = tests ] || [ "$what" = all ]; then
+  (cd "$build" && timeout 240 ctest -L gpu --output-on-failure > "../../$out/gpu-tests.log" 2>&1)
+  grep -E "tests passed|Failed|\[gpu\]|\[precision\]|validation\]" "$out/gpu-tests.log" | head -80
+  (cd "$build" && ./tests/sph_gpu_tests >> "../../$out/gpu-tests.log" 2>&1) >/dev/null
+fi
+if [ "$what" = bench ] || [ "$what" = all ]; then
+  args="${2:-}"
+  if [ -n "$args" ] && [ -f "$args" ]; then
+    while read -r line; do
+      [ -z "$line" ] && continue
+      timeout 300 "$build/bench/sph_bench_dam_break" $line --device cuda 2>&1 | tail -1 | tee -a "$out/bench.log"
+    done < "$args"
+  fi
+fi

@@ -1,0 +1,436 @@
+#pragma once
+// The CUDA backend's solver for one combination of features: the data stays on the device
+// between steps; frames and diagnostics come back only when asked for.
+#include <cub/device/device_radix_sort.cuh>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <optional>
+#include <string>
+
+#include "device_array.cuh"
+#include "kernels.cuh"
+#include "sph/engine/cell_list.hpp"
+#include "sph/engine/particles.hpp"
+#include "sph/engine/solver.hpp"
+#include "sph/engine/pair_params.hpp"
+
+namespace sph::cuda {
+
+template <class F>
+class CudaSolver final : public Solver {
+  static constexpr int D = F::dim;
+
+ public:
+  CudaSolver(const SimulationConfig& cfg, const ResolvedParams& prm, const InitialParticles& scene, int device)
+      : cfg_(cfg), prm_(prm), pair_(make_pair_params<F>(cfg, prm)),
+        eos_(float(cfg.rho0), float(prm.c0), float(cfg.gamma)), device_index_(device) {
+    check(cudaSetDevice(device), "cudaSetDevice");
+    cudaDeviceProp p{};
+    check(cudaGetDeviceProperties(&p, device), "cudaGetDeviceProperties");
+    device_name_ = "cuda:" + std::to_string(device) + " (" + p.name + ")";
+    n_ = int(scene.size());
+    // Boundary particles first: the kind-major order the kernels assume.
+    std::vector<std::uint32_t> order;
+    for (int k = 0; k < 2; ++k)
+      for (std::size_t i = 0; i < scene.size(); ++i)
+        if (scene.kind[i] == k) order.push_back(std::uint32_t(i));
+    nb_ = int(scene.count(std::uint8_t(ParticleKind::kBoundary)));
+    std::vector<double> hp(n_);
+    std::vector<float> hf(n_);
+    for (int d = 0; d < D; ++d) {
+      for (int i = 0; i < n_; ++i) hp[i] = scene.pos[order[i]][d];
+      pos_[d].upload(hp);
+      for (int i = 0; i < n_; ++i) hf[i] = float(scene.vel[order[i]][d]);
+      vel_[d].upload(hf);
+      vel_old_[d].upload(hf);
+      gravity_[d] = float(cfg.gravity[d]);
+    }
+    for (int i = 0; i < n_; ++i) hf[i] = scene.rho[order[i]];
+    rho_.upload(hf);
+    rho_old_.upload(hf);
+    std::vector<std::uint8_t> hk(n_);
+    std::vector<std::uint16_t> hb(n_);
+    std::vector<std::uint32_t> hid(n_);
+    for (int i = 0; i < n_; ++i) {
+      hk[i] = scene.kind[order[i]];
+      hb[i] = scene.body[order[i]];
+      hid[i] = order[i];
+    }
+    kind_.upload(hk);
+    body_.upload(hb);
+    id_.upload(hid);
+    if (cfg.integrator == IntegratorType::kSymplectic)
+      for (int d = 0; d < D; ++d) pos_old_[d].copy_from(pos_[d]);
+
+    std::vector<DeviceMotion> hm;
+    for (const auto& m : scene.motions) hm.push_back({{m.velocity[0], m.velocity[1], m.velocity[2]}, m.start_time, m.stop_time});
+    if (hm.empty()) hm.push_back({});
+    motions_.upload(hm);
+
+    std::array<double, D> lo, hi;
+    std::array<bool, D> per;
+    for (int d = 0; d < D; ++d) {
+      lo[d] = prm.domain.min[d];
+      hi[d] = prm.domain.max[d];
+      per[d] = cfg.periodic[d];
+    }
+    const CellGrid<D> cg = CellGrid<D>::make(lo, hi, per, 2.0 * prm.h);  // same cells as the CPU
+    for (int d = 0; d < D; ++d) {
+      grid_.origin[d] = cg.origin[d];
+      grid_.cell_size[d] = cg.cell_size[d];
+      grid_.n[d] = cg.n[d];
+      grid_.periodic[d] = cg.periodic[d];
+      guard_.lo[d] = lo[d];
+      guard_.hi[d] = hi[d];
+      guard_.periodic[d] = per[d];
+    }
+    grid_.cells = int(cg.num_cells());
+    if (2.0 * double(grid_.cells) + 1 > 4.0e9) throw std::runtime_error("the domain has too many cells for 32-bit keys");
+    guard_.rho0 = float(cfg.rho0);
+    guard_.max_density_error = float(cfg.max_density_error);
+    nu_max_ = F::laminar ? cfg.nu : 0.0;
+
+    nkeys_ = 2u * std::uint32_t(grid_.cells);
+    begin_.resize(nkeys_ + 1);
+    keys_.resize(n_);
+    keys_sorted_.resize(n_);
+    idx_.resize(n_);
+    perm_.resize(n_);
+    pressure_.resize(n_);
+    rho_new_.resize(n_);
+    drho_.resize(n_);
+    visc_max_.resize(n_);
+    for (int d = 0; d < D; ++d) {
+      off_[d].resize(n_);
+      cell_[d].resize(n_);
+      acc_[d].resize(n_);
+      pos_new_[d].resize(n_);
+      vel_new_[d].resize(n_);
+      if (F::laminar) wall_vel_[d].resize(n_);
+    }
+    sort_bits_ = 1;
+    while ((1ull << sort_bits_) < nkeys_) ++sort_bits_;
+    std::size_t temp = 0;
+    check(cub::DeviceRadixSort::SortPairs(nullptr, temp, keys_.data(), keys_sorted_.data(), idx_.data(), perm_.data(), n_, 0,
+                                          sort_bits_),
+          "sort size");
+    sort_temp_.resize(std::max<std::size_t>(temp, 1));
+    red_.resize(1);
+    rec_.resize(1);
+    diag_.resize(1);
+    dbuf_.resize(n_);
+    fbuf_.resize(n_);
+    u16buf_.resize(n_);
+    u32buf_.resize(n_);
+  }
+
+  double time() const override { return t_; }
+  long steps() const override { return steps_; }
+  std::string device() const override { return device_name_; }
+
+  StepResult step(double dt_cap) override {
+    return cfg_.integrator == IntegratorType::kVerlet ? verlet_step(dt_cap) : symplectic_step(dt_cap);
+  }
+
+  Frame frame() const override {
+    Frame f;
+    f.time = t_;
+    f.n = std::size_t(n_);
+    std::vector<std::uint32_t> id;
+    id_.download(id);
+    f.pos.assign(3 * f.n, 0.0);
+    f.vel.assign(3 * f.n, 0.f);
+    f.rho.resize(f.n);
+    f.pressure.resize(f.n);
+    f.kind.resize(f.n);
+    std::vector<double> hp;
+    std::vector<float> hf;
+    for (int d = 0; d < D; ++d) {
+      pos_[d].download(hp);
+      vel_[d].download(hf);
+      for (int i = 0; i < n_; ++i) {
+        f.pos[3 * id[i] + d] = hp[i];
+        f.vel[3 * id[i] + d] = hf[i];
+      }
+    }
+    rho_.download(hf);
+    std::vector<std::uint8_t> hk;
+    kind_.download(hk);
+    for (int i = 0; i < n_; ++i) {
+      f.rho[id[i]] = hf[i];
+      f.pressure[id[i]] = eos_.pressure(hf[i]);
+      f.kind[id[i]] = hk[i];
+    }
+    return f;
+  }
+
+  Diagnostics diagnostics() const override {
+    DiagnosticsSums zero{};
+    check(cudaMemcpy(diag_.data(), &zero, sizeof zero, cudaMemcpyHostToDevice), "diag reset");
+    VelocityView<D> vv;
+    for (int d = 0; d < D; ++d) vv.vel[d] = vel_[d].data();
+    vv.rho = rho_.data();
+    diagnostics_kernel<D><<<264, kBlock>>>(vv, nb_, n_, prm_.mass, float(cfg_.rho0), diag_.data());
+    DiagnosticsSums s{};
+    check(cudaMemcpy(&s, diag_.data(), sizeof s, cudaMemcpyDeviceToHost), "diagnostics");
+    Diagnostics g;
+    g.kinetic_energy = s.kinetic;
+    for (int d = 0; d < D; ++d) g.momentum[d] = s.momentum[d];
+    g.mass = double(n_ - nb_) * prm_.mass;
+    unsigned bits = s.max_density_error_bits;
+    float e;
+    std::memcpy(&e, &bits, sizeof e);
+    g.max_density_error = e;
+    return g;
+  }
+
+  ForceSnapshot forces() override {
+    sort_and_evaluate();
+    ForceSnapshot f;
+    f.n = std::size_t(n_);
+    std::vector<std::uint32_t> id;
+    id_.download(id);
+    f.acc.assign(3 * f.n, 0.f);
+    f.drho.resize(f.n);
+    std::vector<float> h;
+    for (int d = 0; d < D; ++d) {
+      acc_[d].download(h);
+      for (int i = 0; i < n_; ++i) f.acc[3 * id[i] + d] = h[i];
+    }
+    drho_.download(h);
+    for (int i = 0; i < n_; ++i) f.drho[id[i]] = h[i];
+    return f;
+  }
+
+ private:
+  template <class T>
+  void permute(DeviceArray<T>& a, DeviceArray<T>& buf) {
+    if (a.empty()) return;
+    gather<T><<<blocks_for(n_), kBlock>>>(perm_.data(), a.data(), buf.data(), n_);
+    a.swap(buf);
+  }
+
+  void sort_and_evaluate() {
+    StateView<D> sv = state_view();
+    compute_keys<D><<<blocks_for(n_), kBlock>>>(grid_, sv, kind_.data(), n_, keys_.data(), idx_.data());
+    std::size_t temp = sort_temp_.size();
+    check(cub::DeviceRadixSort::SortPairs(sort_temp_.data(), temp, keys_.data(), keys_sorted_.data(), idx_.data(),
+                                          perm_.data(), n_, 0, sort_bits_),
+          "sort");
+    for (int d = 0; d < D; ++d) {
+      permute(pos_[d], dbuf_);
+      permute(vel_[d], fbuf_);
+      permute(vel_old_[d], fbuf_);
+      if (!pos_old_[d].empty()) permute(pos_old_[d], dbuf_);
+    }
+    permute(rho_, fbuf_);
+    permute(rho_old_, fbuf_);
+    permute(body_, u16buf_);
+    permute(id_, u32buf_);
+    // kind needs no permutation: kind-major order keeps [0, nb) boundary and [nb, n) fluid.
+    cell_begin<<<blocks_for(n_ + 1), kBlock>>>(keys_sorted_.data(), n_, nkeys_, begin_.data());
+    OffsetView<D> ov;
+    for (int d = 0; d < D; ++d) {
+      ov.pos[d] = pos_[d].data();
+      ov.off[d] = off_[d].data();
+      ov.cell[d] = cell_[d].data();
+    }
+    ov.rho = rho_.data();
+    ov.pressure = pressure_.data();
+    offsets_and_pressure<D><<<blocks_for(n_), kBlock>>>(grid_, ov, eos_, n_);
+    sv = state_view();
+    const DerivView<D> dv = deriv_view();
+    const float support2 = float(4.0 * prm_.h * prm_.h);
+    if (nb_ > 0) boundary_pass<F><<<blocks_for(nb_), kBlock>>>(grid_, sv, pair_, nb_, support2, dv);
+    Vec<D> g;
+    for (int d = 0; d < D; ++d) g[d] = gravity_[d];
+    if (n_ > nb_) fluid_pass<F><<<blocks_for(n_ - nb_), kBlock>>>(grid_, sv, pair_, g, nb_, n_, support2, dv);
+    check(cudaGetLastError(), "interaction kernels");
+  }
+
+  StateView<D> state_view() {
+    StateView<D> v;
+    for (int d = 0; d < D; ++d) {
+      v.pos[d] = pos_[d].data();
+      v.vel[d] = vel_[d].data();
+      v.off[d] = off_[d].data();
+      v.cell[d] = cell_[d].data();
+    }
+    v.rho = rho_.data();
+    v.pressure = pressure_.data();
+    v.begin = begin_.data();
+    return v;
+  }
+  DerivView<D> deriv_view() {
+    DerivView<D> v;
+    for (int d = 0; d < D; ++d) {
+      v.acc[d] = acc_[d].data();
+      v.wall_vel[d] = F::laminar ? wall_vel_[d].data() : nullptr;
+    }
+    v.drho = drho_.data();
+    v.visc_max = visc_max_.data();
+    return v;
+  }
+  IntegratorView<D> integrator_view() {
+    IntegratorView<D> v;
+    for (int d = 0; d < D; ++d) {
+      v.pos[d] = pos_[d].data();
+      v.vel[d] = vel_[d].data();
+      v.pos_old[d] = pos_old_[d].empty() ? nullptr : pos_old_[d].data();
+      v.vel_old[d] = vel_old_[d].data();
+      v.pos_new[d] = pos_new_[d].data();
+      v.vel_new[d] = vel_new_[d].data();
+      v.acc[d] = acc_[d].data();
+    }
+    v.rho = rho_.data();
+    v.rho_old = rho_old_.data();
+    v.rho_new = rho_new_.data();
+    v.body = body_.data();
+    v.drho = drho_.data();
+    return v;
+  }
+
+  StepResult choose_step(double dt_cap) {
+    StepReduction zero{0, 0, 0};
+    check(cudaMemcpyAsync(red_.data(), &zero, sizeof zero, cudaMemcpyHostToDevice), "reduction reset");
+    reduce_step<D><<<264, kBlock>>>(deriv_view(), nb_, n_, red_.data());
+    StepReduction r{};
+    check(cudaMemcpy(&r, red_.data(), sizeof r, cudaMemcpyDeviceToHost), "reduction");
+    StepResult res;
+    if (r.non_finite) {
+      res.failure = GuardFailure{"non_finite", "non-finite force or density rate", long(particle_id(r.non_finite - 1)), 0, 0};
+      return res;
+    }
+    float f2, vm;
+    std::memcpy(&f2, &r.max_f2_bits, sizeof f2);
+    std::memcpy(&vm, &r.max_visc_bits, sizeof vm);
+    DtChoice c{cfg_.dt_fixed, DtLimit::kFixed};
+    if (cfg_.dt_fixed <= 0) c = choose_dt(prm_.h, prm_.c0, cfg_.cfl, double(f2), double(vm), nu_max_);
+    res.dt = c.dt;
+    res.limit = c.limit;
+    if (res.dt < prm_.dt_min) {
+      res.failure = GuardFailure{"dt_floor",
+                                 "time step " + std::to_string(res.dt) + " s fell under the floor " +
+                                     std::to_string(prm_.dt_min) + " s (limit: " + to_string(c.limit) + ")",
+                                 -1, res.dt, prm_.dt_min};
+      return res;
+    }
+    if (dt_cap < res.dt) {
+      res.dt = dt_cap;
+      res.limit = DtLimit::kOutputTime;
+    }
+    return res;
+  }
+
+  std::uint32_t particle_id(int sorted_index) const {
+    std::uint32_t id = 0;
+    check(cudaMemcpy(&id, id_.data() + sorted_index, sizeof id, cudaMemcpyDeviceToHost), "id");
+    return id;
+  }
+
+  void reset_guard() {
+    GuardRecord zero{0, 0, 0.f};
+    check(cudaMemcpyAsync(rec_.data(), &zero, sizeof zero, cudaMemcpyHostToDevice), "guard reset");
+  }
+  std::optional<GuardFailure> read_guard() const {
+    GuardRecord g{};
+    check(cudaMemcpy(&g, rec_.data(), sizeof g, cudaMemcpyDeviceToHost), "guard");
+    if (g.code == 0) return std::nullopt;
+    const long pid = long(particle_id(g.particle));
+    if (g.code == 1) return GuardFailure{"non_finite", "non-finite position, velocity or density", pid, 0, 0};
+    if (g.code == 2)
+      return GuardFailure{"density_error",
+                          "|rho/rho0 - 1| = " + std::to_string(g.value) + " exceeds the case's limit " +
+                              std::to_string(cfg_.max_density_error),
+                          pid, g.value, cfg_.max_density_error};
+    return GuardFailure{"left_domain", "particle left the domain (coordinate " + std::to_string(g.value) + " m)", pid,
+                        g.value, 0};
+  }
+
+  StepResult verlet_step(double dt_cap) {
+    sort_and_evaluate();
+    StepResult r = choose_step(dt_cap);
+    if (r.failure) return r;
+    const bool euler = cfg_.verlet_corrector_steps > 0 && (steps_ + 1) % cfg_.verlet_corrector_steps == 0;
+    reset_guard();
+    verlet_update<D><<<blocks_for(n_), kBlock>>>(integrator_view(), guard_, motions_.data(), nb_, n_, t_, r.dt, euler,
+                                                  rec_.data());
+    if (auto f = read_guard()) {
+      r.failure = f;
+      return r;
+    }
+    for (int d = 0; d < D; ++d) {
+      pos_[d].swap(pos_new_[d]);
+      vel_old_[d].swap(vel_[d]);
+      vel_[d].swap(vel_new_[d]);
+    }
+    rho_old_.swap(rho_);
+    rho_.swap(rho_new_);
+    t_ += r.dt;
+    ++steps_;
+    return r;
+  }
+
+  StepResult symplectic_step(double dt_cap) {
+    sort_and_evaluate();
+    StepResult r = choose_step(dt_cap);
+    if (r.failure) return r;
+    symplectic_predict<D><<<blocks_for(n_), kBlock>>>(integrator_view(), guard_, motions_.data(), nb_, n_, t_, r.dt);
+    sort_and_evaluate();
+    reset_guard();
+    symplectic_correct<D><<<blocks_for(n_), kBlock>>>(integrator_view(), guard_, motions_.data(), nb_, n_, t_, r.dt,
+                                                       rec_.data());
+    if (auto f = read_guard()) {
+      for (int d = 0; d < D; ++d) {
+        pos_[d].swap(pos_old_[d]);
+        vel_[d].swap(vel_old_[d]);
+      }
+      rho_.swap(rho_old_);
+      r.failure = f;
+      return r;
+    }
+    for (int d = 0; d < D; ++d) {
+      pos_[d].swap(pos_new_[d]);
+      vel_[d].swap(vel_new_[d]);
+    }
+    rho_.swap(rho_new_);
+    t_ += r.dt;
+    ++steps_;
+    return r;
+  }
+
+  SimulationConfig cfg_;
+  ResolvedParams prm_;
+  PairParams<F> pair_;
+  TaitEos eos_;
+  int device_index_;
+  std::string device_name_;
+  int n_ = 0, nb_ = 0;
+  std::uint32_t nkeys_ = 0;
+  int sort_bits_ = 1;
+  std::array<float, D> gravity_{};
+  DeviceGrid<D> grid_{};
+  GuardParams<D> guard_{};
+  double nu_max_ = 0;
+  double t_ = 0;
+  long steps_ = 0;
+
+  std::array<DeviceArray<double>, D> pos_, pos_old_, pos_new_;
+  std::array<DeviceArray<float>, D> vel_, vel_old_, vel_new_, off_, acc_, wall_vel_;
+  std::array<DeviceArray<int>, D> cell_;
+  DeviceArray<float> rho_, rho_old_, rho_new_, pressure_, drho_, visc_max_;
+  DeviceArray<std::uint8_t> kind_;
+  DeviceArray<std::uint16_t> body_, u16buf_;
+  DeviceArray<std::uint32_t> id_, u32buf_, keys_, keys_sorted_, idx_, perm_, begin_;
+  DeviceArray<double> dbuf_;
+  DeviceArray<float> fbuf_;
+  DeviceArray<unsigned char> sort_temp_;
+  DeviceArray<DeviceMotion> motions_;
+  DeviceArray<StepReduction> red_;
+  DeviceArray<GuardRecord> rec_;
+  mutable DeviceArray<DiagnosticsSums> diag_;
+};
+
+}  // namespace sph::cuda

@@ -1,0 +1,117 @@
+// The CUDA backend against the CPU one (ctest label `gpu`; skipped where no GPU is visible):
+// every feature combination on thousands of random particles, agreeing to float level; a short
+// run compared step by step; positions far from the origin (the precision test, on the GPU).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "../common/test_scenes.hpp"
+#include "sph/engine/run.hpp"
+
+namespace {
+
+#define SKIP_WITHOUT_GPU() \
+  if (!sph::cuda_available()) GTEST_SKIP() << "no CUDA GPU visible"
+
+struct Combo {
+  int dims;
+  sph::KernelType kernel;
+  sph::ViscosityType visc;
+  sph::DensityDiffusionType diff;
+};
+
+std::vector<Combo> all_combos() {
+  std::vector<Combo> v;
+  for (int d : {2, 3})
+    for (auto k : {sph::KernelType::kCubicSpline, sph::KernelType::kWendlandC2})
+      for (auto vi : {sph::ViscosityType::kArtificial, sph::ViscosityType::kLaminar})
+        for (auto df : {sph::DensityDiffusionType::kNone, sph::DensityDiffusionType::kMolteni,
+                        sph::DensityDiffusionType::kFourtakas})
+          v.push_back({d, k, vi, df});
+  return v;
+}
+
+// max |a - b| over max |b|, per array.
+double rel_max_diff(const std::vector<float>& a, const std::vector<float>& b) {
+  double dm = 0, bm = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    dm = std::max(dm, double(std::abs(a[i] - b[i])));
+    bm = std::max(bm, double(std::abs(b[i])));
+  }
+  return bm > 0 ? dm / bm : dm;
+}
+
+TEST(GpuVsCpu, ForcesOfEveryFeatureCombination) {
+  SKIP_WITHOUT_GPU();
+  for (const Combo& cb : all_combos()) {
+    sph::SimulationConfig c = sph::test::random_box_config(cb.dims);
+    c.kernel = cb.kernel;
+    c.viscosity = cb.visc;
+    c.diffusion = cb.diff;
+    const sph::InitialParticles scene = sph::test::random_box_scene(c, 42u + unsigned(cb.dims));
+    const sph::ResolvedParams prm = sph::resolve_params(c, scene);
+    auto cpu = sph::make_cpu_solver(c, prm, scene);
+    auto gpu = sph::make_cuda_solver(c, prm, scene);
+    const sph::ForceSnapshot a = gpu->forces(), b = cpu->forces();
+    ASSERT_EQ(a.n, b.n);
+    const double ea = rel_max_diff(a.acc, b.acc), ed = rel_max_diff(a.drho, b.drho);
+    std::printf("[gpu] %dD kernel %d visc %d diffusion %d: %zu particles, acc %.2e, drho %.2e\n", cb.dims,
+                int(cb.kernel), int(cb.visc), int(cb.diff), a.n, ea, ed);
+    EXPECT_LT(ea, 2e-5) << cb.dims << "D";
+    EXPECT_LT(ed, 2e-5) << cb.dims << "D";
+  }
+}
+
+// Twenty steps of each integrator: the states agree to float level (the pair sums are taken in
+// another order on the GPU, so they differ by round-off, which the steps then carry).
+TEST(GpuVsCpu, StepsAgree) {
+  SKIP_WITHOUT_GPU();
+  for (auto integ : {sph::IntegratorType::kVerlet, sph::IntegratorType::kSymplectic}) {
+    sph::SimulationConfig c = sph::test::random_box_config(2);
+    c.integrator = integ;
+    c.diffusion = sph::DensityDiffusionType::kFourtakas;
+    c.max_density_error = 0.5;
+    const sph::InitialParticles scene = sph::test::random_box_scene(c, 7);
+    const sph::ResolvedParams prm = sph::resolve_params(c, scene);
+    auto cpu = sph::make_cpu_solver(c, prm, scene);
+    auto gpu = sph::make_cuda_solver(c, prm, scene);
+    for (int k = 0; k < 20; ++k) {
+      const auto rc = cpu->step(1e9), rg = gpu->step(1e9);
+      ASSERT_FALSE(rc.failure || rg.failure);
+      EXPECT_NEAR(rg.dt, rc.dt, 1e-5 * rc.dt);
+    }
+    const sph::Frame a = gpu->frame(), b = cpu->frame();
+    double dx = 0, dv = 0;
+    for (std::size_t i = 0; i < 3 * a.n; ++i) {
+      dx = std::max(dx, std::abs(a.pos[i] - b.pos[i]));
+      dv = std::max(dv, double(std::abs(a.vel[i] - b.vel[i])));
+    }
+    std::printf("[gpu] 20 steps (%s): max |dx| %.2e m, max |dv| %.2e m/s\n",
+                integ == sph::IntegratorType::kVerlet ? "Verlet" : "Symplectic", dx, dv);
+    EXPECT_LT(dx, 1e-7);
+    EXPECT_LT(dv, 1e-4);
+    const auto da = gpu->diagnostics(), db = cpu->diagnostics();
+    EXPECT_NEAR(da.kinetic_energy, db.kinetic_energy, 1e-4 * db.kinetic_energy);
+    EXPECT_NEAR(da.max_density_error, db.max_density_error, 1e-4);
+  }
+}
+
+// The precision test of tests/unit/precision_test.cpp on the GPU, and at full size: a 3 m strip
+// at dp = 5e-4 m (60,000 particles) against the short one at the origin.
+TEST(GpuPrecision, ThreeMetreStripTranslates) {
+  SKIP_WITHOUT_GPU();
+  const sph::test::SolverFactory gpu = [](const auto& c, const auto& p, const auto& s) {
+    return sph::make_cuda_solver(c, p, s);
+  };
+  const auto at0 = sph::test::translate_strip(gpu, 0.0, 0.05, 0.05);
+  const auto at1000 = sph::test::translate_strip(gpu, 1000.0, 0.05, 0.05);
+  const auto long_strip = sph::test::translate_strip(gpu, 0.0, 3.0, 0.05);
+  EXPECT_LT(at0.velocity, 5e-5);
+  EXPECT_LT(at1000.velocity, 2 * at0.velocity);
+  EXPECT_LT(long_strip.velocity, 2 * at0.velocity);
+  EXPECT_LT(long_strip.drift, 2 * at0.drift + 1e-9);
+}
+
+}  // namespace
