@@ -15,6 +15,14 @@ target_link_libraries(sph_unit_tests PRIVATE sph::core GTest::gtest_main)
 gtest_discover_tests(sph_unit_tests PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
 
 if(SPH_BUILD_SPEC)
+  # The case format, and sphctl as a user runs it.
+  add_executable(sph_case_file_tests unit/case_file_test.cpp)
+  target_link_libraries(sph_case_file_tests PRIVATE sph::spec GTest::gtest_main)
+  target_compile_definitions(sph_case_file_tests PRIVATE SPH_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+  gtest_discover_tests(sph_case_file_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+  add_test(NAME sphctl.local_run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sphctl_local_run.sh
+           $<TARGET_FILE:sphctl> ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/sphctl_run)
+  set_tests_properties(sphctl.local_run PROPERTIES LABELS integration ENVIRONMENT OMP_NUM_THREADS=1)
   add_subdirectory(validation)
 endif()
 if(SPH_HAVE_CUDA)

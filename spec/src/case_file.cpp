@@ -137,6 +137,7 @@ void set_field(v1::CaseSpec& c, const std::string& path, const std::string& valu
     std::size_t e = path.find_first_of(".[", i);
     const std::string key = path.substr(i, e == std::string::npos ? std::string::npos : e - i);
     if (!key.empty()) {
+      if (cur->is_null()) *cur = json::object();  // a message left at its defaults
       if (!cur->is_object()) throw CaseError({{path, value, "'" + key + "' is not inside a message"}});
       // Accept lowerCamelCase too: the proto name is what to_json prints.
       std::string k = key;

@@ -1,0 +1,139 @@
+// Case files: parsing YAML and JSON, overrides, and every kind of bad input refused with the
+// field's path, the value and the reason.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "sph/spec/case_file.hpp"
+
+namespace {
+
+const char* kGood = R"(
+name: t
+dimensions: 2
+particle_spacing: 0.02
+fluid: { density: 1000, viscosity: { artificial: { alpha: 0.05 } } }
+gravity: { y: -9.81 }
+fluid_blocks: [ { box: { min: { x: 0, y: 0 }, max: { x: 1, y: 0.5 } } } ]
+containers: [ { inner: { min: { x: 0, y: 0 }, max: { x: 1, y: 1 } }, walls: [X_MIN, X_MAX, Y_MIN] } ]
+time: { end_time: 0.1, output_interval: 0.05 }
+)";
+
+// The first error's path for a case with one field changed.
+std::vector<sph::spec::FieldError> errors_with(const std::string& path, const std::string& value) {
+  auto c = sph::spec::parse_case(kGood);
+  sph::spec::set_field(c, path, value);
+  return sph::spec::validate(c);
+}
+
+bool has_error(const std::vector<sph::spec::FieldError>& e, const std::string& path) {
+  for (const auto& x : e)
+    if (x.path == path) return true;
+  return false;
+}
+
+TEST(CaseFile, GoodCaseTranslates) {
+  const auto c = sph::spec::parse_case(kGood);
+  EXPECT_TRUE(sph::spec::validate(c).empty());
+  const sph::SimulationConfig cfg = sph::spec::to_config(c);
+  EXPECT_EQ(cfg.dims, 2);
+  EXPECT_DOUBLE_EQ(cfg.dp, 0.02);
+  EXPECT_EQ(cfg.viscosity, sph::ViscosityType::kArtificial);
+  EXPECT_DOUBLE_EQ(cfg.alpha, 0.05);
+  EXPECT_DOUBLE_EQ(cfg.c0_factor, 10);  // default
+  EXPECT_TRUE(cfg.fluid[0].hydrostatic);  // default with gravity
+  ASSERT_EQ(cfg.containers.size(), 1u);
+  EXPECT_TRUE(cfg.containers[0].sides[0] && cfg.containers[0].sides[1] && cfg.containers[0].sides[2]);
+  EXPECT_FALSE(cfg.containers[0].sides[3]);
+}
+
+TEST(CaseFile, JsonAndCamelCaseAreAccepted) {
+  const auto c = sph::spec::parse_case(
+      R"({"dimensions": 2, "particleSpacing": 0.02, "fluid": {"density": 1000, "soundSpeed": 20,
+          "viscosity": {"laminar": {"kinematicViscosity": 1e-6}}},
+          "fluidBlocks": [{"box": {"min": {}, "max": {"x": 1, "y": 1}}}], "time": {"endTime": 1}})");
+  EXPECT_TRUE(sph::spec::validate(c).empty());
+  EXPECT_EQ(sph::spec::to_config(c).viscosity, sph::ViscosityType::kLaminar);
+}
+
+TEST(CaseFile, SyntaxAndSchemaErrorsNameTheField) {
+  EXPECT_THROW(sph::spec::parse_case("dimensions: [2"), sph::spec::CaseError);
+  EXPECT_THROW(sph::spec::parse_case("- 1\n- 2"), sph::spec::CaseError);
+  try {
+    sph::spec::parse_case("dimensions: 2\nfluid: { densty: 1000 }\n");
+    FAIL() << "an unknown field must be refused";
+  } catch (const sph::spec::CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("densty"), std::string::npos) << e.what();
+  }
+  try {
+    sph::spec::parse_case("dimensions: two\n");
+    FAIL() << "a string for an int must be refused";
+  } catch (const sph::spec::CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("dimensions"), std::string::npos) << e.what();
+  }
+  try {
+    sph::spec::parse_case("smoothing: { kernel: KERNEL_GAUSSIAN }\n");
+    FAIL() << "an unknown enum must be refused";
+  } catch (const sph::spec::CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("kernel"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CaseFile, BadValuesNameFieldValueAndReason) {
+  EXPECT_TRUE(has_error(errors_with("dimensions", "4"), "dimensions"));
+  EXPECT_TRUE(has_error(errors_with("particle_spacing", "-0.01"), "particle_spacing"));
+  EXPECT_TRUE(has_error(errors_with("fluid.density", "0"), "fluid.density"));
+  EXPECT_TRUE(has_error(errors_with("fluid.gamma", "0.5"), "fluid.gamma"));
+  EXPECT_TRUE(has_error(errors_with("fluid.viscosity.artificial.alpha", "-1"), "fluid.viscosity.artificial.alpha"));
+  EXPECT_TRUE(has_error(errors_with("fluid_blocks[0].box.max.y", "0"), "fluid_blocks[0].box.max.y"));
+  EXPECT_TRUE(has_error(errors_with("fluid_blocks[0].box.max.y", "0.01"), "fluid_blocks[0].box.max.y"));  // < dp
+  EXPECT_TRUE(has_error(errors_with("fluid_blocks[0].velocity.z", "1"), "fluid_blocks[0].velocity.z"));   // 2D
+  EXPECT_TRUE(has_error(errors_with("containers[0].walls", "[Z_MIN]"), "containers[0].walls[0]"));
+  EXPECT_TRUE(has_error(errors_with("time.end_time", "0"), "time.end_time"));
+  EXPECT_TRUE(has_error(errors_with("time.cfl", "2"), "time.cfl"));
+  EXPECT_TRUE(has_error(errors_with("stability.max_density_error", "1.5"), "stability.max_density_error"));
+  EXPECT_TRUE(has_error(errors_with("name", "\"a b\""), "name"));
+  EXPECT_TRUE(has_error(errors_with("domain.periodic_x", "true"), "domain.box"));  // periodic needs a box
+  EXPECT_TRUE(has_error(errors_with("gravity.y", "0"), "fluid.sound_speed"));      // c0 cannot be scaled
+  const auto e = errors_with("fluid.density", "-5");
+  ASSERT_FALSE(e.empty());
+  EXPECT_EQ(e[0].to_string(), "fluid.density = -5: must be > 0");
+}
+
+TEST(CaseFile, PeriodicLengthMustFitTheLatticeAndTheSupport) {
+  auto c = sph::spec::parse_case(kGood);
+  sph::spec::set_field(c, "domain.box", "{min: {x: 0, y: -0.5}, max: {x: 0.105, y: 2}}");
+  sph::spec::set_field(c, "domain.periodic_x", "true");
+  const auto e = sph::spec::validate(c);
+  EXPECT_TRUE(has_error(e, "domain.box.max.x")) << (e.empty() ? "" : e[0].to_string());
+}
+
+TEST(CaseFile, ReferencesMustFitTheScene) {
+  EXPECT_TRUE(has_error(errors_with("reference.couette.sample_times", "[0.05]"), "reference.couette"));
+  EXPECT_TRUE(has_error(errors_with("reference.poiseuille.sample_times", "[0.5]"), "reference.poiseuille.sample_times[0]"));
+  EXPECT_TRUE(has_error(errors_with("reference.dam_break_front.data", "[{t: -1, x: 1}]"),
+                        "reference.dam_break_front.data[0].t"));
+}
+
+TEST(CaseFile, ToConfigThrowsWithAllErrors) {
+  auto c = sph::spec::parse_case(kGood);
+  sph::spec::set_field(c, "fluid.density", "-1");
+  sph::spec::set_field(c, "time.end_time", "-1");
+  try {
+    sph::spec::to_config(c);
+    FAIL();
+  } catch (const sph::spec::CaseError& e) {
+    EXPECT_EQ(e.errors().size(), 2u);
+  }
+}
+
+TEST(CaseFile, EveryShippedCaseIsValid) {
+  for (const char* f : {"demo", "dam_break_2d", "dam_break_3d", "hydrostatic_2d", "hydrostatic_3d", "poiseuille_2d",
+                        "couette_2d"}) {
+    const auto c = sph::spec::load_case_file(std::string(SPH_CASES_DIR) + "/" + f + ".yaml");
+    const auto e = sph::spec::validate(c);
+    EXPECT_TRUE(e.empty()) << f << ": " << (e.empty() ? "" : e[0].to_string());
+  }
+}
+
+}  // namespace
