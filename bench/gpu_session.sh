@@ -5,6 +5,7 @@
 set -uo pipefail
 out="${OUT:-gpu-out}"
 mkdir -p "$out"
+out="$(cd "$out" && pwd)"
 what="${1:-all}"
 {
   nvidia-smi --query-gpu=name,memory.total,driver_version,clocks.max.sm --format=csv
@@ -26,9 +27,8 @@ cmake --build "$build" -j 16 > "$out/build.log" 2>&1 || { grep -E "error" -A5 "$
 echo "build ok ($(date +%T))"
 
 if [ "$what" = tests ] || [ "$what" = all ]; then
-  (cd "$build" && timeout 240 ctest -L gpu --output-on-failure > "../../$out/gpu-tests.log" 2>&1)
-  grep -E "tests passed|Failed|\[gpu\]|\[precision\]|validation\]" "$out/gpu-tests.log" | head -80
-  (cd "$build" && ./tests/sph_gpu_tests >> "../../$out/gpu-tests.log" 2>&1) >/dev/null
+  (cd "$build" && timeout 300 ctest -L gpu -V > "$out/gpu-tests.log" 2>&1)
+  grep -E "tests passed|Failed|Failure|\[gpu\]|\[precision\]|validation\] .*(on|error|_max|mean)|Expected|Which is" "$out/gpu-tests.log" | head -90
 fi
 if [ "$what" = bench ] || [ "$what" = all ]; then
   args="${2:-}"

@@ -230,7 +230,7 @@ class CudaSolver final : public Solver {
     permute(body_, u16buf_);
     permute(id_, u32buf_);
     // kind needs no permutation: kind-major order keeps [0, nb) boundary and [nb, n) fluid.
-    cell_begin<<<blocks_for(n_ + 1), kBlock>>>(keys_sorted_.data(), n_, nkeys_, begin_.data());
+    cell_begin<<<blocks_for(long(nkeys_) + 1), kBlock>>>(keys_sorted_.data(), n_, nkeys_, begin_.data());
     OffsetView<D> ov;
     for (int d = 0; d < D; ++d) {
       ov.pos[d] = pos_[d].data();

@@ -71,13 +71,20 @@ __global__ void gather(const std::uint32_t* perm, const T* src, T* dst, int n) {
   if (i < n) dst[i] = src[perm[i]];
 }
 
-// begin[k] = first sorted index with key ≥ k, for every k in [0, nkeys].
+// begin[k] = first sorted index with key ≥ k, for every k in [0, nkeys]: one thread per key, a
+// binary search over the sorted keys. (Filling the gaps between consecutive keys from the
+// particles' side left one thread walking every empty cell of a mostly empty domain: 26 ms a
+// step at 1.3M particles.)
 __global__ inline void cell_begin(const std::uint32_t* keys, int n, std::uint32_t nkeys, std::uint32_t* begin) {
-  const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i > n) return;
-  const std::uint32_t prev = i == 0 ? 0 : keys[i - 1] + 1;
-  const std::uint32_t cur = i == n ? nkeys : keys[i];
-  for (std::uint32_t k = prev; k <= cur && k <= nkeys; ++k) begin[k] = std::uint32_t(i);
+  const std::uint32_t k = blockIdx.x * blockDim.x + threadIdx.x;
+  if (k > nkeys) return;
+  int lo = 0, hi = n;
+  while (lo < hi) {
+    const int mid = (lo + hi) >> 1;
+    if (keys[mid] < k) lo = mid + 1;
+    else hi = mid;
+  }
+  begin[k] = std::uint32_t(lo);
 }
 
 template <int D>
