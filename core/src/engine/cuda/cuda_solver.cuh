@@ -99,6 +99,8 @@ class CudaSolver final : public Solver {
     idx_.resize(n_);
     perm_.resize(n_);
     pressure_.resize(n_);
+    near_.resize(n_);
+    state_.resize(n_);
     rho_new_.resize(n_);
     drho_.resize(n_);
     visc_max_.resize(n_);
@@ -237,8 +239,11 @@ class CudaSolver final : public Solver {
       ov.off[d] = off_[d].data();
       ov.cell[d] = cell_[d].data();
     }
+    for (int d = 0; d < D; ++d) ov.vel[d] = vel_[d].data();
     ov.rho = rho_.data();
     ov.pressure = pressure_.data();
+    ov.near = near_.data();
+    ov.state = state_.data();
     offsets_and_pressure<D><<<blocks_for(n_), kBlock>>>(grid_, ov, eos_, n_);
     sv = state_view();
     const DerivView<D> dv = deriv_view();
@@ -260,6 +265,8 @@ class CudaSolver final : public Solver {
     }
     v.rho = rho_.data();
     v.pressure = pressure_.data();
+    v.near = near_.data();
+    v.state = state_.data();
     v.begin = begin_.data();
     return v;
   }
@@ -421,6 +428,7 @@ class CudaSolver final : public Solver {
   std::array<DeviceArray<float>, D> vel_, vel_old_, vel_new_, off_, acc_, wall_vel_;
   std::array<DeviceArray<int>, D> cell_;
   DeviceArray<float> rho_, rho_old_, rho_new_, pressure_, drho_, visc_max_;
+  DeviceArray<float4> near_, state_;
   DeviceArray<std::uint8_t> kind_;
   DeviceArray<std::uint16_t> body_, u16buf_;
   DeviceArray<std::uint32_t> id_, u32buf_, keys_, keys_sorted_, idx_, perm_, begin_;

@@ -32,6 +32,8 @@ struct DeviceGrid {
 
 // Raw pointers of the particle state a kernel reads (STYLE.md #5: one view, not dozens of
 // positional arguments).
+// `near` and `state` pack what a pair needs of a neighbour into two 16-byte loads:
+// near = (offset x, y, z, pressure), state = (velocity x, y, z, density); z is 0 in 2D.
 template <int D>
 struct StateView {
   const double* pos[D];
@@ -40,6 +42,8 @@ struct StateView {
   const float* pressure;
   const float* off[D];
   const int* cell[D];
+  const float4* near;
+  const float4* state;
   const std::uint32_t* begin;  // 2·cells + 1
 };
 
@@ -90,24 +94,34 @@ __global__ inline void cell_begin(const std::uint32_t* keys, int n, std::uint32_
 template <int D>
 struct OffsetView {
   const double* pos[D];
+  const float* vel[D];
   const float* rho;
   float* off[D];
   int* cell[D];
   float* pressure;
+  float4* near;
+  float4* state;
 };
 
-// Cell-relative offsets (see cell_list.hpp) and pressure from the EOS.
+// Cell-relative offsets (see cell_list.hpp), pressure from the EOS, and the packed copies.
 template <int D>
 __global__ void offsets_and_pressure(DeviceGrid<D> g, OffsetView<D> v, TaitEos eos, int n) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
+  float o[3] = {0.f, 0.f, 0.f}, u[3] = {0.f, 0.f, 0.f};
   for (int d = 0; d < D; ++d) {
     const double x = v.pos[d][i];
     const int c = g.coord(d, x);
     v.cell[d][i] = c;
-    v.off[d][i] = float(x - (g.origin[d] + c * g.cell_size[d]));
+    o[d] = float(x - (g.origin[d] + c * g.cell_size[d]));
+    v.off[d][i] = o[d];
+    u[d] = v.vel[d][i];
   }
-  v.pressure[i] = eos.pressure(v.rho[i]);
+  const float rho = v.rho[i];
+  const float p = eos.pressure(rho);
+  v.pressure[i] = p;
+  v.near[i] = make_float4(o[0], o[1], o[2], p);
+  v.state[i] = make_float4(u[0], u[1], u[2], rho);
 }
 
 // Visits the neighbour cells of cell `c`: visit(lin, shift) with shift[d] = -δ_d·cell_size_d.
@@ -188,15 +202,19 @@ __global__ void boundary_pass(DeviceGrid<F::dim> g, StateView<F::dim> s, PairPar
   for_each_neighbour_cell<D>(g, c, [&](int lin, const float* shift) {
     const std::uint32_t b0 = s.begin[fluid_base + lin], b1 = s.begin[fluid_base + lin + 1];
     for (std::uint32_t b = b0; b < b1; ++b) {
+      const float4 nbp = __ldg(&s.near[b]);
+      const float nbo[3] = {nbp.x, nbp.y, nbp.z};
       Vec<D> r;
       float r2 = 0.f;
       for (int d = 0; d < D; ++d) {
-        r[d] = oa[d] + shift[d] - s.off[d][b];
+        r[d] = oa[d] + shift[d] - nbo[d];
         r2 += r[d] * r[d];
       }
       if (r2 >= support2) continue;
+      const float4 st = __ldg(&s.state[b]);
+      const float stv[3] = {st.x, st.y, st.z};
       Vec<D> vb;
-      for (int d = 0; d < D; ++d) vb[d] = s.vel[d][b];
+      for (int d = 0; d < D; ++d) vb[d] = stv[d];
       drho += boundary_fluid_pair<F>(prm, r, r2, va - vb);
       if constexpr (F::laminar) no_slip_pair<F>(prm, r2, vb, ns);
     }
@@ -234,17 +252,21 @@ __global__ void fluid_pass(DeviceGrid<F::dim> g, StateView<F::dim> s, PairParams
       const std::uint32_t b0 = s.begin[key], b1 = s.begin[key + 1];
       const bool b_fluid = kind == 1;
       for (std::uint32_t b = b0; b < b1; ++b) {
+        const float4 nb = __ldg(&s.near[b]);
+        const float nbo[3] = {nb.x, nb.y, nb.z};
         Vec<D> r;
         float r2 = 0.f;
         for (int d = 0; d < D; ++d) {
-          r[d] = oa[d] + shift[d] - s.off[d][b];
+          r[d] = oa[d] + shift[d] - nbo[d];
           r2 += r[d] * r[d];
         }
         if (r2 >= support2 || int(b) == a) continue;
+        const float4 st = __ldg(&s.state[b]);
+        const float stv[3] = {st.x, st.y, st.z};
         ParticleState<D> sb;
-        for (int d = 0; d < D; ++d) sb.vel[d] = s.vel[d][b];
-        sb.rho = s.rho[b];
-        sb.pressure = s.pressure[b];
+        for (int d = 0; d < D; ++d) sb.vel[d] = stv[d];
+        sb.rho = st.w;
+        sb.pressure = nb.w;
         if constexpr (F::laminar) {
           if (!b_fluid) {
             Vec<D> vw;
