@@ -27,7 +27,7 @@ cmake --build "$build" -j 16 > "$out/build.log" 2>&1 || { grep -E "error" -A5 "$
 echo "build ok ($(date +%T))"
 
 if [ "$what" = tests ] || [ "$what" = all ]; then
-  (cd "$build" && timeout 300 ctest -L gpu -V > "$out/gpu-tests.log" 2>&1)
+  (cd "$build" && timeout "${SPH_TEST_TIMEOUT:-300}" ctest -L gpu -V > "$out/gpu-tests.log" 2>&1)
   grep -E "tests passed|Failed|Failure|\[gpu\]|\[precision\]|validation\] .*(on|error|_max|mean)|Expected|Which is" "$out/gpu-tests.log" | head -90
 fi
 if [ "$what" = bench ] || [ "$what" = all ]; then
@@ -35,7 +35,7 @@ if [ "$what" = bench ] || [ "$what" = all ]; then
   if [ -n "$args" ] && [ -f "$args" ]; then
     while read -r line; do
       [ -z "$line" ] && continue
-      timeout 300 "$build/bench/sph_bench_dam_break" $line --device cuda 2>&1 | tail -1 | tee -a "$out/bench.log"
+      timeout "${SPH_BENCH_TIMEOUT:-300}" "$build/bench/sph_bench_dam_break" $line --device cuda 2>&1 | tail -1 | tee -a "$out/bench.log"
     done < "$args"
   fi
 fi

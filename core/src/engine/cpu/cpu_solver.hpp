@@ -7,6 +7,7 @@
 
 #include "sph/engine/cell_list.hpp"
 #include "sph/engine/cpu/interaction_loop.hpp"
+#include "sph/engine/guard.hpp"
 #include "sph/engine/pair_params.hpp"
 #include "sph/engine/particles.hpp"
 #include "sph/engine/solver.hpp"
@@ -150,8 +151,7 @@ class CpuSolver final : public Solver {
     }
     StepResult r;
     if (bad >= 0) {
-      r.failure = GuardFailure{"non_finite", "non-finite force or density rate", long(s_.id[bad]),
-                               0, 0};
+      r.failure = guard::non_finite_rate(long(s_.id[bad]));
       return r;
     }
     DtChoice c{cfg_.dt_fixed, DtLimit::kFixed};
@@ -159,10 +159,7 @@ class CpuSolver final : public Solver {
     r.limit = c.limit;
     r.dt = c.dt;
     if (r.dt < prm_.dt_min) {
-      r.failure = GuardFailure{"dt_floor",
-                               "time step " + std::to_string(r.dt) + " s fell under the floor " +
-                                   std::to_string(prm_.dt_min) + " s (limit: " + to_string(c.limit) + ")",
-                               -1, r.dt, prm_.dt_min};
+      r.failure = guard::dt_floor(r.dt, prm_.dt_min, c.limit);
       return r;
     }
     if (dt_cap < r.dt) {
@@ -231,14 +228,9 @@ class CpuSolver final : public Solver {
     }
     if (bad < 0) return std::nullopt;
     const long pid = long(s_.id[bad]);
-    if (what == 1) return GuardFailure{"non_finite", "non-finite position, velocity or density", pid, 0, 0};
-    if (what == 2)
-      return GuardFailure{"density_error",
-                          "|rho/rho0 - 1| = " + std::to_string(value) + " exceeds the case's limit " +
-                              std::to_string(cfg_.max_density_error),
-                          pid, value, cfg_.max_density_error};
-    return GuardFailure{"left_domain", "particle left the domain (coordinate " + std::to_string(value) + " m)",
-                        pid, value, 0};
+    if (what == 1) return guard::non_finite_state(pid);
+    if (what == 2) return guard::density_error(pid, value, cfg_.max_density_error);
+    return guard::left_domain(pid, value);
   }
 
   void ensure_alt() {

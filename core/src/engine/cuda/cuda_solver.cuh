@@ -12,6 +12,7 @@
 #include "device_array.cuh"
 #include "kernels.cuh"
 #include "sph/engine/cell_list.hpp"
+#include "sph/engine/guard.hpp"
 #include "sph/engine/particles.hpp"
 #include "sph/engine/solver.hpp"
 #include "sph/engine/pair_params.hpp"
@@ -307,7 +308,7 @@ class CudaSolver final : public Solver {
     check(cudaMemcpy(&r, red_.data(), sizeof r, cudaMemcpyDeviceToHost), "reduction");
     StepResult res;
     if (r.non_finite) {
-      res.failure = GuardFailure{"non_finite", "non-finite force or density rate", long(particle_id(r.non_finite - 1)), 0, 0};
+      res.failure = guard::non_finite_rate(long(particle_id(r.non_finite - 1)));
       return res;
     }
     float f2, vm;
@@ -318,10 +319,7 @@ class CudaSolver final : public Solver {
     res.dt = c.dt;
     res.limit = c.limit;
     if (res.dt < prm_.dt_min) {
-      res.failure = GuardFailure{"dt_floor",
-                                 "time step " + std::to_string(res.dt) + " s fell under the floor " +
-                                     std::to_string(prm_.dt_min) + " s (limit: " + to_string(c.limit) + ")",
-                                 -1, res.dt, prm_.dt_min};
+      res.failure = guard::dt_floor(res.dt, prm_.dt_min, c.limit);
       return res;
     }
     if (dt_cap < res.dt) {
@@ -346,14 +344,9 @@ class CudaSolver final : public Solver {
     check(cudaMemcpy(&g, rec_.data(), sizeof g, cudaMemcpyDeviceToHost), "guard");
     if (g.code == 0) return std::nullopt;
     const long pid = long(particle_id(g.particle));
-    if (g.code == 1) return GuardFailure{"non_finite", "non-finite position, velocity or density", pid, 0, 0};
-    if (g.code == 2)
-      return GuardFailure{"density_error",
-                          "|rho/rho0 - 1| = " + std::to_string(g.value) + " exceeds the case's limit " +
-                              std::to_string(cfg_.max_density_error),
-                          pid, g.value, cfg_.max_density_error};
-    return GuardFailure{"left_domain", "particle left the domain (coordinate " + std::to_string(g.value) + " m)", pid,
-                        g.value, 0};
+    if (g.code == 1) return guard::non_finite_state(pid);
+    if (g.code == 2) return guard::density_error(pid, g.value, cfg_.max_density_error);
+    return guard::left_domain(pid, g.value);
   }
 
   StepResult verlet_step(double dt_cap) {

@@ -129,54 +129,24 @@ template <int D, class Visit>
 __device__ __forceinline__ void for_each_neighbour_cell(const DeviceGrid<D>& g, const int* c, Visit&& visit) {
   int nb[D];
   float shift[D];
-  if constexpr (D == 2) {
-    for (int dy = -1; dy <= 1; ++dy) {
-      int cy = c[1] + dy;
-      if (cy < 0 || cy >= g.n[1]) {
-        if (!g.periodic[1]) continue;
-        cy = cy < 0 ? cy + g.n[1] : cy - g.n[1];
-      }
-      nb[1] = cy;
-      shift[1] = -float(dy * g.cell_size[1]);
-      for (int dx = -1; dx <= 1; ++dx) {
-        int cx = c[0] + dx;
-        if (cx < 0 || cx >= g.n[0]) {
-          if (!g.periodic[0]) continue;
-          cx = cx < 0 ? cx + g.n[0] : cx - g.n[0];
-        }
-        nb[0] = cx;
-        shift[0] = -float(dx * g.cell_size[0]);
-        visit(g.linear(nb), shift);
-      }
+  // Sets axis d to the neighbour at offset delta; false when it lies past a closed edge.
+  auto axis = [&](int d, int delta) {
+    int cc = c[d] + delta;
+    if (cc < 0 || cc >= g.n[d]) {
+      if (!g.periodic[d]) return false;
+      cc = cc < 0 ? cc + g.n[d] : cc - g.n[d];
     }
-  } else {
-    for (int dz = -1; dz <= 1; ++dz) {
-      int cz = c[2] + dz;
-      if (cz < 0 || cz >= g.n[2]) {
-        if (!g.periodic[2]) continue;
-        cz = cz < 0 ? cz + g.n[2] : cz - g.n[2];
-      }
-      nb[2] = cz;
-      shift[2] = -float(dz * g.cell_size[2]);
-      for (int dy = -1; dy <= 1; ++dy) {
-        int cy = c[1] + dy;
-        if (cy < 0 || cy >= g.n[1]) {
-          if (!g.periodic[1]) continue;
-          cy = cy < 0 ? cy + g.n[1] : cy - g.n[1];
-        }
-        nb[1] = cy;
-        shift[1] = -float(dy * g.cell_size[1]);
-        for (int dx = -1; dx <= 1; ++dx) {
-          int cx = c[0] + dx;
-          if (cx < 0 || cx >= g.n[0]) {
-            if (!g.periodic[0]) continue;
-            cx = cx < 0 ? cx + g.n[0] : cx - g.n[0];
-          }
-          nb[0] = cx;
-          shift[0] = -float(dx * g.cell_size[0]);
-          visit(g.linear(nb), shift);
-        }
-      }
+    nb[d] = cc;
+    shift[d] = -float(delta * g.cell_size[d]);
+    return true;
+  };
+  const int dz_lo = D == 3 ? -1 : 0, dz_hi = D == 3 ? 1 : 0;
+  for (int dz = dz_lo; dz <= dz_hi; ++dz) {
+    if (D == 3 && !axis(D - 1, dz)) continue;
+    for (int dy = -1; dy <= 1; ++dy) {
+      if (!axis(1, dy)) continue;
+      for (int dx = -1; dx <= 1; ++dx)
+        if (axis(0, dx)) visit(g.linear(nb), static_cast<const float*>(shift));
     }
   }
 }

@@ -1,0 +1,32 @@
+#pragma once
+// The stability guard's verdicts, worded once for every backend.
+#include <string>
+
+#include "sph/engine/solver.hpp"
+#include "sph/physics/time_step.hpp"
+
+namespace sph::guard {
+
+inline GuardFailure non_finite_rate(long particle) {
+  return {"non_finite", "non-finite force or density rate", particle, 0, 0};
+}
+inline GuardFailure non_finite_state(long particle) {
+  return {"non_finite", "non-finite position, velocity or density", particle, 0, 0};
+}
+inline GuardFailure dt_floor(double dt, double floor, DtLimit limit) {
+  return {"dt_floor",
+          "time step " + std::to_string(dt) + " s fell under the floor " + std::to_string(floor) +
+              " s (limit: " + to_string(limit) + ")",
+          -1, dt, floor};
+}
+inline GuardFailure density_error(long particle, double value, double limit) {
+  return {"density_error",
+          "|rho/rho0 - 1| = " + std::to_string(value) + " exceeds the case's limit " + std::to_string(limit), particle,
+          value, limit};
+}
+inline GuardFailure left_domain(long particle, double coordinate) {
+  return {"left_domain", "particle left the domain (coordinate " + std::to_string(coordinate) + " m)", particle,
+          coordinate, 0};
+}
+
+}  // namespace sph::guard
