@@ -35,7 +35,7 @@ if [ "$what" = bench ] || [ "$what" = all ]; then
   if [ -n "$args" ] && [ -f "$args" ]; then
     while read -r line; do
       [ -z "$line" ] && continue
-      timeout "${SPH_BENCH_TIMEOUT:-300}" "$build/bench/sph_bench_dam_break" $line --device cuda 2>&1 | tail -1 | tee -a "$out/bench.log"
+      timeout "${SPH_BENCH_TIMEOUT:-300}" "$build/bench/sph_bench_dam_break" $line --device cuda 2>&1 | tail -n +2 | tee -a "$out/bench.log"
     done < "$args"
   fi
 fi

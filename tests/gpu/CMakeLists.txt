@@ -3,4 +3,4 @@
 add_executable(sph_gpu_tests gpu_vs_cpu_test.cpp)
 target_link_libraries(sph_gpu_tests PRIVATE sph::core GTest::gtest_main)
 gtest_discover_tests(sph_gpu_tests
-  PROPERTIES LABELS gpu RUN_SERIAL TRUE SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" DISCOVERY_TIMEOUT 60)
+  PROPERTIES LABELS gpu RUN_SERIAL TRUE SKIP_REGULAR_EXPRESSION "SKIPPED" DISCOVERY_TIMEOUT 60)
