@@ -14,5 +14,5 @@ gtest_discover_tests(sph_validation_tests
 if(SPH_HAVE_CUDA)
   gtest_discover_tests(sph_validation_tests TEST_PREFIX "gpu."
     PROPERTIES LABELS gpu ENVIRONMENT SPH_TEST_DEVICE=cuda RUN_SERIAL TRUE TIMEOUT 1800
-               SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" DISCOVERY_TIMEOUT 60)
+               SKIP_REGULAR_EXPRESSION "SKIPPED" DISCOVERY_TIMEOUT 60)
 endif()
