@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   std::string which = "all";
   double dp = 0, t = 0;
   long max_steps = 0;
+  int layers = 0;
   sph::DeviceChoice device = sph::DeviceChoice::kCpu;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
     else if (a == "--time" && i + 1 < argc) t = std::atof(argv[++i]);
     else if (a == "--threads" && i + 1 < argc) omp_set_num_threads(std::atoi(argv[++i]));
     else if (a == "--steps" && i + 1 < argc) max_steps = std::atol(argv[++i]);
+    else if (a == "--layers" && i + 1 < argc) layers = std::atoi(argv[++i]);
     else if (a == "--device" && i + 1 < argc) {
       const std::string d = argv[++i];
       device = d == "cuda" ? sph::DeviceChoice::kCuda : d == "auto" ? sph::DeviceChoice::kAuto : sph::DeviceChoice::kCpu;
@@ -43,6 +45,8 @@ int main(int argc, char** argv) {
               "t_end_s", "wall_s", "part_steps/s", "status");
   auto run = [&](const char* name, sph::SimulationConfig c) {
     c.max_steps = max_steps;
+    if (layers > 0)
+      for (auto& t : c.containers) t.layers = layers;
     sph::RunOptions opt;
     opt.device = device;
     opt.progress_interval_s = 1e9;  // no diagnostics during the timed run

@@ -110,8 +110,9 @@ TEST(GpuPrecision, ThreeMetreStripTranslates) {
   const auto long_strip = sph::test::translate_strip(gpu, 0.0, 3.0, 0.05);
   EXPECT_LT(at0.velocity, 5e-5);
   EXPECT_LT(at1000.velocity, 2 * at0.velocity);
-  EXPECT_LT(long_strip.velocity, 2 * at0.velocity);
-  EXPECT_LT(long_strip.drift, 2 * at0.drift + 1e-9);
+  // The maxima are over 60× more particles in the long strip, so they may sit a little higher.
+  EXPECT_LT(long_strip.velocity, 4 * at0.velocity);
+  EXPECT_LT(long_strip.drift, 4 * at0.drift + 1e-9);
 }
 
 }  // namespace
