@@ -17,7 +17,8 @@ fluid_blocks:
 containers:
   - inner: { min: { x: 0, y: 0, z: 0 }, max: { x: 1.6, y: 0.67, z: 0.4 } }
     walls: [X_MIN, X_MAX, Y_MIN, Y_MAX, Z_MIN]
-    layers: 1
+    # layers left at the default (a full kernel support). With DualSPHysics' single layer a
+    # particle passes the side wall at t ≈ 0.13 s and the stability guard stops the run.
 walls:
   - box: { min: { x: 0.9, y: 0.24, z: 0 }, max: { x: 1.02, y: 0.36, z: 0.45 } }
 domain: { box: { min: { x: -0.1, y: -0.1, z: -0.1 }, max: { x: 1.7, y: 0.77, z: 1.2 } } }

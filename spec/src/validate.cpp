@@ -1,5 +1,6 @@
 // Field-by-field validation of a CaseSpec, and its translation to the engine's configuration.
 // The limits here are the ones proto/sph/v1/case.proto documents.
+#include <algorithm>
 #include <cmath>
 #include <regex>
 #include <sstream>
@@ -134,6 +135,41 @@ std::vector<FieldError> validate(const v1::CaseSpec& c) {
     }
     if (t.layers() < 0 || t.layers() > 20) k.range(p + ".layers", t.layers(), 0, 20);
   }
+  // Fluid inside a wall would start with overlapping particles and blow up at the first step.
+  auto overlap = [&](const v1::Box& a, const v1::Box& b) {
+    const double alo[3] = {a.min().x(), a.min().y(), a.min().z()}, ahi[3] = {a.max().x(), a.max().y(), a.max().z()};
+    const double blo[3] = {b.min().x(), b.min().y(), b.min().z()}, bhi[3] = {b.max().x(), b.max().y(), b.max().z()};
+    const double tol = 1e-9 * std::max(1.0, dpv);
+    for (int d = 0; d < ndim; ++d)
+      if (!(alo[d] < bhi[d] - tol && blo[d] < ahi[d] - tol)) return false;
+    return true;
+  };
+  for (int i = 0; i < c.fluid_blocks_size(); ++i) {
+    const auto& fb = c.fluid_blocks(i).box();
+    const std::string p = "fluid_blocks[" + std::to_string(i) + "].box";
+    for (int j = 0; j < c.walls_size(); ++j)
+      if (overlap(fb, c.walls(j).box()))
+        k.fail(p, "", "overlaps walls[" + std::to_string(j) + "].box: fluid and wall particles would sit on each other");
+    for (int j = 0; j < c.containers_size(); ++j) {
+      const auto& in = c.containers(j).inner();
+      const double flo[3] = {fb.min().x(), fb.min().y(), fb.min().z()}, fhi[3] = {fb.max().x(), fb.max().y(), fb.max().z()};
+      const double ilo[3] = {in.min().x(), in.min().y(), in.min().z()}, ihi[3] = {in.max().x(), in.max().y(), in.max().z()};
+      const char* ax[3] = {"x", "y", "z"};
+      if (!overlap(fb, in)) continue;
+      for (int side : c.containers(j).walls()) {
+        if (side < v1::X_MIN || side > v1::Z_MAX) continue;
+        const int d = (side - 1) / 2;
+        if (d >= ndim) continue;
+        const bool low = (side - 1) % 2 == 0;
+        const double tol = 1e-9 * std::max(1.0, dpv);
+        if (low ? flo[d] < ilo[d] - tol : fhi[d] > ihi[d] + tol)
+          k.fail(p + (low ? ".min." : ".max.") + ax[d], num(low ? flo[d] : fhi[d]),
+                 "reaches into the wall of containers[" + std::to_string(j) + "] (" + v1::Side_Name(v1::Side(side)) +
+                     " at " + num(low ? ilo[d] : ihi[d]) + " m)");
+      }
+    }
+  }
+
   const auto& dom = c.domain();
   const bool any_periodic = dom.periodic_x() || dom.periodic_y() || dom.periodic_z();
   if (c.has_domain() && dom.has_box()) k.box("domain.box", true, dom.box(), ndim, dpv);

@@ -115,6 +115,15 @@ TEST(CaseFile, ReferencesMustFitTheScene) {
                         "reference.dam_break_front.data[0].t"));
 }
 
+TEST(CaseFile, FluidMustNotOverlapWalls) {
+  EXPECT_TRUE(has_error(errors_with("fluid_blocks[0].box.min.x", "-0.2"), "fluid_blocks[0].box.min.x"));
+  auto c = sph::spec::parse_case(kGood);
+  sph::spec::set_field(c, "walls[0].box", "{min: {x: 0.4, y: 0.2}, max: {x: 0.6, y: 0.4}}");
+  EXPECT_TRUE(has_error(sph::spec::validate(c), "fluid_blocks[0].box"));
+  sph::spec::set_field(c, "walls[0].box", "{min: {x: 0.4, y: 0.5}, max: {x: 0.6, y: 0.7}}");  // touching only
+  EXPECT_FALSE(has_error(sph::spec::validate(c), "fluid_blocks[0].box"));
+}
+
 TEST(CaseFile, ToConfigThrowsWithAllErrors) {
   auto c = sph::spec::parse_case(kGood);
   sph::spec::set_field(c, "fluid.density", "-1");
