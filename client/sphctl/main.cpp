@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> sets;
   bool local = false, json = false, plain = false;
   std::string device = "auto";
+  int threads = 0;
 
   auto* run = app.add_subcommand("run", "Run a case");
   run->add_option("case", case_path, "Case file (YAML or JSON)")->required();
@@ -65,6 +66,7 @@ int main(int argc, char** argv) {
   run->add_flag("--plain", plain, "Plain progress lines even on a terminal");
   run->add_option("--device", device, "auto (GPU when present), cpu or cuda")
       ->check(CLI::IsMember({"auto", "cpu", "cuda"}));
+  run->add_option("--threads", threads, "CPU threads (0: all)")->check(CLI::Range(0, 1024));
 
   auto* val = app.add_subcommand("validate", "Check a case file and print what is wrong");
   val->add_option("case", case_path, "Case file (YAML or JSON)")->required();
@@ -99,6 +101,7 @@ int main(int argc, char** argv) {
     sph::RunOptions opt;
     opt.out_dir = out_dir;
     opt.cancel = &g_cancel;
+    opt.threads = threads;
     opt.device = device == "cpu" ? sph::DeviceChoice::kCpu
                  : device == "cuda" ? sph::DeviceChoice::kCuda : sph::DeviceChoice::kAuto;
     const sph::RunSummary s = sph::run_case(cfg, opt, &display);

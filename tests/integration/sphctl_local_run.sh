@@ -48,6 +48,19 @@ grep -q "stopped by: density_error" "$work/guard.out" || fail "guard limit not r
 grep -q '"limit": "density_error"' "$work/guard/summary.json" || fail "guard not in summary"
 ! grep -qi nan "$work/guard/summary.json" || fail "NaN in the summary"
 
-# 5. validate.
+# 5. Ctrl-C stops a run cleanly: exit 1, status cancelled, the summary and frames kept.
+"$sphctl" run --local "$cases/demo.yaml" --out "$work/cancel" --threads 1 > "$work/cancel.out" 2>&1 &
+pid=$!
+for _ in $(seq 50); do [ -s "$work/cancel/frames.xdmf" ] && break; sleep 0.1; done
+sleep 0.5
+kill -INT $pid
+set +e
+wait $pid; rc=$?
+set -e
+[ $rc -eq 1 ] || fail "cancel exit code $rc"
+grep -q '"status": "cancelled"' "$work/cancel/summary.json" || fail "cancelled run has no summary"
+grep -q "<Grid Name=\"step" "$work/cancel/frames.xdmf" || fail "cancelled run lost its frames"
+
+# 6. validate.
 "$sphctl" validate "$cases/couette_2d.yaml" | grep -q "valid" || fail "validate"
 echo "1 passed, 0 failed"

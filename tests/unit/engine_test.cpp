@@ -161,6 +161,58 @@ TEST(Engine, GuardStopsParticlesLeavingTheDomain) {
   EXPECT_NEAR(s.t_end, 0.2 / 5, 0.02);
 }
 
+// A piston (a wall block with motion) moves exactly as prescribed, starts and stops on time, and
+// pushes the fluid ahead of it: the fluid's momentum grows along the piston's motion.
+TEST(Engine, PistonMovesAsPrescribedAndPushesFluid) {
+  sph::SimulationConfig c;
+  c.dims = 2;
+  c.dp = 0.01;
+  c.c0 = 20;
+  c.alpha = 0.1;
+  c.gravity = {0, 0, 0};
+  sph::FluidBlock f;
+  f.box.min = {0.05, 0, 0};
+  f.box.max = {0.4, 0.1, 0};
+  f.hydrostatic = false;
+  c.fluid.push_back(f);
+  sph::WallBlock piston;
+  piston.box.min = {0.0, 0.0, 0};
+  piston.box.max = {0.03, 0.1, 0};
+  piston.moving = true;
+  piston.motion.velocity = {0.5, 0, 0};
+  piston.motion.start_time = 0.01;
+  piston.motion.stop_time = 0.05;
+  c.walls.push_back(piston);
+  sph::Container channel;
+  channel.inner.min = {0.0, 0.0, 0};
+  channel.inner.max = {1.0, 0.1, 0};
+  channel.sides = {false, false, true, true, false, false};
+  c.containers.push_back(channel);
+  c.domain.min = {-0.1, -0.1, 0};
+  c.domain.max = {1.1, 0.2, 0};
+  c.end_time = 0.08;
+  c.output_interval = 0;
+  const sph::InitialParticles scene = sph::build_scene(c, sph::smoothing_length(2, c.dp, c.coefh), c.c0);
+  const sph::ResolvedParams prm = sph::resolve_params(c, scene);
+  auto solver = sph::make_cpu_solver(c, prm, scene);
+  while (solver->time() < c.end_time) ASSERT_FALSE(solver->step(c.end_time - solver->time()).failure);
+  const sph::Frame fr = solver->frame();
+  double px = 0;
+  int moved = 0;
+  for (std::size_t i = 0; i < fr.n; ++i) {
+    if (scene.body[i] == 1) {
+      // 0.5 m/s for 0.04 s: 0.02 m, whatever the steps.
+      EXPECT_NEAR(fr.pos[3 * i] - scene.pos[i][0], 0.02, 1e-12);
+      EXPECT_EQ(fr.vel[3 * i], 0.f);  // stopped at t = 0.05
+      ++moved;
+    } else if (fr.kind[i] == 1) {
+      px += fr.vel[3 * i];
+    }
+  }
+  EXPECT_EQ(moved, 3 * 10);
+  EXPECT_GT(px, 0.0);
+}
+
 TEST(Engine, FramesRoundTripAndXdmf) {
   auto c = periodic_box(2, sph::ViscosityType::kLaminar, sph::IntegratorType::kVerlet);
   c.end_time = 0.004;

@@ -8,6 +8,8 @@
 #include <limits>
 #include <memory>
 #include <set>
+
+#include <omp.h>
 #include <stdexcept>
 
 #include "sph/analysis/reference_check.hpp"
@@ -78,6 +80,8 @@ ResolvedParams resolve_params(const SimulationConfig& cfg, const InitialParticle
 }
 
 RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObserver* obs) {
+  // nthreads-var is per calling thread in OpenMP, so this does not touch other runs' threads.
+  if (opt.threads > 0) omp_set_num_threads(opt.threads);
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   auto wall = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
