@@ -7,6 +7,7 @@ add_library(sph_core
   src/engine/run.cpp
   src/analysis/reference_check.cpp
   src/io/frame_writer.cpp
+  src/io/checkpoint.cpp
   src/io/summary_json.cpp
 )
 add_library(sph::core ALIAS sph_core)

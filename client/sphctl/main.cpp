@@ -56,6 +56,8 @@ int main(int argc, char** argv) {
   bool local = false, json = false, plain = false;
   std::string device = "auto";
   int threads = 0;
+  double checkpoint_every = 0;
+  bool resume = false;
 
   auto* run = app.add_subcommand("run", "Run a case");
   run->add_option("case", case_path, "Case file (YAML or JSON)")->required();
@@ -67,6 +69,9 @@ int main(int argc, char** argv) {
   run->add_option("--device", device, "auto (GPU when present), cpu or cuda")
       ->check(CLI::IsMember({"auto", "cpu", "cuda"}));
   run->add_option("--threads", threads, "CPU threads (0: all)")->check(CLI::Range(0, 1024));
+  run->add_option("--checkpoint-every", checkpoint_every, "Write DIR/checkpoint.h5 every this many wall seconds")
+      ->check(CLI::NonNegativeNumber);
+  run->add_flag("--resume", resume, "Go on from DIR/checkpoint.h5 if there is one");
 
   auto* val = app.add_subcommand("validate", "Check a case file and print what is wrong");
   val->add_option("case", case_path, "Case file (YAML or JSON)")->required();
@@ -102,6 +107,8 @@ int main(int argc, char** argv) {
     opt.out_dir = out_dir;
     opt.cancel = &g_cancel;
     opt.threads = threads;
+    opt.checkpoint_interval_s = checkpoint_every;
+    opt.resume = resume;
     opt.device = device == "cpu" ? sph::DeviceChoice::kCpu
                  : device == "cuda" ? sph::DeviceChoice::kCuda : sph::DeviceChoice::kAuto;
     const sph::RunSummary s = sph::run_case(cfg, opt, &display);
@@ -110,6 +117,7 @@ int main(int argc, char** argv) {
       std::cout << sph::summary_json(s) << "\n";
     } else {
       std::printf("status: %s\n", s.status.c_str());
+      if (s.resumed_from) std::printf("resumed from: t = %.6g s\n", *s.resumed_from);
       if (s.failure) std::printf("stopped by: %s (%s)\n", s.failure->limit.c_str(), s.failure->message.c_str());
       std::printf("device: %s\n", s.device.c_str());
       std::printf("particles: %zu (fluid %zu)  steps: %ld  t_end: %.6g s  wall: %.2f s  particle-steps/s: %.4g\n",

@@ -98,6 +98,37 @@ TEST(GpuVsCpu, StepsAgree) {
   }
 }
 
+// A GPU checkpoint restored into a new GPU solver (and into a CPU one) goes on as the original.
+TEST(GpuCheckpoint, RestoreContinuesTheRun) {
+  SKIP_WITHOUT_GPU();
+  sph::SimulationConfig c = sph::test::random_box_config(3);
+  c.max_density_error = 0.5;
+  const sph::InitialParticles scene = sph::test::random_box_scene(c, 11);
+  const sph::ResolvedParams prm = sph::resolve_params(c, scene);
+  auto a = sph::make_cuda_solver(c, prm, scene);
+  for (int k = 0; k < 10; ++k) ASSERT_FALSE(a->step(1e9).failure);
+  const sph::Checkpoint cp = a->checkpoint();
+  auto b = sph::make_cuda_solver(c, prm, scene);
+  b->restore(cp);
+  auto cpu = sph::make_cpu_solver(c, prm, scene);
+  cpu->restore(cp);
+  EXPECT_EQ(b->steps(), 10);
+  for (int k = 0; k < 10; ++k) {
+    ASSERT_FALSE(a->step(1e9).failure);
+    ASSERT_FALSE(b->step(1e9).failure);
+    ASSERT_FALSE(cpu->step(1e9).failure);
+  }
+  const sph::Frame fa = a->frame(), fb = b->frame(), fc = cpu->frame();
+  double dab = 0, dac = 0;
+  for (std::size_t i = 0; i < 3 * fa.n; ++i) {
+    dab = std::max(dab, std::abs(fa.pos[i] - fb.pos[i]));
+    dac = std::max(dac, std::abs(fa.pos[i] - fc.pos[i]));
+  }
+  std::printf("[gpu] checkpoint restore: GPU-GPU %.2e m, GPU-CPU %.2e m after 10 more steps\n", dab, dac);
+  EXPECT_LT(dab, 1e-7);
+  EXPECT_LT(dac, 1e-7);
+}
+
 // The precision test of tests/unit/precision_test.cpp on the GPU, and at full size: a 3 m strip
 // at dp = 5e-4 m (60,000 particles) against the short one at the origin.
 TEST(GpuPrecision, ThreeMetreStripTranslates) {

@@ -61,6 +61,18 @@ set -e
 grep -q '"status": "cancelled"' "$work/cancel/summary.json" || fail "cancelled run has no summary"
 grep -q "<Grid Name=\"step" "$work/cancel/frames.xdmf" || fail "cancelled run lost its frames"
 
-# 6. validate.
+# 6. A cancelled run with checkpoints resumes to the end.
+"$sphctl" run --local "$cases/demo.yaml" --out "$work/resume" --threads 1 --checkpoint-every 0.2 \
+  --set time.end_time=0.3 > /dev/null 2>&1 &
+pid=$!
+for _ in $(seq 100); do [ -s "$work/resume/checkpoint.h5" ] && break; sleep 0.1; done
+sleep 0.3
+kill -INT $pid; wait $pid || true
+[ -s "$work/resume/checkpoint.h5" ] || fail "no checkpoint written"
+out=$("$sphctl" run --local "$cases/demo.yaml" --out "$work/resume" --resume --set time.end_time=0.3)
+echo "$out" | grep -q "^resumed from: t = " || fail "did not resume: $out"
+echo "$out" | grep -q "^status: completed" || fail "resumed run did not complete"
+
+# 7. validate.
 "$sphctl" validate "$cases/couette_2d.yaml" | grep -q "valid" || fail "validate"
 echo "1 passed, 0 failed"

@@ -213,6 +213,56 @@ TEST(Engine, PistonMovesAsPrescribedAndPushesFluid) {
   EXPECT_GT(px, 0.0);
 }
 
+// A run stopped at a checkpoint and resumed ends where the uninterrupted run ends (to round-off:
+// the resumed solver sorts its particles from a different order), and its frame file holds every
+// output time once.
+TEST(Engine, CheckpointResumeMatchesUninterruptedRun) {
+  for (auto integ : {sph::IntegratorType::kVerlet, sph::IntegratorType::kSymplectic}) {
+    sph::SimulationConfig c;
+    c.dims = 2;
+    c.dp = 0.02;
+    c.c0 = 30;
+    c.alpha = 0.05;
+    c.integrator = integ;
+    c.diffusion = sph::DensityDiffusionType::kFourtakas;
+    sph::FluidBlock f;
+    f.box.max = {0.4, 0.6, 0};
+    c.fluid.push_back(f);
+    sph::Container t;
+    t.inner.max = {1.0, 1.0, 0};
+    t.sides = {true, true, true, false, false, false};
+    c.containers.push_back(t);
+    c.output_interval = 0.01;
+    c.end_time = 0.06;
+    const auto base = std::filesystem::temp_directory_path() / "sph_resume_test";
+    std::filesystem::remove_all(base);
+    sph::RunOptions straight;
+    straight.out_dir = (base / "straight").string();
+    const sph::RunSummary a = sph::run_case(c, straight);
+    ASSERT_EQ(a.status, "completed");
+
+    sph::SimulationConfig first = c;
+    first.end_time = 0.03;
+    sph::RunOptions o;
+    o.out_dir = (base / "resumed").string();
+    o.checkpoint_interval_s = 1e9;  // only the closing checkpoint
+    ASSERT_EQ(sph::run_case(first, o).status, "completed");
+    o.resume = true;
+    const sph::RunSummary b = sph::run_case(c, o);
+    ASSERT_EQ(b.status, "completed");
+    ASSERT_TRUE(b.resumed_from.has_value());
+    EXPECT_NEAR(*b.resumed_from, 0.03, 1e-12);
+    EXPECT_EQ(b.steps, a.steps);
+    EXPECT_EQ(b.frames, a.frames);
+    const sph::Frame fa = sph::read_frame(a.frames_h5, a.frames - 1), fb = sph::read_frame(b.frames_h5, b.frames - 1);
+    ASSERT_EQ(fa.n, fb.n);
+    double dx = 0;
+    for (std::size_t i = 0; i < 3 * fa.n; ++i) dx = std::max(dx, std::abs(fa.pos[i] - fb.pos[i]));
+    EXPECT_LT(dx, 1e-6) << "max position difference after resuming";
+    for (int k = 0; k < b.frames; ++k) EXPECT_NEAR(sph::read_frame(b.frames_h5, k).time, 0.01 * k, 1e-9);
+  }
+}
+
 TEST(Engine, FramesRoundTripAndXdmf) {
   auto c = periodic_box(2, sph::ViscosityType::kLaminar, sph::IntegratorType::kVerlet);
   c.end_time = 0.004;

@@ -14,6 +14,7 @@
 
 #include "sph/analysis/reference_check.hpp"
 #include "sph/engine/particles.hpp"
+#include "sph/io/checkpoint.hpp"
 #include "sph/io/frame_writer.hpp"
 #include "sph/io/summary_json.hpp"
 #include "sph/physics/kernels.hpp"
@@ -94,6 +95,14 @@ RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObser
   const ResolvedParams prm = resolve_params(cfg, scene);
   auto solver = make_solver(opt.device, cfg, prm, scene);
   auto reference = make_reference_check(cfg, prm);
+  const std::string checkpoint_path = opt.out_dir.empty() ? "" : opt.out_dir + "/checkpoint.h5";
+  std::optional<double> resumed_from;
+  if (opt.resume && !checkpoint_path.empty() && std::filesystem::exists(checkpoint_path)) {
+    const Checkpoint cp = read_checkpoint(checkpoint_path);
+    solver->restore(cp);
+    resumed_from = cp.time;
+  }
+  const long steps_at_start = solver->steps();
 
   RunSummary s;
   s.name = cfg.name;
@@ -110,10 +119,13 @@ RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObser
   std::unique_ptr<FrameWriter> writer;
   if (!opt.out_dir.empty()) {
     std::filesystem::create_directories(opt.out_dir);
-    writer = std::make_unique<FrameWriter>(opt.out_dir);
+    writer = resumed_from ? std::make_unique<FrameWriter>(opt.out_dir, *resumed_from)
+                          : std::make_unique<FrameWriter>(opt.out_dir);
     s.frames_h5 = writer->h5_path();
     s.frames_xdmf = writer->xdmf_path();
   }
+  s.resumed_from = resumed_from;
+  if (resumed_from) log("resumed from the checkpoint at t = " + std::to_string(*resumed_from) + " s");
   log("particles " + std::to_string(s.particles) + " (fluid " + std::to_string(s.fluid_particles) +
       "), h " + std::to_string(prm.h) + " m, c0 " + std::to_string(prm.c0) + " m/s");
 
@@ -134,11 +146,18 @@ RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObser
     if (writer) writer->write(f);
     if (obs) obs->on_frame(f);
   };
-  {
+  if (!resumed_from) {
     const Frame f0 = solver->frame();
     emit_frame(f0);
     if (reference && samples.count(0.0)) reference->sample(f0);
   }
+  double last_checkpoint = 0;
+  auto write_cp = [&] {
+    if (opt.checkpoint_interval_s <= 0 || checkpoint_path.empty()) return;
+    write_checkpoint(checkpoint_path, solver->checkpoint());
+    s.checkpoint = checkpoint_path;
+    last_checkpoint = wall();
+  };
 
   double last_report = 0;
   Progress p;
@@ -193,6 +212,7 @@ RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObser
       }
     }
     const double w = wall();
+    if (opt.checkpoint_interval_s > 0 && w - last_checkpoint >= opt.checkpoint_interval_s) write_cp();
     if (w - last_report >= opt.progress_interval_s || at_stop) {
       const Diagnostics dg = solver->diagnostics();
       max_rho_err = std::max(max_rho_err, dg.max_density_error);
@@ -200,8 +220,9 @@ RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObser
         p.step = solver->steps();
         p.time = t;
         p.wall_s = w;
-        p.particle_steps_per_s = w > 0 ? double(s.particles) * solver->steps() / w : 0;
-        p.eta_s = t > 0 ? w * (cfg.end_time - t) / t : 0;
+        p.particle_steps_per_s = w > 0 ? double(s.particles) * (solver->steps() - steps_at_start) / w : 0;
+        const double t0 = resumed_from.value_or(0.0);
+        p.eta_s = t > t0 ? w * (cfg.end_time - t) / (t - t0) : 0;
         p.max_density_error = dg.max_density_error;
         p.kinetic_energy = dg.kinetic_energy;
         obs->on_progress(p);
@@ -215,12 +236,14 @@ RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObser
                  solver->time() < cfg.end_time * (1 - 1e-12))) {
     emit_frame(solver->frame());
   }
+  write_cp();
   const Diagnostics dg = solver->diagnostics();
   max_rho_err = std::max(max_rho_err, dg.max_density_error);
   s.steps = solver->steps();
   s.t_end = solver->time();
   s.wall_s = wall();
-  s.particle_steps_per_s = s.wall_s > 0 ? double(s.particles) * s.steps / s.wall_s : 0;
+  // Throughput of this process's share of the run (a resumed run counts its own steps only).
+  s.particle_steps_per_s = s.wall_s > 0 ? double(s.particles) * (s.steps - steps_at_start) / s.wall_s : 0;
   s.max_density_error = max_rho_err;
   s.final_mass = dg.mass;
   s.kinetic_energy = dg.kinetic_energy;

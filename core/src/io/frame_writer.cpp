@@ -57,6 +57,44 @@ FrameWriter::FrameWriter(const std::string& dir, const std::string& stem)
   if (file_ < 0) throw std::runtime_error("cannot create " + h5_path_);
 }
 
+FrameWriter::FrameWriter(const std::string& dir, double keep_until, const std::string& stem)
+    : dir_(dir), stem_(stem), h5_path_(dir + "/" + stem + ".h5"), xdmf_path_(dir + "/" + stem + ".xdmf") {
+  file_ = H5Fopen(h5_path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (file_ < 0) {
+    file_ = H5Fcreate(h5_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (file_ < 0) throw std::runtime_error("cannot create " + h5_path_);
+    return;
+  }
+  for (int k = 0;; ++k) {
+    const std::string gname = "/Step#" + std::to_string(k);
+    if (H5Lexists(hid_t(file_), gname.c_str(), H5P_DEFAULT) <= 0) break;
+    const hid_t g = H5Gopen2(hid_t(file_), gname.c_str(), H5P_DEFAULT);
+    double t = 0;
+    const hid_t at = H5Aopen(g, "Time", H5P_DEFAULT);
+    H5Aread(at, H5T_NATIVE_DOUBLE, &t);
+    H5Aclose(at);
+    const hid_t ds = H5Dopen2(g, "Density", H5P_DEFAULT);
+    const hid_t sp = H5Dget_space(ds);
+    hsize_t n = 0;
+    H5Sget_simple_extent_dims(sp, &n, nullptr);
+    H5Sclose(sp);
+    H5Dclose(ds);
+    H5Gclose(g);
+    if (t > keep_until * (1 + 1e-12) + 1e-300) {
+      // This and every later frame are written again from the checkpoint on.
+      for (int j = k;; ++j) {
+        const std::string gj = "/Step#" + std::to_string(j);
+        if (H5Lexists(hid_t(file_), gj.c_str(), H5P_DEFAULT) <= 0) break;
+        H5Ldelete(hid_t(file_), gj.c_str(), H5P_DEFAULT);
+      }
+      break;
+    }
+    times_.push_back(t);
+    counts_.push_back(std::size_t(n));
+  }
+  write_xdmf();
+}
+
 FrameWriter::~FrameWriter() {
   if (file_ >= 0) H5Fclose(hid_t(file_));
 }

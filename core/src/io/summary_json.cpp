@@ -39,6 +39,8 @@ std::string summary_json(const RunSummary& s) {
   j["frames"] = s.frames;
   j["frames_h5"] = s.frames_h5;
   j["frames_xdmf"] = s.frames_xdmf;
+  if (s.resumed_from) j["resumed_from_t"] = *s.resumed_from;
+  if (!s.checkpoint.empty()) j["checkpoint"] = s.checkpoint;
   if (s.failure) {
     j["failure"] = {{"limit", s.failure->limit},
                     {"message", s.failure->message},

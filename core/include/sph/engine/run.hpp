@@ -47,6 +47,8 @@ struct RunSummary {
   std::optional<long> failure_step;
   int frames = 0;
   std::string frames_h5, frames_xdmf;
+  std::optional<double> resumed_from;  // s: the checkpoint this run went on from
+  std::string checkpoint;              // path of the last checkpoint written
 };
 
 class RunObserver {
@@ -65,6 +67,11 @@ struct RunOptions {
   // OpenMP threads of this run's CPU loops; 0: all the process has. Per run, so runs sharing a
   // machine can split its cores (two runs each taking all of them slow each other ~20×).
   int threads = 0;
+  // Wall seconds between checkpoints (out_dir/checkpoint.h5); 0: none. A run with checkpoints
+  // also writes one when it ends, however it ends.
+  double checkpoint_interval_s = 0;
+  // Go on from out_dir/checkpoint.h5 when there is one (frames after it are written again).
+  bool resume = false;
   const std::atomic<bool>* cancel = nullptr;
 };
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sph/engine/config.hpp"
+#include "sph/io/checkpoint.hpp"
 #include "sph/physics/time_step.hpp"
 #include "sph/scene/scene_builder.hpp"
 
@@ -74,6 +75,10 @@ class Solver {
   virtual Diagnostics diagnostics() const = 0;
   // Evaluates the forces of the current state without stepping.
   virtual ForceSnapshot forces() = 0;
+  // The whole state with the integrator's history, and its restoration into a solver built for
+  // the same case (same particles, in the same initial-scene order).
+  virtual Checkpoint checkpoint() const = 0;
+  virtual void restore(const Checkpoint& c) = 0;
   // "cpu", or "cuda:N (card name)".
   virtual std::string device() const = 0;
 };

@@ -14,6 +14,9 @@ class FrameWriter {
  public:
   // Creates (truncates) `dir`/`stem`.h5 and `dir`/`stem`.xdmf.
   FrameWriter(const std::string& dir, const std::string& stem = "frames");
+  // Reopens an existing file to go on from a checkpoint at `keep_until` (s): frames after it are
+  // dropped (they will be written again), the earlier ones kept.
+  FrameWriter(const std::string& dir, double keep_until, const std::string& stem = "frames");
   ~FrameWriter();
   FrameWriter(const FrameWriter&) = delete;
   FrameWriter& operator=(const FrameWriter&) = delete;

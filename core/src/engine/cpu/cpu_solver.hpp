@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 #include "sph/engine/cell_list.hpp"
@@ -102,6 +103,55 @@ class CpuSolver final : public Solver {
       f.drho[k] = der_.drho[i];
     }
     return f;
+  }
+
+  Checkpoint checkpoint() const override {
+    Checkpoint c;
+    c.time = t_;
+    c.steps = steps_;
+    const std::size_t n = s_.size();
+    c.n = n;
+    c.pos.assign(3 * n, 0.0);
+    c.vel.assign(3 * n, 0.f);
+    c.vel_old.assign(3 * n, 0.f);
+    c.rho.resize(n);
+    c.rho_old.resize(n);
+    c.kind.resize(n);
+    c.body.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t k = s_.id[i];
+      for (int d = 0; d < D; ++d) {
+        c.pos[3 * k + d] = s_.pos[d][i];
+        c.vel[3 * k + d] = s_.vel[d][i];
+        c.vel_old[3 * k + d] = s_.vel_old[d][i];
+      }
+      c.rho[k] = s_.rho[i];
+      c.rho_old[k] = s_.rho_old[i];
+      c.kind[k] = s_.kind[i];
+      c.body[k] = s_.body[i];
+    }
+    return c;
+  }
+
+  void restore(const Checkpoint& c) override {
+    const std::size_t n = s_.size();
+    if (c.n != n)
+      throw std::invalid_argument("the checkpoint holds " + std::to_string(c.n) + " particles, the case " +
+                                  std::to_string(n));
+    for (std::size_t k = 0; k < n; ++k) {
+      for (int d = 0; d < D; ++d) {
+        s_.pos[d][k] = c.pos[3 * k + d];
+        s_.vel[d][k] = c.vel[3 * k + d];
+        s_.vel_old[d][k] = c.vel_old[3 * k + d];
+      }
+      s_.rho[k] = c.rho[k];
+      s_.rho_old[k] = c.rho_old[k];
+      s_.kind[k] = std::uint8_t(c.kind[k]);
+      s_.body[k] = std::uint16_t(c.body[k]);
+      s_.id[k] = std::uint32_t(k);
+    }
+    t_ = c.time;
+    steps_ = c.steps;
   }
 
   Diagnostics diagnostics() const override {

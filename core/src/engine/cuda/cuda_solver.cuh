@@ -189,6 +189,78 @@ class CudaSolver final : public Solver {
     return g;
   }
 
+  Checkpoint checkpoint() const override {
+    Checkpoint c;
+    c.time = t_;
+    c.steps = steps_;
+    c.n = std::size_t(n_);
+    std::vector<std::uint32_t> id;
+    id_.download(id);
+    c.pos.assign(3 * c.n, 0.0);
+    c.vel.assign(3 * c.n, 0.f);
+    c.vel_old.assign(3 * c.n, 0.f);
+    c.rho.resize(c.n);
+    c.rho_old.resize(c.n);
+    c.kind.resize(c.n);
+    c.body.resize(c.n);
+    std::vector<double> hp;
+    std::vector<float> hf, hg;
+    for (int d = 0; d < D; ++d) {
+      pos_[d].download(hp);
+      vel_[d].download(hf);
+      vel_old_[d].download(hg);
+      for (int i = 0; i < n_; ++i) {
+        c.pos[3 * id[i] + d] = hp[i];
+        c.vel[3 * id[i] + d] = hf[i];
+        c.vel_old[3 * id[i] + d] = hg[i];
+      }
+    }
+    rho_.download(hf);
+    rho_old_.download(hg);
+    std::vector<std::uint8_t> hk;
+    std::vector<std::uint16_t> hb;
+    kind_.download(hk);
+    body_.download(hb);
+    for (int i = 0; i < n_; ++i) {
+      c.rho[id[i]] = hf[i];
+      c.rho_old[id[i]] = hg[i];
+      c.kind[id[i]] = hk[i];
+      c.body[id[i]] = hb[i];
+    }
+    return c;
+  }
+
+  void restore(const Checkpoint& c) override {
+    if (c.n != std::size_t(n_))
+      throw std::invalid_argument("the checkpoint holds " + std::to_string(c.n) + " particles, the case " +
+                                  std::to_string(n_));
+    // Kind-major order again: boundary particles first.
+    std::vector<std::uint32_t> order;
+    for (int k = 0; k < 2; ++k)
+      for (std::size_t i = 0; i < c.n; ++i)
+        if (c.kind[i] == k) order.push_back(std::uint32_t(i));
+    std::vector<double> hp(n_);
+    std::vector<float> hf(n_);
+    for (int d = 0; d < D; ++d) {
+      for (int i = 0; i < n_; ++i) hp[i] = c.pos[3 * order[i] + d];
+      pos_[d].upload(hp);
+      for (int i = 0; i < n_; ++i) hf[i] = c.vel[3 * order[i] + d];
+      vel_[d].upload(hf);
+      for (int i = 0; i < n_; ++i) hf[i] = c.vel_old[3 * order[i] + d];
+      vel_old_[d].upload(hf);
+    }
+    for (int i = 0; i < n_; ++i) hf[i] = c.rho[order[i]];
+    rho_.upload(hf);
+    for (int i = 0; i < n_; ++i) hf[i] = c.rho_old[order[i]];
+    rho_old_.upload(hf);
+    std::vector<std::uint16_t> hb(n_);
+    for (int i = 0; i < n_; ++i) hb[i] = std::uint16_t(c.body[order[i]]);
+    body_.upload(hb);
+    id_.upload(order);
+    t_ = c.time;
+    steps_ = c.steps;
+  }
+
   ForceSnapshot forces() override {
     sort_and_evaluate();
     ForceSnapshot f;
