@@ -2,6 +2,8 @@
 
 #include <hdf5.h>
 
+#include "hdf5_types.hpp"
+
 #include <cstdio>
 #include <stdexcept>
 
@@ -9,20 +11,11 @@ namespace sph {
 namespace {
 
 template <class T>
-hid_t h5type();
-template <>
-hid_t h5type<double>() { return H5T_NATIVE_DOUBLE; }
-template <>
-hid_t h5type<float>() { return H5T_NATIVE_FLOAT; }
-template <>
-hid_t h5type<std::int32_t>() { return H5T_NATIVE_INT32; }
-
-template <class T>
 void put(hid_t f, const char* name, const std::vector<T>& v) {
   const hsize_t dims[1] = {hsize_t(v.size())};
   const hid_t sp = H5Screate_simple(1, dims, nullptr);
-  const hid_t ds = H5Dcreate2(f, name, h5type<T>(), sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  const herr_t e = ds < 0 ? -1 : H5Dwrite(ds, h5type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  const hid_t ds = H5Dcreate2(f, name, h5::native<T>(), sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const herr_t e = ds < 0 ? -1 : H5Dwrite(ds, h5::native<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
   if (ds >= 0) H5Dclose(ds);
   H5Sclose(sp);
   if (e < 0) throw std::runtime_error(std::string("checkpoint: cannot write ") + name);
@@ -41,7 +34,7 @@ std::vector<T> get(hid_t f, const char* name, std::size_t n) {
     H5Dclose(ds);
     throw std::runtime_error(std::string("checkpoint: ") + name + " has the wrong size");
   }
-  const herr_t e = H5Dread(ds, h5type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  const herr_t e = H5Dread(ds, h5::native<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
   H5Dclose(ds);
   if (e < 0) throw std::runtime_error(std::string("checkpoint: cannot read ") + name);
   return v;

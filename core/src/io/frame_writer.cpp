@@ -2,6 +2,8 @@
 
 #include <hdf5.h>
 
+#include "hdf5_types.hpp"
+
 #include <cstdio>
 #include <fstream>
 #include <numeric>
@@ -15,21 +17,12 @@ void check(herr_t e, const char* what) {
 }
 
 template <class T>
-hid_t h5type();
-template <>
-hid_t h5type<double>() { return H5T_NATIVE_DOUBLE; }
-template <>
-hid_t h5type<float>() { return H5T_NATIVE_FLOAT; }
-template <>
-hid_t h5type<std::int32_t>() { return H5T_NATIVE_INT32; }
-
-template <class T>
 void write_dataset(hid_t group, const char* name, const std::vector<T>& v, hsize_t rows, hsize_t cols) {
   hsize_t dims[2] = {rows, cols};
   const hid_t space = H5Screate_simple(cols > 1 ? 2 : 1, dims, nullptr);
-  const hid_t ds = H5Dcreate2(group, name, h5type<T>(), space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t ds = H5Dcreate2(group, name, h5::native<T>(), space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (ds < 0) throw std::runtime_error(std::string("HDF5: cannot create ") + name);
-  check(H5Dwrite(ds, h5type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), name);
+  check(H5Dwrite(ds, h5::native<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), name);
   H5Dclose(ds);
   H5Sclose(space);
 }
@@ -39,7 +32,7 @@ std::vector<T> read_dataset(hid_t group, const char* name, std::size_t count) {
   std::vector<T> v(count);
   const hid_t ds = H5Dopen2(group, name, H5P_DEFAULT);
   if (ds < 0) throw std::runtime_error(std::string("HDF5: no dataset ") + name);
-  check(H5Dread(ds, h5type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), name);
+  check(H5Dread(ds, h5::native<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), name);
   H5Dclose(ds);
   return v;
 }

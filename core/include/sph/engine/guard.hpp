@@ -29,4 +29,24 @@ inline GuardFailure left_domain(long particle, double coordinate) {
           coordinate, 0};
 }
 
+// The step a backend takes from its reductions: the case's fixed Δt or the governing limit,
+// refused under the floor, shortened to land on the next output time. nu_max: 0 unless laminar.
+inline StepResult step_from_reductions(const SimulationConfig& cfg, const ResolvedParams& prm, double max_force2,
+                                       double max_visc, double nu_max, double dt_cap) {
+  StepResult r;
+  DtChoice c{cfg.dt_fixed, DtLimit::kFixed};
+  if (cfg.dt_fixed <= 0) c = choose_dt(prm.h, prm.c0, cfg.cfl, max_force2, max_visc, nu_max);
+  r.limit = c.limit;
+  r.dt = c.dt;
+  if (r.dt < prm.dt_min) {
+    r.failure = dt_floor(r.dt, prm.dt_min, c.limit);
+    return r;
+  }
+  if (dt_cap < r.dt) {
+    r.dt = dt_cap;
+    r.limit = DtLimit::kOutputTime;
+  }
+  return r;
+}
+
 }  // namespace sph::guard

@@ -204,19 +204,7 @@ class CpuSolver final : public Solver {
       r.failure = guard::non_finite_rate(long(s_.id[bad]));
       return r;
     }
-    DtChoice c{cfg_.dt_fixed, DtLimit::kFixed};
-    if (cfg_.dt_fixed <= 0) c = choose_dt(prm_.h, prm_.c0, cfg_.cfl, max_f2, max_visc, nu_max_);
-    r.limit = c.limit;
-    r.dt = c.dt;
-    if (r.dt < prm_.dt_min) {
-      r.failure = guard::dt_floor(r.dt, prm_.dt_min, c.limit);
-      return r;
-    }
-    if (dt_cap < r.dt) {
-      r.dt = dt_cap;
-      r.limit = DtLimit::kOutputTime;
-    }
-    return r;
+    return guard::step_from_reductions(cfg_, prm_, max_f2, max_visc, nu_max_, dt_cap);
   }
 
   // Velocity of boundary body k at time t.

@@ -386,19 +386,7 @@ class CudaSolver final : public Solver {
     float f2, vm;
     std::memcpy(&f2, &r.max_f2_bits, sizeof f2);
     std::memcpy(&vm, &r.max_visc_bits, sizeof vm);
-    DtChoice c{cfg_.dt_fixed, DtLimit::kFixed};
-    if (cfg_.dt_fixed <= 0) c = choose_dt(prm_.h, prm_.c0, cfg_.cfl, double(f2), double(vm), nu_max_);
-    res.dt = c.dt;
-    res.limit = c.limit;
-    if (res.dt < prm_.dt_min) {
-      res.failure = guard::dt_floor(res.dt, prm_.dt_min, c.limit);
-      return res;
-    }
-    if (dt_cap < res.dt) {
-      res.dt = dt_cap;
-      res.limit = DtLimit::kOutputTime;
-    }
-    return res;
+    return guard::step_from_reductions(cfg_, prm_, double(f2), double(vm), nu_max_, dt_cap);
   }
 
   std::uint32_t particle_id(int sorted_index) const {
