@@ -35,14 +35,13 @@ void check_against_brute_force(std::array<bool, D> periodic, unsigned seed) {
   cl.grid = sph::CellGrid<D>::make(lo, hi, periodic, support);
   sph::ParticlePermuter<D> perm;
   perm.apply(s, cl.sort_order(s));
+  cl.compute_offsets(s);
 
-  // Sorted by key: every cell's boundary particles, then its fluid particles.
-  for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(s.id[i] < n, true);
-
-  auto sep2 = [&](std::size_t a, std::size_t b, const std::array<double, D>& shift) {
+  // The separation the engine forms: cell-relative offsets and the cell's shift.
+  auto sep2 = [&](std::size_t a, std::size_t b, const std::array<float, D>& shift) {
     double r2 = 0;
     for (int d = 0; d < D; ++d) {
-      const double x = s.pos[d][a] - s.pos[d][b] + shift[d];
+      const double x = double(cl.offset[d][a]) + shift[d] - cl.offset[d][b];
       r2 += x * x;
     }
     return r2;
@@ -61,10 +60,10 @@ void check_against_brute_force(std::array<bool, D> periodic, unsigned seed) {
   };
   for (std::size_t a = 0; a < n; a += 7) {
     std::array<int, D> c;
-    for (int d = 0; d < D; ++d) c[d] = cl.grid.coord(d, s.pos[d][a]);
+    for (int d = 0; d < D; ++d) c[d] = cl.cell[d][a];
     for (bool fluid_only : {false, true}) {
       std::multiset<std::size_t> found;
-      cl.for_each_range(c, fluid_only, [&](std::uint32_t b0, std::uint32_t b1, const std::array<double, D>& sh) {
+      cl.for_each_cell(c, fluid_only, [&](std::uint32_t b0, std::uint32_t b1, const std::array<float, D>& sh) {
         for (std::uint32_t b = b0; b < b1; ++b)
           if (b != a && sep2(a, b, sh) < support * support) found.insert(b);
       });

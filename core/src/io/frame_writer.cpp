@@ -37,6 +37,25 @@ std::vector<T> read_dataset(hid_t group, const char* name, std::size_t count) {
   return v;
 }
 
+// The particle count and time of an open frame group.
+std::size_t frame_particles(hid_t group) {
+  const hid_t ds = H5Dopen2(group, "Density", H5P_DEFAULT);
+  const hid_t sp = H5Dget_space(ds);
+  hsize_t n = 0;
+  H5Sget_simple_extent_dims(sp, &n, nullptr);
+  H5Sclose(sp);
+  H5Dclose(ds);
+  return std::size_t(n);
+}
+
+double frame_time(hid_t group) {
+  double t = 0;
+  const hid_t at = H5Aopen(group, "Time", H5P_DEFAULT);
+  H5Aread(at, H5T_NATIVE_DOUBLE, &t);
+  H5Aclose(at);
+  return t;
+}
+
 std::string base_name(const std::string& path) {
   const auto p = path.find_last_of('/');
   return p == std::string::npos ? path : path.substr(p + 1);
@@ -62,16 +81,8 @@ FrameWriter::FrameWriter(const std::string& dir, double keep_until, const std::s
     const std::string gname = "/Step#" + std::to_string(k);
     if (H5Lexists(hid_t(file_), gname.c_str(), H5P_DEFAULT) <= 0) break;
     const hid_t g = H5Gopen2(hid_t(file_), gname.c_str(), H5P_DEFAULT);
-    double t = 0;
-    const hid_t at = H5Aopen(g, "Time", H5P_DEFAULT);
-    H5Aread(at, H5T_NATIVE_DOUBLE, &t);
-    H5Aclose(at);
-    const hid_t ds = H5Dopen2(g, "Density", H5P_DEFAULT);
-    const hid_t sp = H5Dget_space(ds);
-    hsize_t n = 0;
-    H5Sget_simple_extent_dims(sp, &n, nullptr);
-    H5Sclose(sp);
-    H5Dclose(ds);
+    const double t = frame_time(g);
+    const std::size_t n = frame_particles(g);
     H5Gclose(g);
     if (t > keep_until * (1 + 1e-12) + 1e-300) {
       // This and every later frame are written again from the checkpoint on.
@@ -83,7 +94,7 @@ FrameWriter::FrameWriter(const std::string& dir, double keep_until, const std::s
       break;
     }
     times_.push_back(t);
-    counts_.push_back(std::size_t(n));
+    counts_.push_back(n);
   }
   write_xdmf();
 }
@@ -165,21 +176,14 @@ Frame read_frame(const std::string& h5_path, int k) {
     throw std::runtime_error("no frame " + gname + " in " + h5_path);
   }
   Frame f;
-  const hid_t ds = H5Dopen2(g, "Density", H5P_DEFAULT);
-  const hid_t sp = H5Dget_space(ds);
-  hsize_t n = 0;
-  H5Sget_simple_extent_dims(sp, &n, nullptr);
-  H5Sclose(sp);
-  H5Dclose(ds);
+  const std::size_t n = frame_particles(g);
   f.n = n;
   f.pos = read_dataset<double>(g, "Position", 3 * n);
   f.vel = read_dataset<float>(g, "Velocity", 3 * n);
   f.rho = read_dataset<float>(g, "Density", n);
   f.pressure = read_dataset<float>(g, "Pressure", n);
   f.kind = read_dataset<std::int32_t>(g, "Type", n);
-  const hid_t at = H5Aopen(g, "Time", H5P_DEFAULT);
-  H5Aread(at, H5T_NATIVE_DOUBLE, &f.time);
-  H5Aclose(at);
+  f.time = frame_time(g);
   H5Gclose(g);
   H5Fclose(file);
   return f;

@@ -2,8 +2,7 @@
 // Neighbour search by cells (seed §3.1; STYLE.md #7): cells of side ≥ 2h, particles sorted by
 // cell, arrays reordered. The sort key is 2·cell + kind, so inside a cell boundary particles come
 // before fluid ones: a boundary particle, which interacts with fluid only, visits just the fluid
-// part of each cell, and a fluid particle visits a row of three adjacent cells as one contiguous
-// index range. Periodic axes wrap the cell index and shift the separation by the period.
+// part of each cell, a fluid particle both parts. Periodic axes wrap the cell index.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,6 +12,7 @@
 #include <vector>
 
 #include "sph/engine/particles.hpp"
+#include "sph/physics/integration.hpp"
 
 namespace sph {
 
@@ -49,6 +49,18 @@ struct CellGrid {
       }
     }
     return g;
+  }
+
+  // The cells of a run's domain.
+  static CellGrid make(const StateLimits<D>& lim, double support) {
+    std::array<double, D> lo, hi;
+    std::array<bool, D> per;
+    for (int d = 0; d < D; ++d) {
+      lo[d] = lim.lo[d];
+      hi[d] = lim.hi[d];
+      per[d] = lim.periodic[d];
+    }
+    return make(lo, hi, per, support);
   }
 
   std::size_t num_cells() const {
@@ -162,87 +174,7 @@ class CellList {
     return order_;
   }
 
-  // Calls visit(first, last, shift) for every contiguous index range of candidate neighbours of a
-  // particle in cell `c`; shift (m, per axis) is added to r_a - r_b for that range. With
-  // fluid_only, only the fluid part of each cell is visited.
-  template <class Visit>
-  void for_each_range(const std::array<int, D>& c, bool fluid_only, Visit&& visit) const {
-    if constexpr (D == 2) {
-      for (int dy = -1; dy <= 1; ++dy) {
-        std::array<double, D> shift{0, 0};
-        int cy = c[1] + dy;
-        if (!wrap(1, cy, shift[1])) continue;
-        row(c[0], std::size_t(cy) * grid.n[0], shift, fluid_only, visit);
-      }
-    } else {
-      for (int dz = -1; dz <= 1; ++dz) {
-        std::array<double, D> shift{0, 0, 0};
-        int cz = c[2] + dz;
-        if (!wrap(2, cz, shift[2])) continue;
-        for (int dy = -1; dy <= 1; ++dy) {
-          shift[1] = 0;
-          int cy = c[1] + dy;
-          if (!wrap(1, cy, shift[1])) continue;
-          row(c[0], (std::size_t(cz) * grid.n[1] + std::size_t(cy)) * grid.n[0], shift,
-              fluid_only, visit);
-        }
-      }
-    }
-  }
-
  private:
-  // Wraps a neighbour cell coordinate on axis d; false when it lies outside a closed axis.
-  bool wrap(int d, int& cc, double& shift) const {
-    if (cc >= 0 && cc < grid.n[d]) return true;
-    if (!grid.periodic[d]) return false;
-    // A neighbour across the low end sits at x_b - L as seen from a: r_a - r_b gains +L.
-    shift = cc < 0 ? grid.period[d] : -grid.period[d];
-    cc = cc < 0 ? cc + grid.n[d] : cc - grid.n[d];
-    return true;
-  }
-
-  template <class Visit>
-  void row(int cx, std::size_t row_base, std::array<double, D> shift, bool fluid_only,
-           Visit& visit) const {
-    int x0 = cx - 1, x1 = cx + 1;
-    if (!grid.periodic[0]) {
-      x0 = std::max(x0, 0);
-      x1 = std::min(x1, grid.n[0] - 1);
-      span(row_base, x0, x1, shift, fluid_only, visit);
-      return;
-    }
-    // Periodic in x: up to three pieces, each with its own shift.
-    const double base = shift[0];
-    if (x0 < 0) {
-      shift[0] = base + grid.period[0];
-      span(row_base, grid.n[0] - 1, grid.n[0] - 1, shift, fluid_only, visit);
-      x0 = 0;
-    }
-    int hi = std::min(x1, grid.n[0] - 1);
-    shift[0] = base;
-    span(row_base, x0, hi, shift, fluid_only, visit);
-    if (x1 >= grid.n[0]) {
-      shift[0] = base - grid.period[0];
-      span(row_base, 0, 0, shift, fluid_only, visit);
-    }
-  }
-
-  template <class Visit>
-  void span(std::size_t row_base, int x0, int x1, const std::array<double, D>& shift,
-            bool fluid_only, Visit& visit) const {
-    if (!fluid_only) {
-      const std::uint32_t b0 = begin[2 * (row_base + x0)];
-      const std::uint32_t b1 = begin[2 * (row_base + x1) + 2];
-      if (b0 < b1) visit(b0, b1, shift);
-      return;
-    }
-    for (int x = x0; x <= x1; ++x) {
-      const std::uint32_t b0 = begin[2 * (row_base + x) + 1];
-      const std::uint32_t b1 = begin[2 * (row_base + x) + 2];
-      if (b0 < b1) visit(b0, b1, shift);
-    }
-  }
-
   std::vector<std::uint32_t> keys_, cursor_, order_;
 };
 

@@ -28,20 +28,23 @@ struct ParticleStore {
   std::size_t size() const { return rho.size(); }
 };
 
-// Reorders every allocated array of `s` so that new index i holds old index order[i].
+// Reorders every allocated array of `s` so that new index i holds old index order[i]; without
+// `history`, the integrator's *_old arrays are left alone (the caller is about to rewrite them).
 // `scratch_*` are reused buffers, so sorting every step allocates nothing after the first.
 template <int D>
 class ParticlePermuter {
  public:
-  void apply(ParticleStore<D>& s, const std::vector<std::uint32_t>& order) {
+  void apply(ParticleStore<D>& s, const std::vector<std::uint32_t>& order, bool history = true) {
     for (int d = 0; d < D; ++d) {
       permute(s.pos[d], order, dbuf_);
       permute(s.vel[d], order, fbuf_);
-      permute(s.vel_old[d], order, fbuf_);
-      permute(s.pos_old[d], order, dbuf_);
+      if (history) {
+        permute(s.vel_old[d], order, fbuf_);
+        permute(s.pos_old[d], order, dbuf_);
+      }
     }
     permute(s.rho, order, fbuf_);
-    permute(s.rho_old, order, fbuf_);
+    if (history) permute(s.rho_old, order, fbuf_);
     permute(s.kind, order, u8buf_);
     permute(s.body, order, u16buf_);
     permute(s.id, order, u32buf_);

@@ -14,7 +14,7 @@ struct Checkpoint {
   std::size_t n = 0;
   std::vector<double> pos;       // 3n, m, initial-scene order
   std::vector<float> vel;        // 3n, m/s
-  std::vector<float> vel_old;    // 3n, Verlet's v^{n-1}
+  std::vector<float> vel_old;    // 3n, Verlet's v^{n-1} (Symplectic rewrites it before use)
   std::vector<float> rho;        // n
   std::vector<float> rho_old;    // n
   std::vector<std::int32_t> kind, body;  // n

@@ -40,22 +40,15 @@ class CpuSolver final : public Solver {
       }
       s_.id[i] = std::uint32_t(i);
     }
-    motions_ = scene.motions;
-    for (const auto& k : s_.kind) n_fluid_ += (k == std::uint8_t(ParticleKind::kFluid));
+    motions_ = make_motions(scene);
+    limits_ = make_state_limits<D>(cfg, prm);
     // Verlet's n-1 state starts equal to the initial state; Symplectic's start-of-step copy.
     for (int d = 0; d < D; ++d) s_.vel_old[d] = s_.vel[d];
     s_.rho_old = s_.rho;
     if (cfg.integrator == IntegratorType::kSymplectic)
       for (int d = 0; d < D; ++d) s_.pos_old[d] = s_.pos[d];
 
-    std::array<double, D> lo, hi;
-    std::array<bool, D> per;
-    for (int d = 0; d < D; ++d) {
-      lo[d] = prm.domain.min[d];
-      hi[d] = prm.domain.max[d];
-      per[d] = cfg.periodic[d];
-    }
-    cells_.grid = CellGrid<D>::make(lo, hi, per, 2.0 * prm.h);
+    cells_.grid = CellGrid<D>::make(limits_, 2.0 * prm.h);
     nu_max_ = F::laminar ? cfg.nu : 0.0;
   }
 
@@ -174,8 +167,10 @@ class CpuSolver final : public Solver {
  private:
   bool is_fluid(std::size_t i) const { return s_.kind[i] == std::uint8_t(ParticleKind::kFluid); }
 
-  void sort_and_evaluate() {
-    permuter_.apply(s_, cells_.sort_order(s_));
+  // `history`: also carry the integrator's *_old arrays along (not needed where the step is
+  // about to overwrite them: the Symplectic predictor).
+  void sort_and_evaluate(bool history = true) {
+    permuter_.apply(s_, cells_.sort_order(s_), history);
     cells_.compute_offsets(s_);
     compute_pressure<F>(s_, eos_, pressure_);
     compute_interactions<F>(s_, pressure_, cells_, pair_, gravity_, der_);
@@ -207,54 +202,23 @@ class CpuSolver final : public Solver {
     return guard::step_from_reductions(cfg_, prm_, max_f2, max_visc, nu_max_, dt_cap);
   }
 
-  // Velocity of boundary body k at time t.
-  Vec3d body_velocity(std::uint16_t body, double t) const {
-    if (body == 0) return {0, 0, 0};
-    const Motion& m = motions_[body - 1];
-    if (t < m.start_time || t >= m.stop_time) return {0, 0, 0};
-    return m.velocity;
-  }
-  // Displacement of body k over [t, t + dt].
-  double body_displacement(std::uint16_t body, double t, double dt, int d) const {
-    if (body == 0) return 0;
-    const Motion& m = motions_[body - 1];
-    const double a = std::max(t, m.start_time), b = std::min(t + dt, m.stop_time);
-    return b > a ? m.velocity[d] * (b - a) : 0.0;
-  }
-
-  double wrap(int d, double x) const {
-    if (!cfg_.periodic[d]) return x;
-    const double lo = prm_.domain.min[d], len = prm_.domain.max[d] - lo;
-    if (x < lo) return x + len;
-    if (x >= lo + len) return x - len;
-    return x;
-  }
-
-  // Checks the new state written into the alternate buffers; the first failure found.
+  // Checks the new state written into the alternate buffers; the first failure found (lowest
+  // code first, as on the GPU).
   std::optional<GuardFailure> check_new_state() const {
     const std::ptrdiff_t n = std::ptrdiff_t(s_.size());
     long bad = -1;
-    int what = 0;  // 1 non-finite, 2 density, 3 domain
+    int what = kGuardOk;
     double value = 0;
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       if (!is_fluid(i)) continue;
-      int w = 0;
-      double v = 0;
-      bool finite = std::isfinite(rho_alt_[i]);
-      for (int d = 0; d < D; ++d) finite = finite && std::isfinite(pos_alt_[d][i]) && std::isfinite(vel_alt_[d][i]);
-      if (!finite) {
-        w = 1;
-      } else if (std::abs(rho_alt_[i] / cfg_.rho0 - 1.0) > cfg_.max_density_error) {
-        w = 2;
-        v = std::abs(rho_alt_[i] / cfg_.rho0 - 1.0);
-      } else {
-        for (int d = 0; d < D; ++d)
-          if (!cfg_.periodic[d] && (pos_alt_[d][i] < prm_.domain.min[d] || pos_alt_[d][i] > prm_.domain.max[d])) {
-            w = 3;
-            v = pos_alt_[d][i];
-          }
+      double p[D], v = 0;
+      float u[D];
+      for (int d = 0; d < D; ++d) {
+        p[d] = pos_alt_[d][i];
+        u[d] = vel_alt_[d][i];
       }
+      const int w = check_state<D>(limits_, p, u, rho_alt_[i], v);
       if (w) {
 #pragma omp critical(sph_guard)
         if (bad < 0 || w < what) {
@@ -266,8 +230,8 @@ class CpuSolver final : public Solver {
     }
     if (bad < 0) return std::nullopt;
     const long pid = long(s_.id[bad]);
-    if (what == 1) return guard::non_finite_state(pid);
-    if (what == 2) return guard::density_error(pid, value, cfg_.max_density_error);
+    if (what == kGuardNonFinite) return guard::non_finite_state(pid);
+    if (what == kGuardDensity) return guard::density_error(pid, value, cfg_.max_density_error);
     return guard::left_domain(pid, value);
   }
 
@@ -288,31 +252,26 @@ class CpuSolver final : public Solver {
     StepResult r = choose_step(dt_cap);
     if (r.failure) return r;
     ensure_alt();
-    const double dt = r.dt;
     const bool euler = cfg_.verlet_corrector_steps > 0 && (steps_ + 1) % cfg_.verlet_corrector_steps == 0;
-    const float dtf = float(dt), dt2 = float(2 * dt);
-    const float half_dt2 = float(0.5 * dt * dt);
+    const VerletStep st = VerletStep::make(r.dt, euler);
     const float rho0 = float(cfg_.rho0);
+    const PrescribedMotion* motions = motions_.data();
     const std::ptrdiff_t n = std::ptrdiff_t(s_.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       if (is_fluid(i)) {
         for (int d = 0; d < D; ++d) {
           const float a = der_.acc[d][i];
-          pos_alt_[d][i] = wrap(d, s_.pos[d][i] + dt * s_.vel[d][i] + double(half_dt2 * a));
-          vel_alt_[d][i] = euler ? s_.vel[d][i] + dtf * a : s_.vel_old[d][i] + dt2 * a;
+          pos_alt_[d][i] = limits_.wrap(d, st.position(s_.pos[d][i], s_.vel[d][i], a));
+          vel_alt_[d][i] = st.velocity(s_.vel[d][i], s_.vel_old[d][i], a);
         }
-        rho_alt_[i] = euler ? s_.rho[i] + dtf * der_.drho[i] : s_.rho_old[i] + dt2 * der_.drho[i];
+        rho_alt_[i] = st.density(s_.rho[i], s_.rho_old[i], der_.drho[i]);
       } else {
-        // Dynamic boundary: density from continuity, never below ρ0 (as DualSPHysics does, so a
-        // wall never pulls fluid); motion prescribed.
-        const float rn = euler ? s_.rho[i] + dtf * der_.drho[i] : s_.rho_old[i] + dt2 * der_.drho[i];
-        rho_alt_[i] = std::max(rn, rho0);
+        rho_alt_[i] = boundary_density(st.density(s_.rho[i], s_.rho_old[i], der_.drho[i]), rho0);
         const std::uint16_t b = s_.body[i];
-        const Vec3d v = body_velocity(b, t_ + dt);
         for (int d = 0; d < D; ++d) {
-          pos_alt_[d][i] = wrap(d, s_.pos[d][i] + body_displacement(b, t_, dt, d));
-          vel_alt_[d][i] = float(v[d]);
+          pos_alt_[d][i] = limits_.wrap(d, s_.pos[d][i] + body_displacement(motions, b, t_, r.dt, d));
+          vel_alt_[d][i] = float(body_velocity(motions, b, t_ + r.dt, d));
         }
       }
     }
@@ -327,7 +286,7 @@ class CpuSolver final : public Solver {
     }
     s_.rho_old.swap(s_.rho);
     s_.rho.swap(rho_alt_);
-    t_ += dt;
+    t_ += r.dt;
     ++steps_;
     return r;
   }
@@ -336,13 +295,14 @@ class CpuSolver final : public Solver {
   //   r^{n+½} = r^n + ½Δt v^n,  v^{n+½} = v^n + ½Δt F^n,  ρ^{n+½} = ρ^n + ½Δt R^n;
   //   v^{n+1} = v^n + Δt F^{n+½},  r^{n+1} = r^n + ½Δt (v^n + v^{n+1}),  ρ^{n+1} = ρ^n + Δt R^{n+½}.
   StepResult symplectic_step(double dt_cap) {
-    sort_and_evaluate();
+    sort_and_evaluate(false);  // the predictor rewrites *_old
     StepResult r = choose_step(dt_cap);
     if (r.failure) return r;
     ensure_alt();
+    const SymplecticStep st = SymplecticStep::make(r.dt);
     const double dt = r.dt;
-    const float hdt = float(0.5 * dt);
     const float rho0 = float(cfg_.rho0);
+    const PrescribedMotion* motions = motions_.data();
     const std::ptrdiff_t n = std::ptrdiff_t(s_.size());
     // Predictor: keep the state at n in *_old, move the current state to n+½.
 #pragma omp parallel for schedule(static)
@@ -354,38 +314,35 @@ class CpuSolver final : public Solver {
       s_.rho_old[i] = s_.rho[i];
       if (is_fluid(i)) {
         for (int d = 0; d < D; ++d) {
-          s_.pos[d][i] = wrap(d, s_.pos[d][i] + double(hdt) * s_.vel[d][i]);
-          s_.vel[d][i] += hdt * der_.acc[d][i];
+          s_.pos[d][i] = limits_.wrap(d, st.predict_position(s_.pos[d][i], s_.vel[d][i]));
+          s_.vel[d][i] = st.predict(s_.vel[d][i], der_.acc[d][i]);
         }
-        s_.rho[i] += hdt * der_.drho[i];
+        s_.rho[i] = st.predict(s_.rho[i], der_.drho[i]);
       } else {
-        s_.rho[i] = std::max(s_.rho[i] + hdt * der_.drho[i], rho0);
+        s_.rho[i] = boundary_density(st.predict(s_.rho[i], der_.drho[i]), rho0);
         const std::uint16_t b = s_.body[i];
-        const Vec3d v = body_velocity(b, t_ + 0.5 * dt);
         for (int d = 0; d < D; ++d) {
-          s_.pos[d][i] = wrap(d, s_.pos[d][i] + body_displacement(b, t_, 0.5 * dt, d));
-          s_.vel[d][i] = float(v[d]);
+          s_.pos[d][i] = limits_.wrap(d, s_.pos[d][i] + body_displacement(motions, b, t_, 0.5 * dt, d));
+          s_.vel[d][i] = float(body_velocity(motions, b, t_ + 0.5 * dt, d));
         }
       }
     }
     sort_and_evaluate();
-    const float dtf = float(dt);
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       if (is_fluid(i)) {
         for (int d = 0; d < D; ++d) {
-          const float v1 = s_.vel_old[d][i] + dtf * der_.acc[d][i];
+          const float v1 = st.correct(s_.vel_old[d][i], der_.acc[d][i]);
           vel_alt_[d][i] = v1;
-          pos_alt_[d][i] = wrap(d, s_.pos_old[d][i] + 0.5 * dt * (double(s_.vel_old[d][i]) + v1));
+          pos_alt_[d][i] = limits_.wrap(d, st.correct_position(s_.pos_old[d][i], s_.vel_old[d][i], v1));
         }
-        rho_alt_[i] = s_.rho_old[i] + dtf * der_.drho[i];
+        rho_alt_[i] = st.correct(s_.rho_old[i], der_.drho[i]);
       } else {
-        rho_alt_[i] = std::max(s_.rho_old[i] + dtf * der_.drho[i], rho0);
+        rho_alt_[i] = boundary_density(st.correct(s_.rho_old[i], der_.drho[i]), rho0);
         const std::uint16_t b = s_.body[i];
-        const Vec3d v = body_velocity(b, t_ + dt);
         for (int d = 0; d < D; ++d) {
-          pos_alt_[d][i] = wrap(d, s_.pos_old[d][i] + body_displacement(b, t_, dt, d));
-          vel_alt_[d][i] = float(v[d]);
+          pos_alt_[d][i] = limits_.wrap(d, s_.pos_old[d][i] + body_displacement(motions, b, t_, dt, d));
+          vel_alt_[d][i] = float(body_velocity(motions, b, t_ + dt, d));
         }
       }
     }
@@ -422,8 +379,8 @@ class CpuSolver final : public Solver {
   std::array<std::vector<double>, D> pos_alt_;
   std::array<std::vector<float>, D> vel_alt_;
   std::vector<float> rho_alt_;
-  std::vector<Motion> motions_;
-  std::size_t n_fluid_ = 0;
+  std::vector<PrescribedMotion> motions_;
+  StateLimits<D> limits_{};
   double nu_max_ = 0;
   double t_ = 0;
   long steps_ = 0;

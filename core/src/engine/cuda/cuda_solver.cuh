@@ -65,32 +65,20 @@ class CudaSolver final : public Solver {
     if (cfg.integrator == IntegratorType::kSymplectic)
       for (int d = 0; d < D; ++d) pos_old_[d].copy_from(pos_[d]);
 
-    std::vector<DeviceMotion> hm;
-    for (const auto& m : scene.motions) hm.push_back({{m.velocity[0], m.velocity[1], m.velocity[2]}, m.start_time, m.stop_time});
-    if (hm.empty()) hm.push_back({});
+    std::vector<PrescribedMotion> hm = make_motions(scene);
+    if (hm.empty()) hm.push_back({});  // a valid pointer for the kernels
     motions_.upload(hm);
 
-    std::array<double, D> lo, hi;
-    std::array<bool, D> per;
-    for (int d = 0; d < D; ++d) {
-      lo[d] = prm.domain.min[d];
-      hi[d] = prm.domain.max[d];
-      per[d] = cfg.periodic[d];
-    }
-    const CellGrid<D> cg = CellGrid<D>::make(lo, hi, per, 2.0 * prm.h);  // same cells as the CPU
+    limits_ = make_state_limits<D>(cfg, prm);
+    const CellGrid<D> cg = CellGrid<D>::make(limits_, 2.0 * prm.h);  // the CPU's cells
     for (int d = 0; d < D; ++d) {
       grid_.origin[d] = cg.origin[d];
       grid_.cell_size[d] = cg.cell_size[d];
       grid_.n[d] = cg.n[d];
       grid_.periodic[d] = cg.periodic[d];
-      guard_.lo[d] = lo[d];
-      guard_.hi[d] = hi[d];
-      guard_.periodic[d] = per[d];
     }
     grid_.cells = int(cg.num_cells());
     if (2.0 * double(grid_.cells) + 1 > 4.0e9) throw std::runtime_error("the domain has too many cells for 32-bit keys");
-    guard_.rho0 = float(cfg.rho0);
-    guard_.max_density_error = float(cfg.max_density_error);
     nu_max_ = F::laminar ? cfg.nu : 0.0;
 
     nkeys_ = 2u * std::uint32_t(grid_.cells);
@@ -99,14 +87,12 @@ class CudaSolver final : public Solver {
     keys_sorted_.resize(n_);
     idx_.resize(n_);
     perm_.resize(n_);
-    pressure_.resize(n_);
     near_.resize(n_);
     state_.resize(n_);
     rho_new_.resize(n_);
     drho_.resize(n_);
     visc_max_.resize(n_);
     for (int d = 0; d < D; ++d) {
-      off_[d].resize(n_);
       cell_[d].resize(n_);
       acc_[d].resize(n_);
       pos_new_[d].resize(n_);
@@ -170,8 +156,7 @@ class CudaSolver final : public Solver {
   }
 
   Diagnostics diagnostics() const override {
-    DiagnosticsSums zero{};
-    check(cudaMemcpy(diag_.data(), &zero, sizeof zero, cudaMemcpyHostToDevice), "diag reset");
+    check(cudaMemsetAsync(diag_.data(), 0, sizeof(DiagnosticsSums)), "diag reset");
     VelocityView<D> vv;
     for (int d = 0; d < D; ++d) vv.vel[d] = vel_[d].data();
     vv.rho = rho_.data();
@@ -287,7 +272,9 @@ class CudaSolver final : public Solver {
     a.swap(buf);
   }
 
-  void sort_and_evaluate() {
+  // `history`: also carry the integrator's *_old arrays along (not needed where the step is
+  // about to overwrite them: the Symplectic predictor).
+  void sort_and_evaluate(bool history = true) {
     StateView<D> sv = state_view();
     compute_keys<D><<<blocks_for(n_), kBlock>>>(grid_, sv, kind_.data(), n_, keys_.data(), idx_.data());
     std::size_t temp = sort_temp_.size();
@@ -297,11 +284,13 @@ class CudaSolver final : public Solver {
     for (int d = 0; d < D; ++d) {
       permute(pos_[d], dbuf_);
       permute(vel_[d], fbuf_);
-      permute(vel_old_[d], fbuf_);
-      if (!pos_old_[d].empty()) permute(pos_old_[d], dbuf_);
+      if (history) {
+        permute(vel_old_[d], fbuf_);
+        if (!pos_old_[d].empty()) permute(pos_old_[d], dbuf_);
+      }
     }
     permute(rho_, fbuf_);
-    permute(rho_old_, fbuf_);
+    if (history) permute(rho_old_, fbuf_);
     permute(body_, u16buf_);
     permute(id_, u32buf_);
     // kind needs no permutation: kind-major order keeps [0, nb) boundary and [nb, n) fluid.
@@ -309,12 +298,10 @@ class CudaSolver final : public Solver {
     OffsetView<D> ov;
     for (int d = 0; d < D; ++d) {
       ov.pos[d] = pos_[d].data();
-      ov.off[d] = off_[d].data();
       ov.cell[d] = cell_[d].data();
     }
     for (int d = 0; d < D; ++d) ov.vel[d] = vel_[d].data();
     ov.rho = rho_.data();
-    ov.pressure = pressure_.data();
     ov.near = near_.data();
     ov.state = state_.data();
     offsets_and_pressure<D><<<blocks_for(n_), kBlock>>>(grid_, ov, eos_, n_);
@@ -333,11 +320,9 @@ class CudaSolver final : public Solver {
     for (int d = 0; d < D; ++d) {
       v.pos[d] = pos_[d].data();
       v.vel[d] = vel_[d].data();
-      v.off[d] = off_[d].data();
       v.cell[d] = cell_[d].data();
     }
     v.rho = rho_.data();
-    v.pressure = pressure_.data();
     v.near = near_.data();
     v.state = state_.data();
     v.begin = begin_.data();
@@ -373,8 +358,7 @@ class CudaSolver final : public Solver {
   }
 
   StepResult choose_step(double dt_cap) {
-    StepReduction zero{0, 0, 0};
-    check(cudaMemcpyAsync(red_.data(), &zero, sizeof zero, cudaMemcpyHostToDevice), "reduction reset");
+    check(cudaMemsetAsync(red_.data(), 0, sizeof(StepReduction)), "reduction reset");  // all-zero bits: 0.f, no failure
     reduce_step<D><<<264, kBlock>>>(deriv_view(), nb_, n_, red_.data());
     StepReduction r{};
     check(cudaMemcpy(&r, red_.data(), sizeof r, cudaMemcpyDeviceToHost), "reduction");
@@ -396,16 +380,15 @@ class CudaSolver final : public Solver {
   }
 
   void reset_guard() {
-    GuardRecord zero{0, 0, 0.f};
-    check(cudaMemcpyAsync(rec_.data(), &zero, sizeof zero, cudaMemcpyHostToDevice), "guard reset");
+    check(cudaMemsetAsync(rec_.data(), 0, sizeof(GuardRecord)), "guard reset");
   }
   std::optional<GuardFailure> read_guard() const {
     GuardRecord g{};
     check(cudaMemcpy(&g, rec_.data(), sizeof g, cudaMemcpyDeviceToHost), "guard");
     if (g.code == 0) return std::nullopt;
     const long pid = long(particle_id(g.particle));
-    if (g.code == 1) return guard::non_finite_state(pid);
-    if (g.code == 2) return guard::density_error(pid, g.value, cfg_.max_density_error);
+    if (g.code == kGuardNonFinite) return guard::non_finite_state(pid);
+    if (g.code == kGuardDensity) return guard::density_error(pid, g.value, cfg_.max_density_error);
     return guard::left_domain(pid, g.value);
   }
 
@@ -415,8 +398,8 @@ class CudaSolver final : public Solver {
     if (r.failure) return r;
     const bool euler = cfg_.verlet_corrector_steps > 0 && (steps_ + 1) % cfg_.verlet_corrector_steps == 0;
     reset_guard();
-    verlet_update<D><<<blocks_for(n_), kBlock>>>(integrator_view(), guard_, motions_.data(), nb_, n_, t_, r.dt, euler,
-                                                  rec_.data());
+    verlet_update<D><<<blocks_for(n_), kBlock>>>(integrator_view(), limits_, motions_.data(), nb_, n_, t_,
+                                                  VerletStep::make(r.dt, euler), rec_.data());
     if (auto f = read_guard()) {
       r.failure = f;
       return r;
@@ -434,13 +417,14 @@ class CudaSolver final : public Solver {
   }
 
   StepResult symplectic_step(double dt_cap) {
-    sort_and_evaluate();
+    sort_and_evaluate(false);  // the predictor rewrites *_old
     StepResult r = choose_step(dt_cap);
     if (r.failure) return r;
-    symplectic_predict<D><<<blocks_for(n_), kBlock>>>(integrator_view(), guard_, motions_.data(), nb_, n_, t_, r.dt);
+    const SymplecticStep st = SymplecticStep::make(r.dt);
+    symplectic_predict<D><<<blocks_for(n_), kBlock>>>(integrator_view(), limits_, motions_.data(), nb_, n_, t_, st);
     sort_and_evaluate();
     reset_guard();
-    symplectic_correct<D><<<blocks_for(n_), kBlock>>>(integrator_view(), guard_, motions_.data(), nb_, n_, t_, r.dt,
+    symplectic_correct<D><<<blocks_for(n_), kBlock>>>(integrator_view(), limits_, motions_.data(), nb_, n_, t_, st,
                                                        rec_.data());
     if (auto f = read_guard()) {
       for (int d = 0; d < D; ++d) {
@@ -472,15 +456,15 @@ class CudaSolver final : public Solver {
   int sort_bits_ = 1;
   std::array<float, D> gravity_{};
   DeviceGrid<D> grid_{};
-  GuardParams<D> guard_{};
+  StateLimits<D> limits_{};
   double nu_max_ = 0;
   double t_ = 0;
   long steps_ = 0;
 
   std::array<DeviceArray<double>, D> pos_, pos_old_, pos_new_;
-  std::array<DeviceArray<float>, D> vel_, vel_old_, vel_new_, off_, acc_, wall_vel_;
+  std::array<DeviceArray<float>, D> vel_, vel_old_, vel_new_, acc_, wall_vel_;
   std::array<DeviceArray<int>, D> cell_;
-  DeviceArray<float> rho_, rho_old_, rho_new_, pressure_, drho_, visc_max_;
+  DeviceArray<float> rho_, rho_old_, rho_new_, drho_, visc_max_;
   DeviceArray<float4> near_, state_;
   DeviceArray<std::uint8_t> kind_;
   DeviceArray<std::uint16_t> body_, u16buf_;
@@ -488,7 +472,7 @@ class CudaSolver final : public Solver {
   DeviceArray<double> dbuf_;
   DeviceArray<float> fbuf_;
   DeviceArray<unsigned char> sort_temp_;
-  DeviceArray<DeviceMotion> motions_;
+  DeviceArray<PrescribedMotion> motions_;
   DeviceArray<StepReduction> red_;
   DeviceArray<GuardRecord> rec_;
   mutable DeviceArray<DiagnosticsSums> diag_;

@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "sph/physics/fluid_interaction.hpp"
+#include "sph/physics/integration.hpp"
 
 namespace sph::cuda {
 
@@ -39,8 +40,6 @@ struct StateView {
   const double* pos[D];
   const float* vel[D];
   const float* rho;
-  const float* pressure;
-  const float* off[D];
   const int* cell[D];
   const float4* near;
   const float4* state;
@@ -96,14 +95,12 @@ struct OffsetView {
   const double* pos[D];
   const float* vel[D];
   const float* rho;
-  float* off[D];
   int* cell[D];
-  float* pressure;
   float4* near;
   float4* state;
 };
 
-// Cell-relative offsets (see cell_list.hpp), pressure from the EOS, and the packed copies.
+// Cell-relative offsets (see cell_list.hpp) and pressure from the EOS, packed as the pairs read them.
 template <int D>
 __global__ void offsets_and_pressure(DeviceGrid<D> g, OffsetView<D> v, TaitEos eos, int n) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
@@ -114,13 +111,10 @@ __global__ void offsets_and_pressure(DeviceGrid<D> g, OffsetView<D> v, TaitEos e
     const int c = g.coord(d, x);
     v.cell[d][i] = c;
     o[d] = float(x - (g.origin[d] + c * g.cell_size[d]));
-    v.off[d][i] = o[d];
     u[d] = v.vel[d][i];
   }
   const float rho = v.rho[i];
-  const float p = eos.pressure(rho);
-  v.pressure[i] = p;
-  v.near[i] = make_float4(o[0], o[1], o[2], p);
+  v.near[i] = make_float4(o[0], o[1], o[2], eos.pressure(rho));
   v.state[i] = make_float4(u[0], u[1], u[2], rho);
 }
 
@@ -151,6 +145,27 @@ __device__ __forceinline__ void for_each_neighbour_cell(const DeviceGrid<D>& g, 
   }
 }
 
+// The first D components of a packed float4 (offset or velocity).
+template <int D>
+__device__ __forceinline__ Vec<D> first_components(const float4 v) {
+  const float c[3] = {v.x, v.y, v.z};
+  Vec<D> r;
+  for (int d = 0; d < D; ++d) r[d] = c[d];
+  return r;
+}
+
+// r_ab from the offsets of a and of a neighbour in a cell shifted by `shift`; returns r².
+template <int D>
+__device__ __forceinline__ float separation(const Vec<D>& oa, const float* shift, const float4 near_b, Vec<D>& r) {
+  const Vec<D> ob = first_components<D>(near_b);
+  float r2 = 0.f;
+  for (int d = 0; d < D; ++d) {
+    r[d] = oa[d] + shift[d] - ob[d];
+    r2 += r[d] * r[d];
+  }
+  return r2;
+}
+
 // Boundary particles [0, nb): continuity from fluid neighbours and (laminar) no-slip velocity.
 template <class F>
 __global__ void boundary_pass(DeviceGrid<F::dim> g, StateView<F::dim> s, PairParams<F> prm, int nb, float support2,
@@ -159,32 +174,22 @@ __global__ void boundary_pass(DeviceGrid<F::dim> g, StateView<F::dim> s, PairPar
   const int a = blockIdx.x * blockDim.x + threadIdx.x;
   if (a >= nb) return;
   int c[D];
-  float oa[D];
   Vec<D> va;
   for (int d = 0; d < D; ++d) {
     c[d] = s.cell[d][a];
-    oa[d] = s.off[d][a];
     va[d] = s.vel[d][a];
   }
+  const Vec<D> oa = first_components<D>(s.near[a]);
   float drho = 0.f;
   NoSlipAccumulator<D> ns;
   const std::uint32_t fluid_base = std::uint32_t(g.cells);
   for_each_neighbour_cell<D>(g, c, [&](int lin, const float* shift) {
     const std::uint32_t b0 = s.begin[fluid_base + lin], b1 = s.begin[fluid_base + lin + 1];
     for (std::uint32_t b = b0; b < b1; ++b) {
-      const float4 nbp = __ldg(&s.near[b]);
-      const float nbo[3] = {nbp.x, nbp.y, nbp.z};
       Vec<D> r;
-      float r2 = 0.f;
-      for (int d = 0; d < D; ++d) {
-        r[d] = oa[d] + shift[d] - nbo[d];
-        r2 += r[d] * r[d];
-      }
+      const float r2 = separation<D>(oa, shift, __ldg(&s.near[b]), r);
       if (r2 >= support2) continue;
-      const float4 st = __ldg(&s.state[b]);
-      const float stv[3] = {st.x, st.y, st.z};
-      Vec<D> vb;
-      for (int d = 0; d < D; ++d) vb[d] = stv[d];
+      const Vec<D> vb = first_components<D>(__ldg(&s.state[b]));
       drho += boundary_fluid_pair<F>(prm, r, r2, va - vb);
       if constexpr (F::laminar) no_slip_pair<F>(prm, r2, vb, ns);
     }
@@ -206,15 +211,15 @@ __global__ void fluid_pass(DeviceGrid<F::dim> g, StateView<F::dim> s, PairParams
   const int a = nb + blockIdx.x * blockDim.x + threadIdx.x;
   if (a >= n) return;
   int c[D];
-  float oa[D];
   ParticleState<D> sa;
   for (int d = 0; d < D; ++d) {
     c[d] = s.cell[d][a];
-    oa[d] = s.off[d][a];
     sa.vel[d] = s.vel[d][a];
   }
+  const float4 own = s.near[a];
+  const Vec<D> oa = first_components<D>(own);
+  sa.pressure = own.w;
   sa.rho = s.rho[a];
-  sa.pressure = s.pressure[a];
   FluidAccumulator<D> acc;
   for_each_neighbour_cell<D>(g, c, [&](int lin, const float* shift) {
     for (int kind = 0; kind < 2; ++kind) {
@@ -223,29 +228,21 @@ __global__ void fluid_pass(DeviceGrid<F::dim> g, StateView<F::dim> s, PairParams
       const bool b_fluid = kind == 1;
       for (std::uint32_t b = b0; b < b1; ++b) {
         const float4 nb = __ldg(&s.near[b]);
-        const float nbo[3] = {nb.x, nb.y, nb.z};
         Vec<D> r;
-        float r2 = 0.f;
-        for (int d = 0; d < D; ++d) {
-          r[d] = oa[d] + shift[d] - nbo[d];
-          r2 += r[d] * r[d];
-        }
+        const float r2 = separation<D>(oa, shift, nb, r);
         if (r2 >= support2 || int(b) == a) continue;
         const float4 st = __ldg(&s.state[b]);
-        const float stv[3] = {st.x, st.y, st.z};
-        ParticleState<D> sb;
-        for (int d = 0; d < D; ++d) sb.vel[d] = stv[d];
-        sb.rho = st.w;
-        sb.pressure = nb.w;
+        const ParticleState<D> sb{first_components<D>(st), st.w, nb.w};
+        // Laminar scenes: a wall neighbour shows the viscous term its no-slip velocity.
+        Vec<D> vw;
+        const Vec<D>* visc_vel = nullptr;
         if constexpr (F::laminar) {
           if (!b_fluid) {
-            Vec<D> vw;
             for (int d = 0; d < D; ++d) vw[d] = out.wall_vel[d][b];
-            fluid_pair<F>(prm, r, r2, sa, sb, false, acc, &vw);
-            continue;
+            visc_vel = &vw;
           }
         }
-        fluid_pair<F>(prm, r, r2, sa, sb, b_fluid, acc);
+        fluid_pair<F>(prm, r, r2, sa, sb, b_fluid, acc, visc_vel);
       }
     }
   });
@@ -283,72 +280,23 @@ __global__ void reduce_step(DerivView<D> der, int nb, int n, StepReduction* out)
   }
 }
 
-// What the guard found in a new state: the first failure code wins (1 non-finite, 2 density,
-// 3 left the domain); particle is the sorted index.
+// What the guard found in a new state: the first failure code wins (check_state's codes);
+// particle is the sorted index.
 struct GuardRecord {
   int code;
   int particle;
-  float value;
+  double value;
 };
 
 template <int D>
-struct GuardParams {
-  double lo[D], hi[D];
-  bool periodic[D];
-  float rho0;
-  float max_density_error;
-};
-
-template <int D>
-__device__ __forceinline__ void guard_check(const GuardParams<D>& gp, int i, const double* pos, const float* vel,
+__device__ __forceinline__ void guard_check(const StateLimits<D>& lim, int i, const double* pos, const float* vel,
                                             float rho, GuardRecord* rec) {
-  bool finite = isfinite(rho);
-  for (int d = 0; d < D; ++d) finite = finite && isfinite(pos[d]) && isfinite(vel[d]);
-  int code = 0;
-  float value = 0.f;
-  if (!finite) {
-    code = 1;
-  } else if (fabsf(rho / gp.rho0 - 1.f) > gp.max_density_error) {
-    code = 2;
-    value = fabsf(rho / gp.rho0 - 1.f);
-  } else {
-    for (int d = 0; d < D; ++d)
-      if (!gp.periodic[d] && (pos[d] < gp.lo[d] || pos[d] > gp.hi[d])) {
-        code = 3;
-        value = float(pos[d]);
-      }
-  }
+  double value = 0;
+  const int code = check_state<D>(lim, pos, vel, rho, value);
   if (code && atomicCAS(&rec->code, 0, code) == 0) {
     rec->particle = i;
     rec->value = value;
   }
-}
-
-// Prescribed motion of boundary bodies (constant velocity between start and stop).
-struct DeviceMotion {
-  double velocity[3];
-  double start, stop;
-};
-
-__device__ __forceinline__ double body_displacement(const DeviceMotion* m, std::uint16_t body, double t, double dt, int d) {
-  if (body == 0) return 0.0;
-  const DeviceMotion& mo = m[body - 1];
-  const double a = fmax(t, mo.start), b = fmin(t + dt, mo.stop);
-  return b > a ? mo.velocity[d] * (b - a) : 0.0;
-}
-__device__ __forceinline__ double body_velocity(const DeviceMotion* m, std::uint16_t body, double t, int d) {
-  if (body == 0) return 0.0;
-  const DeviceMotion& mo = m[body - 1];
-  return (t < mo.start || t >= mo.stop) ? 0.0 : mo.velocity[d];
-}
-
-template <int D>
-__device__ __forceinline__ double wrap(const GuardParams<D>& gp, int d, double x) {
-  if (!gp.periodic[d]) return x;
-  const double len = gp.hi[d] - gp.lo[d];
-  if (x < gp.lo[d]) return x + len;
-  if (x >= gp.hi[d]) return x - len;
-  return x;
 }
 
 // The mutable particle state an integrator kernel reads and writes.
@@ -368,44 +316,41 @@ struct IntegratorView {
   const float* drho;
 };
 
-// Verlet (see cpu_solver.hpp for the equations): the new state goes to *_new.
+// The Verlet step of physics/integration.hpp: the new state goes to *_new.
 template <int D>
-__global__ void verlet_update(IntegratorView<D> v, GuardParams<D> gp, const DeviceMotion* motions, int nb, int n,
-                              double t, double dt, bool euler, GuardRecord* rec) {
+__global__ void verlet_update(IntegratorView<D> v, StateLimits<D> lim, const PrescribedMotion* motions, int nb, int n,
+                              double t, VerletStep st, GuardRecord* rec) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
-  const float dtf = float(dt), dt2 = float(2 * dt), half_dt2 = float(0.5 * dt * dt);
   if (i >= nb) {
     double p[D];
     float u[D];
     for (int d = 0; d < D; ++d) {
       const float a = v.acc[d][i];
-      p[d] = wrap(gp, d, v.pos[d][i] + dt * v.vel[d][i] + double(half_dt2 * a));
-      u[d] = euler ? v.vel[d][i] + dtf * a : v.vel_old[d][i] + dt2 * a;
+      p[d] = lim.wrap(d, st.position(v.pos[d][i], v.vel[d][i], a));
+      u[d] = st.velocity(v.vel[d][i], v.vel_old[d][i], a);
       v.pos_new[d][i] = p[d];
       v.vel_new[d][i] = u[d];
     }
-    const float r = euler ? v.rho[i] + dtf * v.drho[i] : v.rho_old[i] + dt2 * v.drho[i];
+    const float r = st.density(v.rho[i], v.rho_old[i], v.drho[i]);
     v.rho_new[i] = r;
-    guard_check<D>(gp, i, p, u, r, rec);
+    guard_check<D>(lim, i, p, u, r, rec);
   } else {
-    const float rn = euler ? v.rho[i] + dtf * v.drho[i] : v.rho_old[i] + dt2 * v.drho[i];
-    v.rho_new[i] = fmaxf(rn, gp.rho0);
+    v.rho_new[i] = boundary_density(st.density(v.rho[i], v.rho_old[i], v.drho[i]), float(lim.rho0));
     const std::uint16_t b = v.body[i];
     for (int d = 0; d < D; ++d) {
-      v.pos_new[d][i] = wrap(gp, d, v.pos[d][i] + body_displacement(motions, b, t, dt, d));
-      v.vel_new[d][i] = float(body_velocity(motions, b, t + dt, d));
+      v.pos_new[d][i] = lim.wrap(d, v.pos[d][i] + body_displacement(motions, b, t, st.dt, d));
+      v.vel_new[d][i] = float(body_velocity(motions, b, t + st.dt, d));
     }
   }
 }
 
 // Symplectic predictor: *_old ← state n; state ← n + ½.
 template <int D>
-__global__ void symplectic_predict(IntegratorView<D> v, GuardParams<D> gp, const DeviceMotion* motions, int nb, int n,
-                                   double t, double dt) {
+__global__ void symplectic_predict(IntegratorView<D> v, StateLimits<D> lim, const PrescribedMotion* motions, int nb,
+                                   int n, double t, SymplecticStep st) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
-  const float hdt = float(0.5 * dt);
   for (int d = 0; d < D; ++d) {
     v.pos_old[d][i] = v.pos[d][i];
     v.vel_old[d][i] = v.vel[d][i];
@@ -413,45 +358,44 @@ __global__ void symplectic_predict(IntegratorView<D> v, GuardParams<D> gp, const
   v.rho_old[i] = v.rho[i];
   if (i >= nb) {
     for (int d = 0; d < D; ++d) {
-      v.pos[d][i] = wrap(gp, d, v.pos[d][i] + double(hdt) * v.vel[d][i]);
-      v.vel[d][i] += hdt * v.acc[d][i];
+      v.pos[d][i] = lim.wrap(d, st.predict_position(v.pos[d][i], v.vel[d][i]));
+      v.vel[d][i] = st.predict(v.vel[d][i], v.acc[d][i]);
     }
-    v.rho[i] += hdt * v.drho[i];
+    v.rho[i] = st.predict(v.rho[i], v.drho[i]);
   } else {
-    v.rho[i] = fmaxf(v.rho[i] + hdt * v.drho[i], gp.rho0);
+    v.rho[i] = boundary_density(st.predict(v.rho[i], v.drho[i]), float(lim.rho0));
     const std::uint16_t b = v.body[i];
     for (int d = 0; d < D; ++d) {
-      v.pos[d][i] = wrap(gp, d, v.pos[d][i] + body_displacement(motions, b, t, 0.5 * dt, d));
-      v.vel[d][i] = float(body_velocity(motions, b, t + 0.5 * dt, d));
+      v.pos[d][i] = lim.wrap(d, v.pos[d][i] + body_displacement(motions, b, t, 0.5 * st.dt, d));
+      v.vel[d][i] = float(body_velocity(motions, b, t + 0.5 * st.dt, d));
     }
   }
 }
 
 // Symplectic corrector: the new state from *_old and the half-step derivatives, into *_new.
 template <int D>
-__global__ void symplectic_correct(IntegratorView<D> v, GuardParams<D> gp, const DeviceMotion* motions, int nb, int n,
-                                   double t, double dt, GuardRecord* rec) {
+__global__ void symplectic_correct(IntegratorView<D> v, StateLimits<D> lim, const PrescribedMotion* motions, int nb,
+                                   int n, double t, SymplecticStep st, GuardRecord* rec) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
-  const float dtf = float(dt);
   if (i >= nb) {
     double p[D];
     float u[D];
     for (int d = 0; d < D; ++d) {
-      u[d] = v.vel_old[d][i] + dtf * v.acc[d][i];
-      p[d] = wrap(gp, d, v.pos_old[d][i] + 0.5 * dt * (double(v.vel_old[d][i]) + u[d]));
+      u[d] = st.correct(v.vel_old[d][i], v.acc[d][i]);
+      p[d] = lim.wrap(d, st.correct_position(v.pos_old[d][i], v.vel_old[d][i], u[d]));
       v.pos_new[d][i] = p[d];
       v.vel_new[d][i] = u[d];
     }
-    const float r = v.rho_old[i] + dtf * v.drho[i];
+    const float r = st.correct(v.rho_old[i], v.drho[i]);
     v.rho_new[i] = r;
-    guard_check<D>(gp, i, p, u, r, rec);
+    guard_check<D>(lim, i, p, u, r, rec);
   } else {
-    v.rho_new[i] = fmaxf(v.rho_old[i] + dtf * v.drho[i], gp.rho0);
+    v.rho_new[i] = boundary_density(st.correct(v.rho_old[i], v.drho[i]), float(lim.rho0));
     const std::uint16_t b = v.body[i];
     for (int d = 0; d < D; ++d) {
-      v.pos_new[d][i] = wrap(gp, d, v.pos_old[d][i] + body_displacement(motions, b, t, dt, d));
-      v.vel_new[d][i] = float(body_velocity(motions, b, t + dt, d));
+      v.pos_new[d][i] = lim.wrap(d, v.pos_old[d][i] + body_displacement(motions, b, t, st.dt, d));
+      v.vel_new[d][i] = float(body_velocity(motions, b, t + st.dt, d));
     }
   }
 }

@@ -174,15 +174,16 @@ void compute_interactions(const ParticleStore<F::dim>& s, const std::vector<floa
           sb.rho = rho[b];
           sb.pressure = prs[b];
           const bool b_fluid = kind[b] == kFluid;
+          // Laminar scenes: a wall neighbour shows the viscous term its no-slip velocity.
+          Vec<D> vw;
+          const Vec<D>* visc_vel = nullptr;
           if constexpr (F::laminar) {
             if (!b_fluid) {
-              Vec<D> vw;
               for (int d = 0; d < D; ++d) vw[d] = out.wall_vel[d][b];
-              fluid_pair<F>(prm, r, nb.r2[k], sa, sb, false, acc, &vw);
-              continue;
+              visc_vel = &vw;
             }
           }
-          fluid_pair<F>(prm, r, nb.r2[k], sa, sb, b_fluid, acc);
+          fluid_pair<F>(prm, r, nb.r2[k], sa, sb, b_fluid, acc, visc_vel);
         }
       });
       for (int d = 0; d < D; ++d) out.acc[d][a] = acc.acc[d] + gravity[d];
