@@ -9,7 +9,6 @@ protobuf_generate(TARGET sph_proto LANGUAGE cpp IMPORT_DIRS ${CMAKE_CURRENT_SOUR
 # The service API (sph.v1.Simulation), with its gRPC stubs: only where gRPC is built (sphd and
 # the remote client; the GPU machine has no gRPC).
 if(SPH_BUILD_SERVER)
-  find_package(gRPC CONFIG REQUIRED)
   add_library(sph_service_proto sph/v1/service.proto)
   add_library(sph::service_proto ALIAS sph_service_proto)
   target_link_libraries(sph_service_proto PUBLIC sph::proto gRPC::grpc++)

@@ -5,6 +5,8 @@
 #include <regex>
 #include <sstream>
 
+#include <google/protobuf/descriptor.h>
+
 #include "sph/spec/case_file.hpp"
 
 namespace sph::spec {
@@ -61,10 +63,49 @@ class Checker {
 Vec3d to_vec(const v1::Vec3& v) { return {v.x(), v.y(), v.z()}; }
 Box to_box(const v1::Box& b) { return {to_vec(b.min()), to_vec(b.max())}; }
 
+// Every number of the case, whatever it means, must be finite: NaN slips through comparisons
+// like `v > 0` and would reach the engine silently. Walked by reflection so that a field added
+// to the proto is covered without a line here.
+void non_finite_numbers(const google::protobuf::Message& m, const std::string& prefix, Checker& k) {
+  using google::protobuf::FieldDescriptor;
+  const auto* refl = m.GetReflection();
+  std::vector<const FieldDescriptor*> fields;
+  refl->ListFields(m, &fields);
+  for (const FieldDescriptor* f : fields) {
+    const std::string path = prefix.empty() ? f->name() : prefix + "." + f->name();
+    const auto item = [&](int i) { return path + "[" + std::to_string(i) + "]"; };
+    switch (f->cpp_type()) {
+      case FieldDescriptor::CPPTYPE_DOUBLE:
+      case FieldDescriptor::CPPTYPE_FLOAT:
+        if (f->is_repeated()) {
+          for (int i = 0; i < refl->FieldSize(m, f); ++i) {
+            const double v = f->cpp_type() == FieldDescriptor::CPPTYPE_DOUBLE ? refl->GetRepeatedDouble(m, f, i)
+                                                                              : refl->GetRepeatedFloat(m, f, i);
+            if (!std::isfinite(v)) k.fail(item(i), num(v), "must be a finite number");
+          }
+        } else {
+          const double v = f->cpp_type() == FieldDescriptor::CPPTYPE_DOUBLE ? refl->GetDouble(m, f) : refl->GetFloat(m, f);
+          if (!std::isfinite(v)) k.fail(path, num(v), "must be a finite number");
+        }
+        break;
+      case FieldDescriptor::CPPTYPE_MESSAGE:
+        if (f->is_repeated()) {
+          for (int i = 0; i < refl->FieldSize(m, f); ++i) non_finite_numbers(refl->GetRepeatedMessage(m, f, i), item(i), k);
+        } else {
+          non_finite_numbers(refl->GetMessage(m, f), path, k);
+        }
+        break;
+      default: break;
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<FieldError> validate(const v1::CaseSpec& c) {
   Checker k;
+  non_finite_numbers(c, "", k);
+  if (!k.errors.empty()) return k.errors;  // the rules below assume finite numbers
   if (!c.name().empty() && !std::regex_match(c.name(), std::regex("[A-Za-z0-9_.-]{1,128}")))
     k.fail("name", c.name(), "use 1-128 letters, digits, '_', '-' or '.'");
   const int dims = c.dimensions();

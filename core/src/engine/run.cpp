@@ -131,7 +131,7 @@ RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObser
   const double h = smoothing_length(cfg.dims, cfg.dp, cfg.coefh);
   const InitialParticles scene = build_scene(cfg, h, scene_sound_speeds(cfg));
   const ResolvedParams prm = resolve_params(cfg, scene);
-  auto solver = make_solver(opt.device, cfg, prm, scene);
+  auto solver = make_solver(opt.device, cfg, prm, scene, opt.cuda_device);
   auto reference = make_reference_check(cfg, prm);
   const std::string checkpoint_path = opt.out_dir.empty() ? "" : opt.out_dir + "/checkpoint.h5";
   std::optional<double> resumed_from;

@@ -64,6 +64,7 @@ struct RunOptions {
   double progress_interval_s = 0.5;  // wall seconds between progress reports
   // kAuto: the GPU when the build has CUDA and a GPU is present, else the CPU.
   DeviceChoice device = DeviceChoice::kAuto;
+  int cuda_device = 0;          // which GPU, when the run goes to one
   // OpenMP threads of this run's CPU loops; 0: all the process has. Per run, so runs sharing a
   // machine can split its cores (two runs each taking all of them slow each other ~20×).
   int threads = 0;

@@ -104,13 +104,17 @@ std::unique_ptr<Solver> make_cuda_solver(const SimulationConfig& cfg, const Reso
 
 // Whether this build has the CUDA backend and at least one GPU is visible.
 bool cuda_available();
+// GPUs visible to this process (0 without CUDA): what sphd's device manager schedules on.
+int cuda_device_count();
 // The GPU's name ("" without CUDA).
 std::string cuda_device_name(int device_index = 0);
 
 enum class DeviceChoice { kAuto, kCpu, kCuda };
 
-// kAuto: the GPU when cuda_available(), else the CPU.
+// kAuto: the GPU when cuda_available(), else the CPU. `cuda_device`: which GPU a CUDA solver
+// runs on.
 std::unique_ptr<Solver> make_solver(DeviceChoice choice, const SimulationConfig& cfg,
-                                    const ResolvedParams& prm, const InitialParticles& scene);
+                                    const ResolvedParams& prm, const InitialParticles& scene,
+                                    int cuda_device = 0);
 
 }  // namespace sph

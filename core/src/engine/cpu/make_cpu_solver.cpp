@@ -24,9 +24,10 @@ std::unique_ptr<Solver> make_cpu_solver(const SimulationConfig& cfg, const Resol
 }
 
 std::unique_ptr<Solver> make_solver(DeviceChoice choice, const SimulationConfig& cfg,
-                                    const ResolvedParams& prm, const InitialParticles& scene) {
+                                    const ResolvedParams& prm, const InitialParticles& scene,
+                                    int cuda_device) {
   if (choice == DeviceChoice::kCuda || (choice == DeviceChoice::kAuto && cuda_available()))
-    return make_cuda_solver(cfg, prm, scene);
+    return make_cuda_solver(cfg, prm, scene, cuda_device);
   return make_cpu_solver(cfg, prm, scene);
 }
 

@@ -25,6 +25,15 @@ bool cuda_available() {
   return n > 0;
 }
 
+int cuda_device_count() {
+  int n = 0;
+  if (cudaGetDeviceCount(&n) != cudaSuccess) {
+    cudaGetLastError();
+    return 0;
+  }
+  return n;
+}
+
 std::string cuda_device_name(int device_index) {
   cudaDeviceProp p{};
   if (cudaGetDeviceProperties(&p, device_index) != cudaSuccess) return "";

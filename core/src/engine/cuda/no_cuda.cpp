@@ -6,6 +6,7 @@
 namespace sph {
 
 bool cuda_available() { return false; }
+int cuda_device_count() { return 0; }
 std::string cuda_device_name(int) { return ""; }
 
 std::unique_ptr<Solver> make_cuda_solver(const SimulationConfig&, const ResolvedParams&, const InitialParticles&, int) {

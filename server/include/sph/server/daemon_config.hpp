@@ -1,0 +1,33 @@
+#pragma once
+// sphd's settings: embedded defaults, then a YAML config file, then command-line flags, each
+// overriding the one before (docs/operations.md lists every key).
+#include <string>
+
+namespace sph::server {
+
+struct DaemonConfig {
+  std::string listen = "127.0.0.1:50051";  // host:port; port 0 picks a free one (see port_file)
+  std::string data_dir = "/var/lib/sphd";  // jobs.db and one folder per job
+  std::string port_file;                   // written with the bound port once serving; "" none
+  std::string token_file;                  // bearer token; "" (and no SPHD_TOKEN): no token asked
+  std::string token;                       // the token itself (from token_file or SPHD_TOKEN)
+  std::string tls_cert, tls_key;           // PEM files; both set: TLS, else plaintext
+  int gpus = -1;                           // GPUs to schedule on; -1: all the CUDA runtime sees
+  int cpu_threads = 0;                     // CPU threads all CPU jobs share; 0: every core
+  int cpu_threads_per_job = 0;             // threads of one CPU job; 0: all of cpu_threads
+  double checkpoint_interval_s = 60;       // wall seconds between a running job's checkpoints
+  double progress_interval_s = 0.5;        // wall seconds between progress events
+  int max_queued = 1000;                   // queued + running jobs beyond which submits are refused
+  long max_particles = 0;                  // largest case accepted; 0: from the machine's memory
+  std::string log_level = "info";          // trace, debug, info, warn, error
+};
+
+// Reads a YAML file into `cfg` (keys as the field names above). Throws std::runtime_error
+// naming the key and why.
+void load_config_file(const std::string& path, DaemonConfig& cfg);
+
+// Fills what the defaults leave to the machine (threads, particle limit, token from its file or
+// SPHD_TOKEN) and checks the whole. Throws std::runtime_error naming the setting and why.
+void finalize_config(DaemonConfig& cfg);
+
+}  // namespace sph::server

@@ -1,0 +1,84 @@
+#pragma once
+// A job's event stream (WatchJob): progress, log lines and the final result, each with a
+// sequence number that increases by one per event, kept whole and appended to the job's
+// events.pb so a watcher can resume from any number, even after the daemon restarted. Frames
+// are different: only the newest is held (in memory, whole), and each watcher takes from it at
+// its own pace, so a slow or gone watcher loses frames and never slows the run.
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "sph/engine/solver.hpp"
+#include "sph/v1/service.pb.h"
+
+namespace sph::server {
+
+// The newest frame of a running job; its chunks all carry `sequence`.
+struct HeldFrame {
+  std::int64_t sequence = 0;
+  std::int64_t index = 0;  // 0, 1, ... in output order
+  Frame frame;
+};
+
+class JobEventLog {
+ public:
+  // Loads what `file` already holds (a job that ran before a restart) and appends after it.
+  explicit JobEventLog(std::filesystem::path file);
+
+  // Assigns the next sequence number, persists, wakes the watchers. Returns the number.
+  std::int64_t append(v1::JobEvent event);
+  // Holds `f` as the newest frame (only when someone is watching: copying a large frame that
+  // nobody reads would cost the run).
+  void publish_frame(const Frame& f);
+
+  struct Batch {
+    std::vector<v1::JobEvent> events;      // sequence > after, in order
+    std::shared_ptr<const HeldFrame> frame;  // the newest frame if its sequence > frame_after
+    bool finished = false;                 // the final event is in `events` (or was before)
+  };
+  // Waits up to `timeout` for anything new after `after` (events) or `frame_after` (frames).
+  Batch wait_after(std::int64_t after, std::int64_t frame_after, std::chrono::milliseconds timeout);
+  bool finished() const;
+  std::int64_t last_sequence() const;
+
+  // Watchers register so that frames are held only while someone reads them.
+  void add_watcher();
+  void remove_watcher();
+  // Wakes every waiting watcher (the daemon is shutting down).
+  void wake_all();
+
+ private:
+  void persist(const v1::JobEvent& e);
+  mutable std::mutex mu_;
+  std::condition_variable cv_;
+  std::filesystem::path file_;
+  std::ofstream out_;
+  std::vector<v1::JobEvent> events_;
+  std::shared_ptr<const HeldFrame> frame_;
+  std::int64_t next_sequence_ = 1;
+  std::int64_t frames_ = 0;
+  int watchers_ = 0;
+  bool finished_ = false;
+};
+
+// The event logs of all jobs, opened on first use; a log stays open while anyone holds it.
+class JobEventHub {
+ public:
+  explicit JobEventHub(std::filesystem::path jobs_dir) : jobs_dir_(std::move(jobs_dir)) {}
+  std::shared_ptr<JobEventLog> open(const std::string& job_id);
+  void wake_all();
+
+ private:
+  std::filesystem::path jobs_dir_;
+  std::mutex mu_;
+  std::map<std::string, std::weak_ptr<JobEventLog>> logs_;
+};
+
+}  // namespace sph::server

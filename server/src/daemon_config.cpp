@@ -1,0 +1,103 @@
+#include "sph/server/daemon_config.hpp"
+
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+namespace sph::server {
+namespace {
+
+template <class T>
+void read_key(const YAML::Node& root, const char* key, T& out, const std::string& file) {
+  const YAML::Node n = root[key];
+  if (!n) return;
+  try {
+    out = n.as<T>();
+  } catch (const YAML::Exception&) {
+    throw std::runtime_error(file + ": " + key + ": '" + YAML::Dump(n) + "' is not a valid value");
+  }
+}
+
+// Bytes of host memory a particle costs at most (the CPU backend's arrays, the neighbour cells,
+// the frame being written, the checkpoint): sizes the default particle limit.
+constexpr long kBytesPerParticle = 1024;
+
+}  // namespace
+
+void load_config_file(const std::string& path, DaemonConfig& cfg) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  if (!root.IsMap()) throw std::runtime_error(path + ": expected a map of settings");
+  static const char* known[] = {"listen", "data_dir", "port_file", "token_file", "tls_cert", "tls_key", "gpus",
+                                "cpu_threads", "cpu_threads_per_job", "checkpoint_interval_s",
+                                "progress_interval_s", "max_queued", "max_particles", "log_level"};
+  for (const auto& kv : root) {
+    const auto key = kv.first.as<std::string>();
+    bool ok = false;
+    for (const char* k : known) ok = ok || key == k;
+    if (!ok) throw std::runtime_error(path + ": unknown setting '" + key + "'");
+  }
+  read_key(root, "listen", cfg.listen, path);
+  read_key(root, "data_dir", cfg.data_dir, path);
+  read_key(root, "port_file", cfg.port_file, path);
+  read_key(root, "token_file", cfg.token_file, path);
+  read_key(root, "tls_cert", cfg.tls_cert, path);
+  read_key(root, "tls_key", cfg.tls_key, path);
+  read_key(root, "gpus", cfg.gpus, path);
+  read_key(root, "cpu_threads", cfg.cpu_threads, path);
+  read_key(root, "cpu_threads_per_job", cfg.cpu_threads_per_job, path);
+  read_key(root, "checkpoint_interval_s", cfg.checkpoint_interval_s, path);
+  read_key(root, "progress_interval_s", cfg.progress_interval_s, path);
+  read_key(root, "max_queued", cfg.max_queued, path);
+  read_key(root, "max_particles", cfg.max_particles, path);
+  read_key(root, "log_level", cfg.log_level, path);
+}
+
+void finalize_config(DaemonConfig& cfg) {
+  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+  if (cfg.cpu_threads < 0) throw std::runtime_error("cpu_threads: must be ≥ 0 (0: every core)");
+  if (cfg.cpu_threads == 0) cfg.cpu_threads = cores;
+  if (cfg.cpu_threads_per_job < 0) throw std::runtime_error("cpu_threads_per_job: must be ≥ 0");
+  if (cfg.cpu_threads_per_job == 0 || cfg.cpu_threads_per_job > cfg.cpu_threads)
+    cfg.cpu_threads_per_job = cfg.cpu_threads;
+  if (!(cfg.checkpoint_interval_s >= 0)) throw std::runtime_error("checkpoint_interval_s: must be ≥ 0 (0: none)");
+  if (!(cfg.progress_interval_s > 0)) throw std::runtime_error("progress_interval_s: must be > 0");
+  if (cfg.max_queued < 1) throw std::runtime_error("max_queued: must be ≥ 1");
+  if (cfg.max_particles < 0) throw std::runtime_error("max_particles: must be ≥ 0 (0: from memory)");
+  if (cfg.max_particles == 0) {
+    const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+    // Half the machine's memory, so that two large jobs and the daemon fit.
+    cfg.max_particles = pages > 0 && page > 0 ? long(double(pages) * double(page) / 2 / kBytesPerParticle) : 10'000'000;
+  }
+  if (cfg.listen.find(':') == std::string::npos)
+    throw std::runtime_error("listen: '" + cfg.listen + "' is not host:port (e.g. 127.0.0.1:50051)");
+  if (cfg.tls_cert.empty() != cfg.tls_key.empty())
+    throw std::runtime_error("tls_cert and tls_key: give both (PEM files) or neither");
+  if (!cfg.token_file.empty()) {
+    std::ifstream f(cfg.token_file);
+    if (!f) throw std::runtime_error("token_file: cannot read '" + cfg.token_file + "'");
+    std::stringstream ss;
+    ss << f.rdbuf();
+    cfg.token = ss.str();
+    while (!cfg.token.empty() && (cfg.token.back() == '\n' || cfg.token.back() == '\r' || cfg.token.back() == ' '))
+      cfg.token.pop_back();
+    if (cfg.token.empty()) throw std::runtime_error("token_file: '" + cfg.token_file + "' is empty");
+  } else if (const char* t = std::getenv("SPHD_TOKEN"); t && *t) {
+    cfg.token = t;
+  }
+  static const char* levels[] = {"trace", "debug", "info", "warn", "error"};
+  bool ok = false;
+  for (const char* l : levels) ok = ok || cfg.log_level == l;
+  if (!ok) throw std::runtime_error("log_level: '" + cfg.log_level + "' is not one of trace, debug, info, warn, error");
+}
+
+}  // namespace sph::server

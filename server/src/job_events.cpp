@@ -1,0 +1,144 @@
+#include "sph/server/job_events.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace sph::server {
+
+// events.pb: records of a 4-byte little-endian length and a serialized JobEvent. Frames are
+// recorded by their sequence number alone (no particles), so numbering survives a restart. A
+// record cut short by a kill is dropped on load.
+JobEventLog::JobEventLog(std::filesystem::path file) : file_(std::move(file)) {
+  std::filesystem::create_directories(file_.parent_path());
+  std::int64_t good_bytes = 0;
+  {
+    std::ifstream in(file_, std::ios::binary);
+    std::string buf;
+    while (in) {
+      unsigned char len[4];
+      if (!in.read(reinterpret_cast<char*>(len), 4)) break;
+      const std::uint32_t n = len[0] | (len[1] << 8) | (len[2] << 16) | (std::uint32_t(len[3]) << 24);
+      buf.resize(n);
+      if (!in.read(buf.data(), n)) break;
+      v1::JobEvent e;
+      if (!e.ParseFromString(buf)) break;
+      good_bytes += 4 + n;
+      next_sequence_ = std::max(next_sequence_, e.sequence() + 1);
+      if (e.has_frame()) {
+        frames_ = std::max(frames_, e.frame().frame() + 1);
+        continue;
+      }
+      if (e.has_finished()) finished_ = true;
+      events_.push_back(std::move(e));
+    }
+  }
+  if (std::filesystem::exists(file_) && std::int64_t(std::filesystem::file_size(file_)) != good_bytes)
+    std::filesystem::resize_file(file_, std::uintmax_t(good_bytes));
+  out_.open(file_, std::ios::binary | std::ios::app);
+}
+
+void JobEventLog::persist(const v1::JobEvent& e) {
+  const std::string bytes = e.SerializeAsString();
+  const std::uint32_t n = std::uint32_t(bytes.size());
+  const unsigned char len[4] = {static_cast<unsigned char>(n), static_cast<unsigned char>(n >> 8),
+                                static_cast<unsigned char>(n >> 16), static_cast<unsigned char>(n >> 24)};
+  out_.write(reinterpret_cast<const char*>(len), 4);
+  out_.write(bytes.data(), std::streamsize(bytes.size()));
+  out_.flush();
+}
+
+std::int64_t JobEventLog::append(v1::JobEvent event) {
+  std::int64_t seq;
+  {
+    std::lock_guard lock(mu_);
+    seq = next_sequence_++;
+    event.set_sequence(seq);
+    persist(event);
+    if (event.has_finished()) finished_ = true;
+    events_.push_back(std::move(event));
+  }
+  cv_.notify_all();
+  return seq;
+}
+
+void JobEventLog::publish_frame(const Frame& f) {
+  std::unique_lock lock(mu_);
+  const std::int64_t seq = next_sequence_++;
+  const std::int64_t index = frames_++;
+  v1::JobEvent marker;
+  marker.set_sequence(seq);
+  marker.mutable_frame()->set_frame(index);
+  marker.mutable_frame()->set_time(f.time);
+  persist(marker);
+  if (watchers_ == 0) {
+    frame_.reset();
+    return;
+  }
+  lock.unlock();
+  auto held = std::make_shared<HeldFrame>();  // the copy, outside the lock
+  held->sequence = seq;
+  held->index = index;
+  held->frame = f;
+  lock.lock();
+  frame_ = std::move(held);
+  lock.unlock();
+  cv_.notify_all();
+}
+
+JobEventLog::Batch JobEventLog::wait_after(std::int64_t after, std::int64_t frame_after,
+                                           std::chrono::milliseconds timeout) {
+  std::unique_lock lock(mu_);
+  auto ready = [&] {
+    return (!events_.empty() && events_.back().sequence() > after) || (frame_ && frame_->sequence > frame_after);
+  };
+  cv_.wait_for(lock, timeout, ready);
+  Batch b;
+  // Sequences in events_ increase, so the first one after `after` is found by bisection.
+  auto it = std::upper_bound(events_.begin(), events_.end(), after,
+                             [](std::int64_t a, const v1::JobEvent& e) { return a < e.sequence(); });
+  b.events.assign(it, events_.end());
+  if (frame_ && frame_->sequence > frame_after) b.frame = frame_;
+  b.finished = finished_;
+  return b;
+}
+
+bool JobEventLog::finished() const {
+  std::lock_guard lock(mu_);
+  return finished_;
+}
+
+std::int64_t JobEventLog::last_sequence() const {
+  std::lock_guard lock(mu_);
+  return next_sequence_ - 1;
+}
+
+void JobEventLog::add_watcher() {
+  std::lock_guard lock(mu_);
+  ++watchers_;
+}
+
+void JobEventLog::remove_watcher() {
+  std::lock_guard lock(mu_);
+  if (--watchers_ == 0) frame_.reset();
+}
+
+void JobEventLog::wake_all() { cv_.notify_all(); }
+
+std::shared_ptr<JobEventLog> JobEventHub::open(const std::string& job_id) {
+  std::lock_guard lock(mu_);
+  auto& slot = logs_[job_id];
+  if (auto p = slot.lock()) return p;
+  auto p = std::make_shared<JobEventLog>(jobs_dir_ / job_id / "events.pb");
+  slot = p;
+  // Forget logs nobody holds any more.
+  for (auto it = logs_.begin(); it != logs_.end();) it = it->second.expired() ? logs_.erase(it) : std::next(it);
+  return p;
+}
+
+void JobEventHub::wake_all() {
+  std::lock_guard lock(mu_);
+  for (auto& [id, w] : logs_)
+    if (auto p = w.lock()) p->wake_all();
+}
+
+}  // namespace sph::server

@@ -1,0 +1,139 @@
+#include "sph/server/job_runner.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "sph/engine/run.hpp"
+#include "sph/io/summary_json.hpp"
+#include "sph/spec/case_file.hpp"
+
+namespace sph::server {
+namespace {
+
+// The engine's callbacks → the job's events and log.
+class EventObserver : public RunObserver {
+ public:
+  EventObserver(JobEventLog& events, const std::shared_ptr<spdlog::logger>& log,
+                const std::function<void(double)>& on_progress)
+      : events_(events), log_(log), on_progress_(on_progress) {}
+
+  void on_progress(const Progress& p) override {
+    v1::JobEvent e;
+    auto* pr = e.mutable_progress();
+    pr->set_step(p.step);
+    pr->set_time(p.time);
+    pr->set_end_time(p.end_time);
+    pr->set_dt(p.dt);
+    pr->set_dt_limit(p.dt_limit);
+    pr->set_wall_s(p.wall_s);
+    pr->set_eta_s(p.eta_s);
+    pr->set_particle_steps_per_s(p.particle_steps_per_s);
+    pr->set_max_density_error(p.max_density_error);
+    pr->set_kinetic_energy(p.kinetic_energy);
+    events_.append(std::move(e));
+    if (on_progress_ && p.end_time > 0) on_progress_(std::min(1.0, p.time / p.end_time));
+  }
+  void on_frame(const Frame& f) override { events_.publish_frame(f); }
+  void on_log(const std::string& line) override { info(line); }
+
+  void info(const std::string& line) { emit("info", line); }
+  void warn(const std::string& line) { emit("warn", line); }
+  void error(const std::string& line) { emit("error", line); }
+
+ private:
+  void emit(const char* level, const std::string& line) {
+    v1::JobEvent e;
+    e.mutable_log()->set_level(level);
+    e.mutable_log()->set_text(line);
+    events_.append(std::move(e));
+    if (std::string(level) == "error") log_->error(line);
+    else if (std::string(level) == "warn") log_->warn(line);
+    else log_->info(line);
+  }
+  JobEventLog& events_;
+  std::shared_ptr<spdlog::logger> log_;
+  std::function<void(double)> on_progress_;
+};
+
+v1::JobResult to_result(const RunSummary& s) {
+  v1::JobResult r;
+  r.set_status(s.status);
+  r.set_device(s.device);
+  r.set_particles(std::int64_t(s.particles));
+  r.set_steps(s.steps);
+  r.set_t_end(s.t_end);
+  r.set_wall_s(s.wall_s);
+  r.set_particle_steps_per_s(s.particle_steps_per_s);
+  r.set_max_density_error(s.max_density_error);
+  r.set_governing_dt_limit(s.governing_dt_limit);
+  for (const auto& [k, v] : s.errors) (*r.mutable_errors())[k] = v;
+  if (s.failure) {
+    auto* f = r.mutable_failure();
+    f->set_limit(s.failure->limit);
+    f->set_message(s.failure->message);
+    f->set_particle(s.failure->particle);
+    f->set_time(s.failure_time.value_or(0));
+    f->set_step(s.failure_step.value_or(0));
+  }
+  r.set_summary_json(summary_json(s));
+  return r;
+}
+
+}  // namespace
+
+std::vector<std::string> result_files(const std::filesystem::path& job_dir) {
+  std::vector<std::string> out;
+  for (const char* f : {"frames.h5", "frames.xdmf", "summary.json", "job.log"})
+    if (std::filesystem::exists(job_dir / f)) out.emplace_back(f);
+  return out;
+}
+
+JobOutcome run_job(const StoredJob& job, const JobPlacement& where, const RunnerSettings& settings,
+                   JobEventLog& events, JobControl& control, const std::shared_ptr<spdlog::logger>& log,
+                   const std::function<void(double)>& on_progress) {
+  EventObserver obs(events, log, on_progress);
+  JobOutcome out;
+  try {
+    const SimulationConfig cfg = spec::to_config(job.spec);
+    RunOptions opt;
+    opt.out_dir = settings.job_dir.string();
+    opt.device = where.device;
+    opt.cuda_device = where.cuda_device;
+    opt.threads = where.threads;
+    opt.progress_interval_s = settings.progress_interval_s;
+    opt.checkpoint_interval_s = settings.checkpoint_interval_s;
+    opt.resume = true;  // a job that ran before (daemon stopped or killed) goes on from its checkpoint
+    opt.cancel = &control.stop;
+    std::ostringstream where_text;
+    where_text << "running on " << (where.device == DeviceChoice::kCuda ? "GPU " + std::to_string(where.cuda_device) : "the CPU")
+               << " with " << where.threads << " thread" << (where.threads == 1 ? "" : "s");
+    obs.info(where_text.str());
+    const RunSummary s = run_case(cfg, opt, &obs);
+    out.result = to_result(s);
+    if (s.status == "completed") {
+      out.end = JobEnd::kCompleted;
+      obs.info("completed: " + std::to_string(s.steps) + " steps, t = " + std::to_string(s.t_end) + " s, wall " +
+               std::to_string(s.wall_s) + " s");
+    } else if (s.status == "cancelled") {
+      out.end = control.shutdown.load() ? JobEnd::kInterrupted : JobEnd::kCancelled;
+      obs.info(out.end == JobEnd::kInterrupted ? "interrupted by the daemon's shutdown at t = " + std::to_string(s.t_end) +
+                                                     " s; it goes on from its checkpoint when the daemon restarts"
+                                               : "cancelled at t = " + std::to_string(s.t_end) + " s");
+    } else {
+      out.end = JobEnd::kFailed;
+      obs.warn("stopped by the stability guard: " + (s.failure ? s.failure->limit + ": " + s.failure->message : s.status));
+    }
+  } catch (const std::exception& e) {
+    // The case passed admission, so this is the machine's side: memory, the GPU, the disk.
+    out.end = JobEnd::kFailed;
+    out.result.set_status("failed");
+    out.result.mutable_failure()->set_limit("engine_error");
+    out.result.mutable_failure()->set_message(e.what());
+    out.result.mutable_failure()->set_particle(-1);
+    obs.error(std::string("the engine failed: ") + e.what());
+  }
+  out.files = result_files(settings.job_dir);
+  return out;
+}
+
+}  // namespace sph::server

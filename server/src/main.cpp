@@ -1,0 +1,162 @@
+// sphd: the simulation daemon. Serves sph.v1.Simulation, grpc.health.v1 and server reflection
+// on one address (127.0.0.1:50051 unless told otherwise), keeps its queue in DATA_DIR/jobs.db
+// and each job's files in DATA_DIR/jobs/ID/. SIGTERM or SIGINT: running jobs write their
+// checkpoints and stay queued, then it exits 0. docs/operations.md describes every setting.
+#include <grpcpp/ext/proto_server_reflection_plugin.h>
+#include <grpcpp/health_check_service_interface.h>
+#include <grpcpp/grpcpp.h>
+#include <pthread.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <fstream>
+#include <sstream>
+
+#include "sph/engine/solver.hpp"
+#include "sph/server/daemon_config.hpp"
+#include "sph/server/job_events.hpp"
+#include "sph/server/job_store.hpp"
+#include "sph/server/scheduler.hpp"
+#include "sph/server/simulation_service.hpp"
+
+namespace {
+
+std::string read_file(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error("cannot read " + path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+bool is_loopback(const std::string& listen) {
+  return listen.rfind("127.", 0) == 0 || listen.rfind("localhost:", 0) == 0 || listen.rfind("[::1]:", 0) == 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using sph::server::DaemonConfig;
+  DaemonConfig cfg;
+  std::string config_file;
+  DaemonConfig flags;  // what the command line sets, applied over the file
+  CLI::App app{"sphd: the SPH simulation daemon"};
+  app.add_option("--config,-c", config_file, "YAML settings file (docs/operations.md)");
+  auto* o_listen = app.add_option("--listen", flags.listen, "host:port to serve on (port 0: any free port)");
+  auto* o_data = app.add_option("--data-dir", flags.data_dir, "Job database and result folders");
+  auto* o_port = app.add_option("--port-file", flags.port_file, "Write the bound port here once serving");
+  auto* o_token = app.add_option("--token-file", flags.token_file, "File holding the bearer token clients must send");
+  auto* o_cert = app.add_option("--tls-cert", flags.tls_cert, "PEM certificate chain (TLS)");
+  auto* o_key = app.add_option("--tls-key", flags.tls_key, "PEM private key (TLS)");
+  auto* o_gpus = app.add_option("--gpus", flags.gpus, "GPUs to schedule on (-1: all visible, 0: none)");
+  auto* o_cpu = app.add_option("--cpu-threads", flags.cpu_threads, "CPU threads all CPU jobs share (0: every core)");
+  auto* o_cpu_job = app.add_option("--cpu-threads-per-job", flags.cpu_threads_per_job, "Threads of one CPU job (0: all)");
+  auto* o_cp = app.add_option("--checkpoint-interval", flags.checkpoint_interval_s, "Wall seconds between checkpoints");
+  auto* o_pr = app.add_option("--progress-interval", flags.progress_interval_s, "Wall seconds between progress events");
+  auto* o_mq = app.add_option("--max-queued", flags.max_queued, "Queued + running jobs beyond which submits are refused");
+  auto* o_mp = app.add_option("--max-particles", flags.max_particles, "Largest case accepted (0: from memory)");
+  auto* o_log = app.add_option("--log-level", flags.log_level, "trace, debug, info, warn, error");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
+  console->set_pattern("%Y-%m-%d %H:%M:%S.%e [%l] [%n] %v");
+  auto log = std::make_shared<spdlog::logger>("sphd", console);
+  try {
+    if (!config_file.empty()) sph::server::load_config_file(config_file, cfg);
+    if (*o_listen) cfg.listen = flags.listen;
+    if (*o_data) cfg.data_dir = flags.data_dir;
+    if (*o_port) cfg.port_file = flags.port_file;
+    if (*o_token) cfg.token_file = flags.token_file;
+    if (*o_cert) cfg.tls_cert = flags.tls_cert;
+    if (*o_key) cfg.tls_key = flags.tls_key;
+    if (*o_gpus) cfg.gpus = flags.gpus;
+    if (*o_cpu) cfg.cpu_threads = flags.cpu_threads;
+    if (*o_cpu_job) cfg.cpu_threads_per_job = flags.cpu_threads_per_job;
+    if (*o_cp) cfg.checkpoint_interval_s = flags.checkpoint_interval_s;
+    if (*o_pr) cfg.progress_interval_s = flags.progress_interval_s;
+    if (*o_mq) cfg.max_queued = flags.max_queued;
+    if (*o_mp) cfg.max_particles = flags.max_particles;
+    if (*o_log) cfg.log_level = flags.log_level;
+    sph::server::finalize_config(cfg);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sphd: %s\n", e.what());
+    return 2;
+  }
+  log->set_level(spdlog::level::from_str(cfg.log_level));
+  log->flush_on(spdlog::level::info);
+
+  // Signals go to this thread alone (sigwait below); every thread started later inherits the mask.
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGTERM);
+  sigaddset(&stop_signals, SIGINT);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+
+  try {
+    const std::filesystem::path data = cfg.data_dir, jobs = data / "jobs";
+    std::filesystem::create_directories(jobs);
+    const int visible = sph::cuda_device_count();
+    const int gpus = cfg.gpus < 0 ? visible : std::min(cfg.gpus, visible);
+    if (cfg.gpus > visible) log->warn("--gpus {} asked, but only {} GPU(s) are visible: using {}", cfg.gpus, visible, gpus);
+    for (int g = 0; g < gpus; ++g) log->info("GPU {}: {}", g, sph::cuda_device_name(g));
+    sph::server::JobStore store(data / "jobs.db");
+    sph::server::JobEventHub hub(jobs);
+    sph::server::SchedulerSettings ss{jobs, gpus, cfg.cpu_threads, cfg.cpu_threads_per_job, cfg.checkpoint_interval_s,
+                                      cfg.progress_interval_s};
+    sph::server::Scheduler scheduler(store, hub, ss, log, {console});
+    sph::server::SimulationService service(store, hub, scheduler,
+                                           {jobs, cfg.token, gpus, cfg.max_queued, cfg.max_particles}, log);
+
+    grpc::EnableDefaultHealthCheckService(true);
+    grpc::reflection::InitProtoReflectionServerBuilderPlugin();
+    std::shared_ptr<grpc::ServerCredentials> creds;
+    if (!cfg.tls_cert.empty()) {
+      grpc::SslServerCredentialsOptions tls;
+      tls.pem_key_cert_pairs.push_back({read_file(cfg.tls_key), read_file(cfg.tls_cert)});
+      creds = grpc::SslServerCredentials(tls);
+    } else {
+      creds = grpc::InsecureServerCredentials();
+      if (!is_loopback(cfg.listen))
+        log->warn("serving {} without TLS: tokens and cases cross the network in clear (set tls_cert and tls_key)",
+                  cfg.listen);
+    }
+    if (!is_loopback(cfg.listen) && cfg.token.empty())
+      log->warn("serving {} without a token: anyone who reaches it can submit and cancel jobs", cfg.listen);
+    int port = 0;
+    grpc::ServerBuilder builder;
+    builder.AddListeningPort(cfg.listen, creds, &port);
+    builder.RegisterService(&service);
+    builder.SetMaxSendMessageSize(8 << 20);
+    std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
+    if (!server || port == 0) throw std::runtime_error("cannot listen on " + cfg.listen + " (in use, or not an address)");
+    scheduler.start();
+    server->GetHealthCheckService()->SetServingStatus(true);
+    log->info("serving on {} (port {}), data in {}, {} GPU(s), {} CPU thread(s) in slots of {}{}{}", cfg.listen, port,
+              data.string(), gpus, cfg.cpu_threads, cfg.cpu_threads_per_job, cfg.token.empty() ? "" : ", token required",
+              cfg.tls_cert.empty() ? "" : ", TLS");
+    if (!cfg.port_file.empty()) {
+      const std::string tmp = cfg.port_file + ".tmp";
+      std::ofstream(tmp) << port << "\n";
+      std::filesystem::rename(tmp, cfg.port_file);  // readers never see a half-written file
+    }
+
+    int sig = 0;
+    sigwait(&stop_signals, &sig);
+    log->info("{}: stopping; running jobs checkpoint and stay queued", sig == SIGTERM ? "SIGTERM" : "SIGINT");
+    server->GetHealthCheckService()->SetServingStatus(false);
+    service.begin_shutdown();
+    scheduler.shutdown();
+    server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(2));
+    log->info("stopped");
+    return 0;
+  } catch (const std::exception& e) {
+    log->error("{}", e.what());
+    return 3;
+  }
+}

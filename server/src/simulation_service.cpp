@@ -1,0 +1,397 @@
+#include "sph/server/simulation_service.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <thread>
+
+#include "sph/server/case_admission.hpp"
+#include "sph/spec/case_file.hpp"
+#include "sph/spec/study.hpp"
+
+namespace sph::server {
+namespace {
+
+using grpc::Status;
+using grpc::StatusCode;
+
+double unix_now() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+// INVALID_ARGUMENT's message: one line per bad field, "path = 'value': reason".
+Status invalid(const spec::CaseError& e, const std::string& where = "") {
+  std::ostringstream m;
+  m << (where.empty() ? "the case is not valid" : where + ": the case is not valid");
+  for (const auto& f : e.errors()) m << "\n  " << f.to_string();
+  return Status(StatusCode::INVALID_ARGUMENT, m.str());
+}
+
+bool constant_time_equal(const std::string& a, const std::string& b) {
+  if (a.size() != b.size()) return false;
+  unsigned char diff = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) diff |= static_cast<unsigned char>(a[i] ^ b[i]);
+  return diff == 0;
+}
+
+// Particles of one frame chunk: 50,000 × ~48 bytes stays well under gRPC's 4 MiB (trap 7).
+constexpr std::size_t kParticlesPerChunk = 50'000;
+constexpr std::size_t kFileChunkBytes = 1 << 20;
+
+}  // namespace
+
+v1::FrameChunk frame_chunk(const Frame& f, std::size_t stride, std::size_t first, std::size_t count,
+                           std::size_t total) {
+  v1::FrameChunk c;
+  c.set_time(f.time);
+  c.set_total(std::int64_t(total));
+  c.set_first(std::int64_t(first));
+  for (std::size_t k = first; k < first + count; ++k) {
+    const std::size_t i = k * stride;
+    for (int d = 0; d < 3; ++d) {
+      c.add_position(f.pos[3 * i + d]);
+      c.add_velocity(f.vel[3 * i + d]);
+    }
+    c.add_pressure(f.pressure[i]);
+    c.add_kind(f.kind[i]);
+    if (!f.phase.empty()) c.add_phase(f.phase[i]);
+  }
+  c.set_last(first + count >= total);
+  return c;
+}
+
+SimulationService::SimulationService(JobStore& store, JobEventHub& hub, Scheduler& scheduler, ServiceSettings settings,
+                                     std::shared_ptr<spdlog::logger> log)
+    : store_(store), hub_(hub), scheduler_(scheduler), settings_(std::move(settings)), log_(std::move(log)) {}
+
+void SimulationService::begin_shutdown() {
+  shutting_down_ = true;
+  hub_.wake_all();
+}
+
+Status SimulationService::admit(grpc::ServerContext* ctx) const {
+  if (shutting_down_) return Status(StatusCode::UNAVAILABLE, "sphd is shutting down; try again once it is back");
+  if (settings_.token.empty()) return Status::OK;
+  const auto& md = ctx->client_metadata();
+  const auto it = md.find("authorization");
+  if (it == md.end()) return Status(StatusCode::UNAUTHENTICATED, "this daemon needs a bearer token (authorization metadata)");
+  const std::string got(it->second.data(), it->second.size());
+  if (!constant_time_equal(got, "Bearer " + settings_.token))
+    return Status(StatusCode::UNAUTHENTICATED, "the bearer token is not valid");
+  return Status::OK;
+}
+
+Status SimulationService::check_device(v1::Device d) const {
+  if (d == v1::DEVICE_CUDA && settings_.gpus == 0)
+    return Status(StatusCode::FAILED_PRECONDITION, "device: DEVICE_CUDA, but this daemon has no GPU to run on");
+  if (!v1::Device_IsValid(d)) return Status(StatusCode::INVALID_ARGUMENT, "device: " + std::to_string(int(d)) + " is not a device");
+  return Status::OK;
+}
+
+std::string SimulationService::new_id(char prefix) {
+  thread_local std::mt19937_64 rng{std::random_device{}()};
+  for (;;) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "%c%010llx", prefix, static_cast<unsigned long long>(rng() & 0xffffffffffULL));
+    if (!store_.id_exists(buf)) return buf;
+  }
+}
+
+Status SimulationService::SubmitCase(grpc::ServerContext* ctx, const v1::SubmitCaseRequest* req, v1::Job* out) {
+  if (auto s = admit(ctx); !s.ok()) return s;
+  if (!req->has_spec()) return Status(StatusCode::INVALID_ARGUMENT, "spec: required (the case to run)");
+  if (auto s = check_device(req->device()); !s.ok()) return s;
+  AdmittedCase a;
+  try {
+    a = admit_case(req->spec(), settings_.max_particles);
+  } catch (const spec::CaseError& e) {
+    return invalid(e);
+  } catch (const CaseTooLarge& e) {
+    return Status(StatusCode::RESOURCE_EXHAUSTED, e.what());
+  }
+  std::lock_guard lock(submit_mu_);
+  if (store_.active_count() >= settings_.max_queued)
+    return Status(StatusCode::RESOURCE_EXHAUSTED, "the queue is full (" + std::to_string(settings_.max_queued) +
+                                                      " jobs queued or running; the daemon's max_queued)");
+  StoredJob j;
+  j.spec = req->spec();
+  j.device = req->device();
+  j.job.set_id(new_id('j'));
+  j.job.set_state(v1::QUEUED);
+  j.job.set_name(a.config.name);
+  j.job.set_label(req->label());
+  j.job.set_priority(req->priority());
+  j.job.set_submitted_unix_s(unix_now());
+  store_.insert({j});
+  log_->info("job {} queued: {} ({} particles, priority {})", j.job.id(), a.config.name, a.particles, req->priority());
+  scheduler_.wake();
+  *out = j.job;
+  return Status::OK;
+}
+
+Status SimulationService::SubmitSweep(grpc::ServerContext* ctx, const v1::SubmitSweepRequest* req, v1::Sweep* out) {
+  if (auto s = admit(ctx); !s.ok()) return s;
+  if (!req->has_base()) return Status(StatusCode::INVALID_ARGUMENT, "base: required (the case the sweep varies)");
+  if (auto s = check_device(req->device()); !s.ok()) return s;
+  // The points: a grid's product of axes, or the list as given.
+  std::vector<std::vector<v1::Override>> points;
+  if (req->has_grid()) {
+    if (req->grid().axes_size() == 0) return Status(StatusCode::INVALID_ARGUMENT, "grid.axes: give at least one axis");
+    points.push_back({});
+    for (int a = 0; a < req->grid().axes_size(); ++a) {
+      const auto& axis = req->grid().axes(a);
+      if (axis.path().empty() || axis.values_size() == 0)
+        return Status(StatusCode::INVALID_ARGUMENT,
+                      "grid.axes[" + std::to_string(a) + "]: needs a path and at least one value");
+      std::vector<std::vector<v1::Override>> next;
+      for (const auto& p : points)
+        for (const auto& v : axis.values()) {
+          auto q = p;
+          v1::Override o;
+          o.set_path(axis.path());
+          o.set_value(v);
+          q.push_back(o);
+          next.push_back(std::move(q));
+        }
+      points = std::move(next);
+      if (points.size() > std::size_t(settings_.max_queued)) break;
+    }
+  } else if (req->has_list()) {
+    for (const auto& p : req->list().points()) points.emplace_back(p.overrides().begin(), p.overrides().end());
+  }
+  if (points.empty()) return Status(StatusCode::INVALID_ARGUMENT, "points: give a grid or a list of at least one point");
+  if (points.size() > std::size_t(settings_.max_queued))
+    return Status(StatusCode::RESOURCE_EXHAUSTED, "the sweep has " + std::to_string(points.size()) +
+                                                      " points; the daemon queues at most " +
+                                                      std::to_string(settings_.max_queued));
+  // A study compares one error across values of one field.
+  std::string study_parameter;
+  if (!req->study_error().empty()) {
+    for (const auto& p : points) {
+      if (p.size() != 1 || (!study_parameter.empty() && p[0].path() != study_parameter))
+        return Status(StatusCode::INVALID_ARGUMENT,
+                      "study_error: a study varies exactly one field; these points vary several");
+      study_parameter = p[0].path();
+      try {
+        (void)std::stod(p[0].value());
+      } catch (const std::exception&) {
+        return Status(StatusCode::INVALID_ARGUMENT,
+                      "study_error: the varied field's values must be numbers; '" + p[0].value() + "' is not");
+      }
+    }
+  }
+  // Every point is admitted before any is queued.
+  std::vector<StoredJob> jobs;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    StoredJob j;
+    j.spec = req->base();
+    const std::string where = "points[" + std::to_string(k) + "]";
+    try {
+      for (const auto& o : points[k]) spec::set_field(j.spec, o.path(), o.value());
+      const AdmittedCase a = admit_case(j.spec, settings_.max_particles);
+      j.job.set_name(a.config.name);
+    } catch (const spec::CaseError& e) {
+      return invalid(e, where);
+    } catch (const CaseTooLarge& e) {
+      return Status(StatusCode::RESOURCE_EXHAUSTED, where + ": " + e.what());
+    }
+    j.device = req->device();
+    j.job.set_state(v1::QUEUED);
+    j.job.set_label(req->label());
+    j.job.set_priority(req->priority());
+    for (const auto& o : points[k]) *j.job.add_overrides() = o;
+    jobs.push_back(std::move(j));
+  }
+  std::lock_guard lock(submit_mu_);
+  if (store_.active_count() + long(jobs.size()) > settings_.max_queued)
+    return Status(StatusCode::RESOURCE_EXHAUSTED, "the queue cannot take " + std::to_string(jobs.size()) +
+                                                      " more jobs (max_queued " +
+                                                      std::to_string(settings_.max_queued) + ")");
+  SweepRecord sw{new_id('s'), req->study_error(), study_parameter};
+  const double now = unix_now();
+  for (auto& j : jobs) {
+    j.job.set_id(new_id('j'));
+    j.job.set_sweep_id(sw.id);
+    j.job.set_submitted_unix_s(now);
+  }
+  store_.insert(jobs, sw);
+  log_->info("sweep {} queued: {} jobs", sw.id, jobs.size());
+  scheduler_.wake();
+  return sweep_of(sw.id, out);
+}
+
+std::optional<v1::Job> SimulationService::job_with_live_progress(const std::string& id) {
+  auto j = store_.get(id);
+  if (!j) return std::nullopt;
+  if (j->job.state() == v1::RUNNING)
+    if (auto p = scheduler_.live_progress(id)) j->job.set_progress(*p);
+  return j->job;
+}
+
+Status SimulationService::GetJob(grpc::ServerContext* ctx, const v1::GetJobRequest* req, v1::Job* out) {
+  if (auto s = admit(ctx); !s.ok()) return s;
+  auto j = job_with_live_progress(req->id());
+  if (!j) return Status(StatusCode::NOT_FOUND, "no job '" + req->id() + "'");
+  *out = *j;
+  return Status::OK;
+}
+
+Status SimulationService::ListJobs(grpc::ServerContext* ctx, const v1::ListJobsRequest* req, v1::ListJobsResponse* out) {
+  if (auto s = admit(ctx); !s.ok()) return s;
+  std::vector<v1::JobState> states;
+  for (int s : req->states()) states.push_back(v1::JobState(s));
+  for (auto& j : store_.list(states, req->sweep_id(), req->limit())) {
+    if (j.state() == v1::RUNNING)
+      if (auto p = scheduler_.live_progress(j.id())) j.set_progress(*p);
+    *out->add_jobs() = std::move(j);
+  }
+  return Status::OK;
+}
+
+Status SimulationService::sweep_of(const std::string& id, v1::Sweep* out) {
+  const auto rec = store_.sweep(id);
+  if (!rec) return Status(StatusCode::NOT_FOUND, "no sweep '" + id + "'");
+  out->set_id(id);
+  out->set_study_error(rec->study_error);
+  int completed = 0, failed = 0, ended = 0;
+  std::vector<double> lx, ly;
+  const auto jobs = store_.sweep_jobs(id);
+  for (const auto& j : jobs) {
+    out->add_job_ids(j.id());
+    if (j.state() == v1::COMPLETED) ++completed;
+    if (j.state() == v1::FAILED || j.state() == v1::CANCELLED) ++failed;
+    if (j.state() == v1::COMPLETED || j.state() == v1::FAILED || j.state() == v1::CANCELLED) ++ended;
+    if (!rec->study_error.empty() && j.state() == v1::COMPLETED && j.overrides_size() == 1) {
+      const auto it = j.result().errors().find(rec->study_error);
+      const double x = std::stod(j.overrides(0).value());
+      if (it != j.result().errors().end() && it->second > 0 && x > 0) {
+        lx.push_back(std::log(x));
+        ly.push_back(std::log(it->second));
+      }
+    }
+  }
+  out->set_completed(completed);
+  out->set_failed(failed);
+  out->set_total(int(jobs.size()));
+  if (ended == int(jobs.size()) && lx.size() >= 2) out->set_observed_order(spec::fit_slope(lx, ly));
+  return Status::OK;
+}
+
+Status SimulationService::GetSweep(grpc::ServerContext* ctx, const v1::GetSweepRequest* req, v1::Sweep* out) {
+  if (auto s = admit(ctx); !s.ok()) return s;
+  return sweep_of(req->id(), out);
+}
+
+Status SimulationService::CancelJob(grpc::ServerContext* ctx, const v1::CancelJobRequest* req, v1::Job* out) {
+  if (auto s = admit(ctx); !s.ok()) return s;
+  switch (scheduler_.cancel(req->id())) {
+    case Scheduler::CancelResult::kNotFound: return Status(StatusCode::NOT_FOUND, "no job '" + req->id() + "'");
+    case Scheduler::CancelResult::kAlreadyEnded: {
+      const auto j = store_.get(req->id());
+      return Status(StatusCode::FAILED_PRECONDITION,
+                    "job " + req->id() + " has already ended (" + (j ? v1::JobState_Name(j->job.state()) : "?") + ")");
+    }
+    case Scheduler::CancelResult::kStopping:
+      // A running job stops at its next step: wait a little so the answer usually says CANCELLED.
+      for (int i = 0; i < 100; ++i) {
+        const auto j = store_.get(req->id());
+        if (j && j->job.state() != v1::RUNNING) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      }
+      break;
+    case Scheduler::CancelResult::kCancelled: break;
+  }
+  log_->info("job {}: cancel asked", req->id());
+  *out = job_with_live_progress(req->id()).value_or(v1::Job{});
+  return Status::OK;
+}
+
+Status SimulationService::WatchJob(grpc::ServerContext* ctx, const v1::WatchJobRequest* req,
+                                   grpc::ServerWriter<v1::JobEvent>* writer) {
+  if (auto s = admit(ctx); !s.ok()) return s;
+  if (!store_.get(req->id())) return Status(StatusCode::NOT_FOUND, "no job '" + req->id() + "'");
+  if (req->after_sequence() < 0 || req->frame_particle_budget() < 0 || !(req->frame_min_interval_s() >= 0))
+    return Status(StatusCode::INVALID_ARGUMENT,
+                  "after_sequence, frame_particle_budget and frame_min_interval_s must be ≥ 0");
+  auto log = hub_.open(req->id());
+  struct WatcherRegistration {
+    JobEventLog& log;
+    explicit WatcherRegistration(JobEventLog& l) : log(l) { log.add_watcher(); }
+    ~WatcherRegistration() { log.remove_watcher(); }
+  } registration(*log);
+
+  std::int64_t after = req->after_sequence(), frame_after = req->after_sequence();
+  const auto budget = std::size_t(req->frame_particle_budget());
+  auto last_frame = std::chrono::steady_clock::now() - std::chrono::hours(1);
+  for (;;) {
+    if (ctx->IsCancelled()) return Status(StatusCode::CANCELLED, "the watcher went away");
+    if (shutting_down_)
+      return Status(StatusCode::UNAVAILABLE, "sphd is shutting down; watch again with after_sequence = " +
+                                                 std::to_string(after) + " once it is back");
+    auto batch = log->wait_after(after, frame_after, std::chrono::milliseconds(250));
+    for (auto& e : batch.events) {
+      const bool last = e.has_finished();
+      if (!writer->Write(e)) return Status(StatusCode::CANCELLED, "the watcher went away");
+      after = e.sequence();
+      if (last) return Status::OK;
+    }
+    if (batch.finished && batch.events.empty()) return Status::OK;  // resumed after the final event
+    if (batch.frame) {
+      frame_after = batch.frame->sequence;
+      const auto now = std::chrono::steady_clock::now();
+      if (budget > 0 && now - last_frame >= std::chrono::duration<double>(req->frame_min_interval_s())) {
+        last_frame = now;
+        const Frame& f = batch.frame->frame;
+        const std::size_t stride = (f.n + budget - 1) / budget;
+        const std::size_t total = stride > 0 ? (f.n + stride - 1) / stride : 0;
+        for (std::size_t first = 0; first < total; first += kParticlesPerChunk) {
+          v1::JobEvent e;
+          e.set_sequence(batch.frame->sequence);
+          *e.mutable_frame() = frame_chunk(f, stride, first, std::min(kParticlesPerChunk, total - first), total);
+          e.mutable_frame()->set_frame(batch.frame->index);
+          if (!writer->Write(e)) return Status(StatusCode::CANCELLED, "the watcher went away");
+        }
+      }
+    }
+  }
+}
+
+Status SimulationService::FetchFile(grpc::ServerContext* ctx, const v1::FetchFileRequest* req,
+                                    grpc::ServerWriter<v1::FileChunk>* writer) {
+  if (auto s = admit(ctx); !s.ok()) return s;
+  const auto j = store_.get(req->job_id());
+  if (!j) return Status(StatusCode::NOT_FOUND, "no job '" + req->job_id() + "'");
+  const auto dir = settings_.jobs_dir / req->job_id();
+  const auto files = result_files(dir);
+  if (std::find(files.begin(), files.end(), req->name()) == files.end()) {
+    std::string have;
+    for (const auto& f : files) have += (have.empty() ? "" : ", ") + f;
+    return Status(StatusCode::NOT_FOUND, "name: job " + req->job_id() + " has no file '" + req->name() +
+                                             "'; it has: " + (have.empty() ? "none yet" : have));
+  }
+  std::ifstream in(dir / req->name(), std::ios::binary);
+  const auto size = std::int64_t(std::filesystem::file_size(dir / req->name()));
+  if (req->offset() < 0 || req->offset() > size)
+    return Status(StatusCode::OUT_OF_RANGE, "offset: " + std::to_string(req->offset()) + " is outside the file (" +
+                                                std::to_string(size) + " bytes)");
+  in.seekg(req->offset());
+  std::string buf(kFileChunkBytes, '\0');
+  std::int64_t offset = req->offset();
+  do {
+    in.read(buf.data(), std::streamsize(buf.size()));
+    const auto got = std::int64_t(in.gcount());
+    v1::FileChunk c;
+    c.set_offset(offset);
+    c.set_data(buf.data(), std::size_t(got));
+    c.set_total_size(size);
+    offset += got;
+    c.set_last(offset >= size || got == 0);
+    if (!writer->Write(c)) return Status(StatusCode::CANCELLED, "the client went away");
+    if (c.last()) break;
+  } while (!ctx->IsCancelled());
+  return Status::OK;
+}
+
+}  // namespace sph::server
