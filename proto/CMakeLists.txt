@@ -18,4 +18,15 @@ if(SPH_BUILD_SERVER)
   protobuf_generate(TARGET sph_service_proto LANGUAGE grpc GENERATE_EXTENSIONS .grpc.pb.h .grpc.pb.cc
                     PLUGIN "protoc-gen-grpc=$<TARGET_FILE:gRPC::grpc_cpp_plugin>"
                     IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR} PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
+
+  # grpc.health.v1, the client side of the health service sphd serves.
+  add_library(sph_health_proto grpc/health/v1/health.proto)
+  add_library(sph::health_proto ALIAS sph_health_proto)
+  target_link_libraries(sph_health_proto PUBLIC protobuf::libprotobuf gRPC::grpc++)
+  target_include_directories(sph_health_proto PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+  protobuf_generate(TARGET sph_health_proto LANGUAGE cpp IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
+                    PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
+  protobuf_generate(TARGET sph_health_proto LANGUAGE grpc GENERATE_EXTENSIONS .grpc.pb.h .grpc.pb.cc
+                    PLUGIN "protoc-gen-grpc=$<TARGET_FILE:gRPC::grpc_cpp_plugin>"
+                    IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR} PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
 endif()

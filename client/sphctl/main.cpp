@@ -1,10 +1,17 @@
-// sphctl: the command-line client. This build has the local commands (no daemon needed):
+// sphctl: the command-line client (docs/cli.md has every command and option).
+// Local (no daemon):
 //   sphctl run --local CASE --out DIR [--set PATH=VALUE ...] [--json] [--plain]
 //   sphctl validate CASE [--set PATH=VALUE ...]
 //   sphctl study CASE --vary PATH=V1,V2,... --error NAME [--out DIR] [--set ...] [--json]
-// Exit codes (docs/cli.md): 0 completed; 1 the run stopped (stability guard) or was cancelled;
-// 2 bad command line or bad case; 3 internal error (I/O, out of memory).
+// Through sphd (--server, SPH_SERVER; --token, SPH_TOKEN):
+//   sphctl submit CASE [--watch] | run CASE | sweep SPEC | sweep CASE --vary P=V1,V2 | watch JOB
+//   sphctl list | show ID | cancel JOB | fetch JOB -o DIR
+// Exit codes: 0 completed; 1 the run stopped (stability guard) or was cancelled; 2 bad command
+// line or bad case; 3 internal error (I/O, out of memory); 4 the daemon cannot be reached or is
+// shutting down; 5 the daemon refused (unknown job, wrong state, queue full, token).
 #include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <fstream>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -14,6 +21,9 @@
 #include <sstream>
 
 #include "progress_display.hpp"
+#ifdef SPH_HAVE_GRPC_CLIENT
+#include "remote_commands.hpp"
+#endif
 #include "sph/engine/run.hpp"
 #include "sph/io/summary_json.hpp"
 #include "sph/spec/case_file.hpp"
@@ -143,6 +153,83 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"auto", "cpu", "cuda"}));
   study->add_option("--threads", threads, "CPU threads (0: all)")->check(CLI::Range(0, 1024));
 
+  // The daemon's commands.
+  sph::cli::RemoteOptions remote;
+  const char* env_server = std::getenv("SPH_SERVER");
+  const char* env_token = std::getenv("SPH_TOKEN");
+  remote.server = env_server && *env_server ? env_server : "127.0.0.1:50051";
+  remote.token = env_token ? env_token : "";
+  std::string token_file;
+  auto remote_flags = [&](CLI::App* c) {
+    c->add_option("--server", remote.server, "sphd's host:port (default: SPH_SERVER or 127.0.0.1:50051)");
+    c->add_option("--token", remote.token, "Bearer token (default: SPH_TOKEN)");
+    c->add_option("--token-file", token_file, "File holding the bearer token");
+    c->add_option("--tls-ca", remote.tls_ca, "PEM root certificates: connect with TLS");
+    c->add_flag("--tls", remote.tls, "Connect with TLS, trusting the system's roots");
+    c->add_flag("--json", json, "Machine-readable output on stdout");
+  };
+  int priority = 0;
+  std::string label, fetch_dir;
+  bool watch = false;
+  long frame_budget = 0;
+  double reconnect_s = 120;
+  auto* submit = app.add_subcommand("submit", "Queue a case on sphd (prints the job id)");
+  submit->add_option("case", case_path, "Case file (YAML or JSON)")->required();
+  submit->add_option("--set", sets, "Override a field: PATH=VALUE (repeatable)");
+  submit->add_option("--priority", priority, "Higher runs first (default 0)");
+  submit->add_option("--device", device, "auto (a GPU when the daemon has one), cpu or cuda")
+      ->check(CLI::IsMember({"auto", "cpu", "cuda"}));
+  submit->add_option("--label", label, "Free text shown by list");
+  submit->add_flag("--watch,-w", watch, "Follow the job to its end");
+  submit->add_option("--fetch", fetch_dir, "With --watch: fetch the result files into this folder at the end");
+  submit->add_flag("--plain", plain, "Plain progress lines even on a terminal");
+  remote_flags(submit);
+  run->add_option("--server", remote.server, "Without --local: sphd's host:port");
+  run->add_option("--token", remote.token, "Without --local: bearer token (default: SPH_TOKEN)");
+  run->add_option("--priority", priority, "Without --local: higher runs first");
+
+  std::string sweep_file;
+  std::vector<std::string> varies;
+  std::string study_error;
+  auto* sweep = app.add_subcommand("sweep", "Queue one job per point of a grid or list over a base case");
+  sweep->add_option("spec", sweep_file, "A sweep file (case, grid or points), or a case file with --vary")->required();
+  sweep->add_option("--vary", varies, "With a case file: PATH=V1,V2,... one grid axis (repeatable)");
+  sweep->add_option("--set", sets, "With a case file: override a field of every point");
+  sweep->add_option("--study-error", study_error, "Compare this summary error across the points (observed order)");
+  sweep->add_option("--priority", priority, "Higher runs first");
+  sweep->add_option("--device", device, "auto, cpu or cuda")->check(CLI::IsMember({"auto", "cpu", "cuda"}));
+  sweep->add_option("--label", label, "Free text shown by list");
+  sweep->add_flag("--watch,-w", watch, "Wait for every job and print the totals");
+  remote_flags(sweep);
+
+  std::string job_id;
+  auto* watch_cmd = app.add_subcommand("watch", "Follow a job: progress bar with ETA, log lines, the result");
+  watch_cmd->add_option("job", job_id, "Job id")->required();
+  watch_cmd->add_flag("--plain", plain, "Plain progress lines even on a terminal");
+  watch_cmd->add_option("--reconnect-timeout", reconnect_s, "Seconds to keep reconnecting to a daemon that went away");
+  remote_flags(watch_cmd);
+  std::vector<std::string> states;
+  std::string sweep_id;
+  int limit = 100;
+  auto* list = app.add_subcommand("list", "List jobs, newest first");
+  list->add_option("--state", states, "Only these states: queued, running, completed, failed, cancelled");
+  list->add_option("--sweep", sweep_id, "Only this sweep's jobs");
+  list->add_option("--limit", limit, "At most this many (default 100)");
+  remote_flags(list);
+  auto* show = app.add_subcommand("show", "A job's record and result, or a sweep's totals (ids s...)");
+  show->add_option("id", job_id, "Job or sweep id")->required();
+  remote_flags(show);
+  auto* cancel = app.add_subcommand("cancel", "Cancel a queued or running job");
+  cancel->add_option("job", job_id, "Job id")->required();
+  remote_flags(cancel);
+  std::vector<std::string> names;
+  auto* fetch = app.add_subcommand("fetch", "Download a job's result files");
+  fetch->add_option("job", job_id, "Job id")->required();
+  fetch->add_option("--out,-o", out_dir, "Folder to write into (default: ./JOB)");
+  fetch->add_option("--file", names, "Only this file (repeatable): frames.h5, frames.xdmf, summary.json, job.log");
+  remote_flags(fetch);
+  (void)frame_budget;
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -162,9 +249,51 @@ int main(int argc, char** argv) {
                                : device == "cuda" ? sph::DeviceChoice::kCuda
                                                   : sph::DeviceChoice::kAuto;
     if (*study) return run_study_command(case_path, sets, vary, error_name, out_dir, device_choice, threads, json, plain);
-    if (!local) {
-      std::fprintf(stderr, "sphctl run: this build has no daemon client yet; use --local to run here\n");
+    const bool remote_command = *submit || *sweep || *watch_cmd || *list || *show || *cancel || *fetch || (*run && !local);
+    if (remote_command) {
+#ifdef SPH_HAVE_GRPC_CLIENT
+      if (!token_file.empty()) {
+        std::ifstream f(token_file);
+        if (!f) throw sph::spec::CaseError({{"--token-file", token_file, "cannot read the file"}});
+        std::getline(f, remote.token);
+      }
+      remote.json = json;
+      remote.plain = plain;
+      sph::cli::WatchOptions wopt;
+      wopt.reconnect_timeout_s = reconnect_s;
+      if (*submit || *run) {
+        sph::cli::SubmitOptions so;
+        so.priority = priority;
+        so.device = sph::cli::parse_device(device);
+        so.label = label;
+        so.watch = watch || *run;
+        so.fetch_dir = *run ? out_dir : fetch_dir;
+        return sph::cli::remote_submit(remote, load_with_overrides(case_path, sets), so, wopt);
+      }
+      if (*sweep) {
+        case_path = sweep_file;
+        sph::v1::SubmitSweepRequest req;
+        if (!varies.empty()) {
+          *req.mutable_base() = load_with_overrides(sweep_file, sets);
+          sph::cli::add_vary_axes(req, varies);
+        } else {
+          req = sph::cli::load_sweep_file(sweep_file);
+        }
+        if (!study_error.empty()) req.set_study_error(study_error);
+        if (*sweep->get_option("--priority")) req.set_priority(priority);
+        if (*sweep->get_option("--device")) req.set_device(sph::cli::parse_device(device));
+        if (!label.empty()) req.set_label(label);
+        return sph::cli::remote_sweep(remote, req, watch);
+      }
+      if (*watch_cmd) return sph::cli::remote_watch(remote, job_id, wopt);
+      if (*list) return sph::cli::remote_list(remote, states, sweep_id, limit);
+      if (*show) return sph::cli::remote_show(remote, job_id);
+      if (*cancel) return sph::cli::remote_cancel(remote, job_id);
+      if (*fetch) return sph::cli::remote_fetch(remote, job_id, out_dir.empty() ? job_id : out_dir, names);
+#else
+      std::fprintf(stderr, "sphctl: this build has no daemon client (configure with gRPC); use run --local\n");
       return 2;
+#endif
     }
     const auto spec = load_with_overrides(case_path, sets);
     const sph::SimulationConfig cfg = sph::spec::to_config(spec);

@@ -63,9 +63,9 @@ class Checker {
 Vec3d to_vec(const v1::Vec3& v) { return {v.x(), v.y(), v.z()}; }
 Box to_box(const v1::Box& b) { return {to_vec(b.min()), to_vec(b.max())}; }
 
-// Every number of the case, whatever it means, must be finite: NaN slips through comparisons
-// like `v > 0` and would reach the engine silently. Walked by reflection so that a field added
-// to the proto is covered without a line here.
+// Every number of the case, whatever it means, must be finite (NaN slips through comparisons
+// like `v > 0` and would reach the engine silently), and every enum one the proto names. Walked
+// by reflection so that a field added to the proto is covered without a line here.
 void non_finite_numbers(const google::protobuf::Message& m, const std::string& prefix, Checker& k) {
   using google::protobuf::FieldDescriptor;
   const auto* refl = m.GetReflection();
@@ -88,6 +88,20 @@ void non_finite_numbers(const google::protobuf::Message& m, const std::string& p
           if (!std::isfinite(v)) k.fail(path, num(v), "must be a finite number");
         }
         break;
+      case FieldDescriptor::CPPTYPE_ENUM: {
+        // proto3 keeps numbers it does not know; the engine would read them as some default.
+        const int n = f->is_repeated() ? refl->FieldSize(m, f) : 1;
+        for (int i = 0; i < n; ++i) {
+          const int v = f->is_repeated() ? refl->GetRepeatedEnumValue(m, f, i) : refl->GetEnumValue(m, f);
+          if (f->enum_type()->FindValueByNumber(v) == nullptr) {
+            std::string names;
+            for (int e = 0; e < f->enum_type()->value_count(); ++e)
+              names += (e ? ", " : "") + f->enum_type()->value(e)->name();
+            k.fail(f->is_repeated() ? item(i) : path, std::to_string(v), "is not one of " + names);
+          }
+        }
+        break;
+      }
       case FieldDescriptor::CPPTYPE_MESSAGE:
         if (f->is_repeated()) {
           for (int i = 0; i < refl->FieldSize(m, f); ++i) non_finite_numbers(refl->GetRepeatedMessage(m, f, i), item(i), k);
