@@ -158,7 +158,9 @@ grpc::Status follow(v1::Simulation::Stub& stub, const RemoteOptions& r, const st
       }
     }
     const grpc::Status s = stream->Finish();
-    if (s.error_code() != grpc::StatusCode::UNAVAILABLE) {
+    // A daemon going down answers UNAVAILABLE, or cuts open streams (CANCELLED): both mean
+    // "come back later", and the watch goes on from the last event it saw.
+    if (s.error_code() != grpc::StatusCode::UNAVAILABLE && s.error_code() != grpc::StatusCode::CANCELLED) {
       display.finish();
       return s.ok() ? grpc::Status(grpc::StatusCode::INTERNAL, "the stream ended before the job did") : s;
     }

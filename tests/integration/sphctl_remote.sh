@@ -1,0 +1,119 @@
+#!/usr/bin/env bash
+# sphctl against a real sphd, as a user drives it: submit and watch, list, show, fetch (and open
+# the files), a sweep file, cancel, the exit codes of a bad case, an unknown job, a daemon that
+# is not there, and a missing token.
+#   sphctl_remote.sh SPHCTL SPHD CASES_DIR WORK_DIR
+set -euo pipefail
+sphctl="$1"; sphd="$2"; cases="$3"; work="$4"
+rm -rf "$work"; mkdir -p "$work"
+fail() { echo "FAIL: $*" >&2; [ -f "$work/sphd.log" ] && tail -20 "$work/sphd.log" >&2; exit 1; }
+
+port=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+export SPH_SERVER="127.0.0.1:$port"
+start_daemon() {
+  rm -f "$work/port"
+  "$sphd" --listen "$SPH_SERVER" --data-dir "$work/data" --port-file "$work/port" --cpu-threads 1 "$@" \
+    >> "$work/sphd.log" 2>&1 &
+  daemon=$!
+  for _ in $(seq 200); do [ -f "$work/port" ] && return; sleep 0.05; done
+  fail "sphd did not start"
+}
+stop_daemon() { kill -TERM "$daemon"; wait "$daemon" || fail "sphd exit status $?"; }
+
+# 0. No daemon yet: exit code 4, and the message says where it looked.
+set +e
+out=$("$sphctl" list 2>&1); rc=$?
+set -e
+[ $rc -eq 4 ] || fail "no daemon: expected exit 4, got $rc: $out"
+echo "$out" | grep -q "cannot reach sphd at 127.0.0.1:$port" || fail "no daemon message: $out"
+
+start_daemon
+trap 'kill -9 $daemon 2>/dev/null || true' EXIT
+
+# 1. submit --watch: progress lines off a terminal, the result, exit 0.
+out=$("$sphctl" submit "$cases/demo.yaml" --set particle_spacing=0.04 --set time.end_time=0.1 --watch)
+echo "$out" | grep -q "^progress " || fail "no progress lines: $out"
+echo "$out" | grep -q ": completed$" || fail "not completed: $out"
+job=$(echo "$out" | sed -n 's/^job \(j[0-9a-f]*\) queued.*/\1/p')
+[ -n "$job" ] || fail "no job id in: $out"
+
+# 2. list and show know it; --json parses.
+"$sphctl" list | grep -q "^$job *completed" || fail "list"
+"$sphctl" show "$job" | grep -q "particles:" || fail "show"
+"$sphctl" show "$job" --json | python3 -c 'import json,sys; j=json.load(sys.stdin); assert j["state"]=="COMPLETED", j'
+
+# 3. fetch: the files land and ParaView's file is named; the HDF5 opens.
+out=$("$sphctl" fetch "$job" -o "$work/fetched")
+echo "$out" | grep -q "ParaView: open .*/frames.xdmf" || fail "fetch: $out"
+for f in frames.h5 frames.xdmf summary.json job.log; do [ -s "$work/fetched/$f" ] || fail "missing $f"; done
+cmp "$work/fetched/summary.json" "$work/data/jobs/$job/summary.json" || fail "summary differs"
+if command -v h5ls > /dev/null; then h5ls "$work/fetched/frames.h5" | grep -q . || fail "h5ls"; fi
+
+# 4. run (no --local) goes through the daemon and fetches into --out.
+out=$("$sphctl" run "$cases/demo.yaml" --set particle_spacing=0.05 --set time.end_time=0.02 --out "$work/run")
+[ -s "$work/run/frames.xdmf" ] || fail "run --out did not fetch: $out"
+
+# 5. A sweep file: two points, watched to the end.
+cat > "$work/sweep.yaml" <<YAML
+case: $cases/demo.yaml
+label: speeds
+grid:
+  particle_spacing: [0.05]
+  time.end_time: [0.01, 0.02]
+YAML
+out=$("$sphctl" sweep "$work/sweep.yaml" --watch) || fail "sweep exit $?: $out"
+echo "$out" | grep -q "2 completed, 0 failed or cancelled, of 2" || fail "sweep: $out"
+[ "$("$sphctl" list --state completed | grep -c speeds)" -eq 2 ] || fail "list --state of the sweep"
+
+# 6. A bad case: exit 2 with the field named, nothing queued.
+n_before=$("$sphctl" list --json | python3 -c 'import json,sys; print(len(json.load(sys.stdin).get("jobs",[])))')
+set +e
+out=$("$sphctl" submit "$cases/demo.yaml" --set particle_spacing=-1 2>&1); rc=$?
+set -e
+[ $rc -eq 2 ] || fail "bad case: expected exit 2, got $rc"
+echo "$out" | grep -q "particle_spacing" || fail "bad case message: $out"
+n_after=$("$sphctl" list --json | python3 -c 'import json,sys; print(len(json.load(sys.stdin).get("jobs",[])))')
+[ "$n_before" = "$n_after" ] || fail "a bad case was queued"
+
+# 7. cancel a running job: exit 0, then its watch ends with exit 1 (cancelled).
+long=$("$sphctl" submit "$cases/demo.yaml" --set particle_spacing=0.04 --set time.end_time=30)
+for _ in $(seq 100); do "$sphctl" show "$long" | grep -q "running" && break; sleep 0.1; done
+"$sphctl" cancel "$long" > /dev/null
+set +e
+"$sphctl" watch "$long" > "$work/watch_cancelled.out"; rc=$?
+set -e
+[ $rc -eq 1 ] || fail "watch of a cancelled job: expected exit 1, got $rc"
+grep -q ": cancelled$" "$work/watch_cancelled.out" || fail "cancelled"
+
+# 8. An unknown job: exit 5.
+set +e
+"$sphctl" show j0000000000 > /dev/null 2>&1; rc=$?
+set -e
+[ $rc -eq 5 ] || fail "unknown job: expected exit 5, got $rc"
+
+# 9. A watch survives a daemon restart: it reconnects and ends with the job.
+long=$("$sphctl" submit "$cases/demo.yaml" --set particle_spacing=0.04 --set time.end_time=0.6)
+"$sphctl" watch "$long" > "$work/watch_restart.out" 2>&1 &
+watcher=$!
+for _ in $(seq 100); do "$sphctl" show "$long" | grep -q "running" && break; sleep 0.1; done
+sleep 0.5
+stop_daemon
+sleep 1
+start_daemon
+wait $watcher || fail "watch across a restart: exit $? ($(tail -5 "$work/watch_restart.out"))"
+grep -q "reconnected" "$work/watch_restart.out" || fail "no reconnect: $(cat "$work/watch_restart.out")"
+grep -q ": completed$" "$work/watch_restart.out" || fail "not completed after restart"
+stop_daemon
+
+# 10. A daemon with a token refuses a client without it (exit 5) and serves one with it.
+echo "tok-$$" > "$work/token"
+start_daemon --token-file "$work/token"
+set +e
+"$sphctl" list > /dev/null 2>&1; rc=$?
+set -e
+[ $rc -eq 5 ] || fail "no token: expected exit 5, got $rc"
+SPH_TOKEN="tok-$$" "$sphctl" list > /dev/null || fail "with SPH_TOKEN"
+"$sphctl" list --token-file "$work/token" > /dev/null || fail "with --token-file"
+stop_daemon
+trap - EXIT
+echo "sphctl remote: all checks passed"
