@@ -207,6 +207,8 @@ int main(int argc, char** argv) {
   watch_cmd->add_option("job", job_id, "Job id")->required();
   watch_cmd->add_flag("--plain", plain, "Plain progress lines even on a terminal");
   watch_cmd->add_option("--reconnect-timeout", reconnect_s, "Seconds to keep reconnecting to a daemon that went away");
+  watch_cmd->add_option("--frames", frame_budget, "Also take frames of up to this many particles (a line per frame)")
+      ->check(CLI::NonNegativeNumber);
   remote_flags(watch_cmd);
   std::vector<std::string> states;
   std::string sweep_id;
@@ -228,7 +230,6 @@ int main(int argc, char** argv) {
   fetch->add_option("--out,-o", out_dir, "Folder to write into (default: ./JOB)");
   fetch->add_option("--file", names, "Only this file (repeatable): frames.h5, frames.xdmf, summary.json, job.log");
   remote_flags(fetch);
-  (void)frame_budget;
 
   try {
     app.parse(argc, argv);
@@ -261,6 +262,7 @@ int main(int argc, char** argv) {
       remote.plain = plain;
       sph::cli::WatchOptions wopt;
       wopt.reconnect_timeout_s = reconnect_s;
+      wopt.frame_budget = frame_budget;
       if (*submit || *run) {
         sph::cli::SubmitOptions so;
         so.priority = priority;

@@ -132,6 +132,7 @@ grpc::Status follow(v1::Simulation::Stub& stub, const RemoteOptions& r, const st
                     v1::Job* final_job) {
   ProgressDisplay display(r.json ? stderr : stdout, r.plain);
   std::int64_t after = 0;
+  std::int64_t frame_particles = 0;
   auto lost_since = std::chrono::steady_clock::now();
   bool lost = false;
   for (;;) {
@@ -148,7 +149,14 @@ grpc::Status follow(v1::Simulation::Stub& stub, const RemoteOptions& r, const st
       if (lost) display.on_log("sphctl: reconnected; going on from event " + std::to_string(after));
       lost = false;
       if (!e.has_frame()) after = e.sequence();
-      if (e.has_progress()) display.on_progress(from_event(e.progress()));
+      if (e.has_frame()) {
+        frame_particles += e.frame().pressure_size();
+        if (e.frame().last()) {
+          display.on_log("frame " + std::to_string(e.frame().frame()) + " t=" + std::to_string(e.frame().time()) +
+                         " s: " + std::to_string(frame_particles) + " particles");
+          frame_particles = 0;
+        }
+      } else if (e.has_progress()) display.on_progress(from_event(e.progress()));
       else if (e.has_log()) display.on_log(e.log().level() == "info" ? e.log().text() : e.log().level() + ": " + e.log().text());
       else if (e.has_finished()) {
         display.finish();

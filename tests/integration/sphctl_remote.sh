@@ -115,5 +115,16 @@ set -e
 SPH_TOKEN="tok-$$" "$sphctl" list > /dev/null || fail "with SPH_TOKEN"
 "$sphctl" list --token-file "$work/token" > /dev/null || fail "with --token-file"
 stop_daemon
+
+# 11. The shipped settings file starts the daemon; a wrong key stops it with exit 2, named.
+start_daemon --config "$cases/../deploy/sphd.yaml"
+"$sphctl" list > /dev/null || fail "daemon from deploy/sphd.yaml"
+stop_daemon
+printf 'listen: 127.0.0.1:0\ncpu_thread: 2\n' > "$work/bad.yaml"
+set +e
+"$sphd" --config "$work/bad.yaml" --data-dir "$work/data" > "$work/bad.out" 2>&1; rc=$?
+set -e
+[ $rc -eq 2 ] || fail "bad settings: expected exit 2, got $rc"
+grep -q "unknown setting 'cpu_thread'" "$work/bad.out" || fail "bad settings message: $(cat "$work/bad.out")"
 trap - EXIT
 echo "sphctl remote: all checks passed"
