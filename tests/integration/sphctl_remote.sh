@@ -126,5 +126,20 @@ set +e
 set -e
 [ $rc -eq 2 ] || fail "bad settings: expected exit 2, got $rc"
 grep -q "unknown setting 'cpu_thread'" "$work/bad.out" || fail "bad settings message: $(cat "$work/bad.out")"
+
+# 12. TLS: a daemon with a certificate serves a client that trusts it, and not a plaintext one.
+if command -v openssl > /dev/null; then
+  openssl req -x509 -newkey rsa:2048 -nodes -days 1 -keyout "$work/key.pem" -out "$work/cert.pem" \
+    -subj /CN=localhost -addext "subjectAltName=IP:127.0.0.1,DNS:localhost" > /dev/null 2>&1
+  start_daemon --tls-cert "$work/cert.pem" --tls-key "$work/key.pem"
+  "$sphctl" list --tls-ca "$work/cert.pem" > /dev/null || fail "TLS client"
+  set +e
+  "$sphctl" list > /dev/null 2>&1; rc=$?
+  set -e
+  [ $rc -eq 4 ] || fail "plaintext client against a TLS daemon: expected exit 4, got $rc"
+  stop_daemon
+else
+  echo "sphctl remote: no openssl here, TLS not checked"
+fi
 trap - EXIT
 echo "sphctl remote: all checks passed"
