@@ -27,7 +27,7 @@ export SPH_SERVER="127.0.0.1:$(cat "$work/port")"
 printf "%-28s %6s %10s %10s %14s\n" mode run wall_s engine_s particle_steps_per_s
 declare -A total
 for mode in engine service service+frames; do
-  total[$mode]=0
+  total[$mode]=""
   for r in $(seq "$repeat"); do
     t0=$(now)
     case $mode in
@@ -48,13 +48,14 @@ for mode in engine service service+frames; do
     esac
     t1=$(now)
     wall=$(python3 -c "print(f'{$t1 - $t0:.3f}')")
-    total[$mode]=$(python3 -c "print(${total[$mode]} + $wall)")
+    total[$mode]="${total[$mode]} $wall"
     printf "%-28s %6d %10s %10.3f %14.4g\n" "$mode" "$r" "$wall" "$engine" "$ps"
   done
 done
 python3 - "${total[engine]}" "${total[service]}" "${total[service+frames]}" <<'PY'
-import sys
-e, s, f = map(float, sys.argv[1:])
-print(f"overhead of the service (end to end, mean of runs): {100 * (s / e - 1):+.1f}%")
-print(f"overhead with a second watcher taking frames:       {100 * (f / e - 1):+.1f}%")
+import statistics, sys
+e, s, f = ([float(x) for x in a.split()] for a in sys.argv[1:])
+for name, v in (("the service", s), ("the service with a second watcher taking frames", f)):
+    print(f"overhead of {name}, end to end: median {100 * (statistics.median(v) / statistics.median(e) - 1):+.1f}%, "
+          f"mean {100 * (statistics.mean(v) / statistics.mean(e) - 1):+.1f}%")
 PY
