@@ -70,7 +70,7 @@ void JobEventLog::publish_frame(const Frame& f) {
   marker.mutable_frame()->set_frame(index);
   marker.mutable_frame()->set_time(f.time);
   persist(marker);
-  if (watchers_ == 0) {
+  if (frame_watchers_ == 0) {
     frame_.reset();
     return;
   }
@@ -112,14 +112,14 @@ std::int64_t JobEventLog::last_sequence() const {
   return next_sequence_ - 1;
 }
 
-void JobEventLog::add_watcher() {
+void JobEventLog::add_watcher(bool wants_frames) {
   std::lock_guard lock(mu_);
-  ++watchers_;
+  if (wants_frames) ++frame_watchers_;
 }
 
-void JobEventLog::remove_watcher() {
+void JobEventLog::remove_watcher(bool wants_frames) {
   std::lock_guard lock(mu_);
-  if (--watchers_ == 0) frame_.reset();
+  if (wants_frames && --frame_watchers_ == 0) frame_.reset();
 }
 
 void JobEventLog::wake_all() { cv_.notify_all(); }

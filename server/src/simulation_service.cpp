@@ -318,9 +318,10 @@ Status SimulationService::WatchJob(grpc::ServerContext* ctx, const v1::WatchJobR
   auto log = hub_.open(req->id());
   struct WatcherRegistration {
     JobEventLog& log;
-    explicit WatcherRegistration(JobEventLog& l) : log(l) { log.add_watcher(); }
-    ~WatcherRegistration() { log.remove_watcher(); }
-  } registration(*log);
+    bool frames;
+    WatcherRegistration(JobEventLog& l, bool f) : log(l), frames(f) { log.add_watcher(frames); }
+    ~WatcherRegistration() { log.remove_watcher(frames); }
+  } registration(*log, req->frame_particle_budget() > 0);
 
   std::int64_t after = req->after_sequence(), frame_after = req->after_sequence();
   const auto budget = std::size_t(req->frame_particle_budget());

@@ -86,7 +86,7 @@ TEST(JobEventLog, FramesAreHeldOnlyWhileSomeoneWatches) {
   JobEventLog log(fresh_file("frames"));
   log.publish_frame(small_frame(0.1));
   EXPECT_FALSE(log.wait_after(0, 0, std::chrono::milliseconds(0)).frame);
-  log.add_watcher();
+  log.add_watcher(true);
   log.publish_frame(small_frame(0.2));
   log.publish_frame(small_frame(0.3));
   const auto b = log.wait_after(0, 0, std::chrono::milliseconds(0));
@@ -94,7 +94,7 @@ TEST(JobEventLog, FramesAreHeldOnlyWhileSomeoneWatches) {
   EXPECT_EQ(b.frame->frame.time, 0.3) << "only the newest";
   EXPECT_EQ(b.frame->index, 2);
   EXPECT_FALSE(log.wait_after(b.frame->sequence, b.frame->sequence, std::chrono::milliseconds(0)).frame);
-  log.remove_watcher();
+  log.remove_watcher(true);
   EXPECT_FALSE(log.wait_after(0, 0, std::chrono::milliseconds(0)).frame);
 }
 

@@ -49,8 +49,8 @@ class JobEventLog {
   std::int64_t last_sequence() const;
 
   // Watchers register so that frames are held only while someone reads them.
-  void add_watcher();
-  void remove_watcher();
+  void add_watcher(bool wants_frames);
+  void remove_watcher(bool wants_frames);
   // Wakes every waiting watcher (the daemon is shutting down).
   void wake_all();
 
@@ -64,7 +64,7 @@ class JobEventLog {
   std::shared_ptr<const HeldFrame> frame_;
   std::int64_t next_sequence_ = 1;
   std::int64_t frames_ = 0;
-  int watchers_ = 0;
+  int frame_watchers_ = 0;
   bool finished_ = false;
 };
 
