@@ -8,6 +8,7 @@ add_library(sph_core
   src/engine/cpu/cpu_solver_3d_two_phase.cpp
   src/engine/run.cpp
   src/analysis/reference_check.cpp
+  src/analysis/flow_regime.cpp
   src/io/frame_writer.cpp
   src/io/checkpoint.cpp
   src/io/summary_json.cpp

@@ -325,6 +325,7 @@ int main(int argc, char** argv) {
       std::printf("max |rho/rho0 - 1|: %.3e  governing dt limit: %s\n", s.max_density_error,
                   s.governing_dt_limit.c_str());
       for (const auto& [k, v] : s.errors) std::printf("error %s: %.6g\n", k.c_str(), v);
+      if (!s.regime.empty()) std::printf("regime: %s (%s)\n", s.regime.c_str(), s.regime_reason.c_str());
       const auto abs_out = std::filesystem::absolute(out_dir).lexically_normal().string();
       std::printf("summary: %s/summary.json\n", abs_out.c_str());
       std::printf("ParaView: open %s/frames.xdmf\n", abs_out.c_str());

@@ -104,6 +104,7 @@ void print_result(const v1::Job& j) {
               r.particle_steps_per_s());
   std::printf("max |rho/rho0 - 1|: %.3e  governing dt limit: %s\n", r.max_density_error(), r.governing_dt_limit().c_str());
   for (const auto& [k, v] : r.errors()) std::printf("error %s: %.6g\n", k.c_str(), v);
+  if (!r.regime().empty()) std::printf("regime: %s (%s)\n", r.regime().c_str(), r.regime_reason().c_str());
   if (j.files_size() > 0) {
     std::string files;
     for (const auto& f : j.files()) files += (files.empty() ? "" : " ") + f;

@@ -76,6 +76,8 @@ v1::JobResult to_result(const RunSummary& s) {
     f->set_step(s.failure_step.value_or(0));
   }
   r.set_summary_json(summary_json(s));
+  r.set_regime(s.regime);
+  r.set_regime_reason(s.regime_reason);
   return r;
 }
 

@@ -330,6 +330,14 @@ std::vector<FieldError> validate(const v1::CaseSpec& c) {
     for (int i = 0; i < ts.size(); ++i)
       if (!(ts[i] > 0 && ts[i] <= end)) k.fail(p + "[" + std::to_string(i) + "]", num(ts[i]), "must be in (0, end_time]");
   };
+  if (c.has_flow_regime()) {
+    const auto& fr = c.flow_regime();
+    if (!(fr.duct_top() > fr.duct_bottom()))
+      k.fail("flow_regime.duct_top", num(fr.duct_top()), "must exceed duct_bottom = " + num(fr.duct_bottom()));
+    if ((fr.x_min() != 0 || fr.x_max() != 0) && !(fr.x_max() > fr.x_min()))
+      k.fail("flow_regime.x_max", num(fr.x_max()), "must exceed x_min = " + num(fr.x_min()));
+    if (c.phases_size() < 2) k.fail("flow_regime", "", "measures a two-phase flow: give two `phases`");
+  }
   const auto& r = c.reference();
   const auto& visc0 = two ? c.phases(0).viscosity() : c.fluid().viscosity();
   const bool laminar = visc0.has_laminar() || visc0.has_laminar_sps();
@@ -517,6 +525,13 @@ SimulationConfig to_config(const v1::CaseSpec& c) {
       if (s.reference.sample_times.empty()) s.reference.sample_times.push_back(s.end_time);
       break;
     default: break;
+  }
+  if (c.has_flow_regime()) {
+    s.flow_regime.enabled = true;
+    s.flow_regime.bottom = c.flow_regime().duct_bottom();
+    s.flow_regime.top = c.flow_regime().duct_top();
+    s.flow_regime.x_min = c.flow_regime().x_min();
+    s.flow_regime.x_max = c.flow_regime().x_max();
   }
   return s;
 }

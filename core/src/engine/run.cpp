@@ -180,9 +180,33 @@ RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObser
   const Diagnostics d0 = solver->diagnostics();
   s.initial_mass = d0.mass;
   double max_rho_err = d0.max_density_error;
+  // The flow regime of every output frame (SPEC §3), when the case asks for it.
+  std::optional<DuctGeometry> duct;
+  if (cfg.flow_regime.enabled) {
+    DuctGeometry g;
+    g.bottom = cfg.flow_regime.bottom;
+    g.top = cfg.flow_regime.top;
+    g.x_min = cfg.flow_regime.x_min;
+    g.x_max = cfg.flow_regime.x_max;
+    if (g.x_min == 0 && g.x_max == 0) g.x_min = prm.domain.min[0], g.x_max = prm.domain.max[0];
+    g.periodic_x = cfg.periodic[0];
+    g.dp = cfg.dp;
+    g.dims = cfg.dims;
+    g.heavy_phase = cfg.phases.size() >= 2 && cfg.phases[1].rho0 > cfg.phases[0].rho0 ? 1 : 0;
+    duct = g;
+  }
   auto emit_frame = [&](const Frame& f) {
     if (writer) writer->write(f);
     if (obs) obs->on_frame(f);
+    if (duct) {
+      RegimeMeasures m = measure_regime(f, *duct);
+      const RegimeVerdict v = classify_regime(m, *duct);
+      s.regime = to_string(v.regime);
+      s.regime_reason = v.reason;
+      s.regime_history.emplace_back(f.time, s.regime);
+      s.regime_measures = std::move(m);
+      log("t = " + std::to_string(f.time) + " s: " + s.regime + " (" + v.reason + ")");
+    }
   };
   if (!resumed_from) {
     const Frame f0 = solver->frame();

@@ -39,6 +39,33 @@ std::string summary_json(const RunSummary& s) {
   j["frames"] = s.frames;
   j["frames_h5"] = s.frames_h5;
   j["frames_xdmf"] = s.frames_xdmf;
+  if (s.regime_measures) {
+    const RegimeMeasures& m = *s.regime_measures;
+    json r;
+    r["label"] = s.regime;
+    r["reason"] = s.regime_reason;
+    r["holdup_heavy"] = num(m.holdup_heavy);
+    r["interface_mean_m"] = num(m.interface_mean);
+    r["interface_std_m"] = num(m.interface_std);
+    r["interface_wavelength_m"] = num(m.interface_wavelength);
+    r["regions"] = {m.regions[0], m.regions[1]};
+    r["largest_region_share"] = {num(m.largest_share[0]), num(m.largest_share[1])};
+    r["drops"] = {m.drop_diameters[0].size(), m.drop_diameters[1].size()};
+    json sizes = json::array();
+    for (int p = 0; p < 2; ++p) {
+      json d = json::array();
+      for (std::size_t k = 0; k < std::min<std::size_t>(m.drop_diameters[std::size_t(p)].size(), 50); ++k)
+        d.push_back(num(m.drop_diameters[std::size_t(p)][k]));
+      sizes.push_back(d);
+    }
+    r["drop_diameters_m"] = sizes;  // per phase, largest first, at most 50
+    r["bridged_share"] = num(m.bridged_share);
+    r["annular_share"] = num(m.annular_share);
+    json h = json::array();
+    for (const auto& [t, label] : s.regime_history) h.push_back({{"t", num(t)}, {"label", label}});
+    r["history"] = h;
+    j["regime"] = r;
+  }
   if (s.resumed_from) j["resumed_from_t"] = *s.resumed_from;
   if (!s.checkpoint.empty()) j["checkpoint"] = s.checkpoint;
   if (s.failure) {

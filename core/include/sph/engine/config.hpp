@@ -42,6 +42,13 @@ struct Wave {
 // outside it with `outside_sphere`, when a sphere is given: two blocks with the same box, one
 // inside and one outside, make a drop in a surrounding fluid on one lattice). Likewise `wave`
 // keeps the points below it (above it with `above_wave`): a perturbed interface.
+// Where the flow-regime measures look (analysis/flow_regime.hpp); off unless enabled.
+struct FlowRegimeConfig {
+  bool enabled = false;
+  double bottom = 0, top = 0;  // m, the duct's inner walls (y)
+  double x_min = 0, x_max = 0; // m; both 0: the domain's x extent
+};
+
 struct FluidBlock {
   Box box;
   Sphere sphere;
@@ -159,6 +166,7 @@ struct SimulationConfig {
   long max_steps = 0;                // 0: no limit
 
   ReferenceConfig reference;
+  FlowRegimeConfig flow_regime;
 };
 
 }  // namespace sph

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "sph/analysis/flow_regime.hpp"
 #include "sph/engine/config.hpp"
 #include "sph/engine/solver.hpp"
 
@@ -47,6 +48,11 @@ struct RunSummary {
   std::optional<long> failure_step;
   int frames = 0;
   std::string frames_h5, frames_xdmf;
+  // Flow regime (cases with flow_regime): the label of every output frame, and the last frame's
+  // measures and the rule that decided its label.
+  std::vector<std::pair<double, std::string>> regime_history;  // (t s, label)
+  std::optional<RegimeMeasures> regime_measures;
+  std::string regime, regime_reason;
   std::optional<double> resumed_from;  // s: the checkpoint this run went on from
   std::string checkpoint;              // path of the last checkpoint written
 };

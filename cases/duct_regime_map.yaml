@@ -1,0 +1,10 @@
+# The seed's four velocity pairs (SPEC §2.2) over the periodic duct, one job each, for a
+# flow-pattern map (sphctl sweep cases/duct_regime_map.yaml --watch; sphctl regime-map SWEEP).
+# Expected: case 1 stratified smooth, 2 stratified wavy, 3 bubbly (dispersed), 4 dual continuous.
+case: duct_periodic_2d.yaml
+label: seed duct regimes
+points:
+  - { fluid_blocks[1].velocity.x: 0.085, fluid_blocks[0].velocity.x: 0.16 }   # case 1
+  - { fluid_blocks[1].velocity.x: 0.25,  fluid_blocks[0].velocity.x: 0.20 }   # case 2
+  - { fluid_blocks[1].velocity.x: 0.085, fluid_blocks[0].velocity.x: 1.00 }   # case 3
+  - { fluid_blocks[1].velocity.x: 0.65,  fluid_blocks[0].velocity.x: 0.16 }   # case 4

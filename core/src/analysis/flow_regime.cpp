@@ -1,0 +1,231 @@
+#include "sph/analysis/flow_regime.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <numeric>
+#include <sstream>
+#include <unordered_map>
+
+#include "sph/engine/particles.hpp"
+
+namespace sph {
+namespace {
+
+class UnionFind {
+ public:
+  explicit UnionFind(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), std::size_t(0)); }
+  std::size_t find(std::size_t a) {
+    while (parent_[a] != a) a = parent_[a] = parent_[parent_[a]];
+    return a;
+  }
+  void join(std::size_t a, std::size_t b) {
+    a = find(a), b = find(b);
+    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+  }
+
+ private:
+  std::vector<std::size_t> parent_;
+};
+
+constexpr double kPi = 3.14159265358979323846;
+
+}  // namespace
+
+std::string to_string(FlowRegime r) {
+  switch (r) {
+    case FlowRegime::kStratifiedSmooth: return "stratified_smooth";
+    case FlowRegime::kStratifiedWavy: return "stratified_wavy";
+    case FlowRegime::kDispersed: return "dispersed";
+    case FlowRegime::kDualContinuous: return "dual_continuous";
+    case FlowRegime::kSlug: return "slug";
+    case FlowRegime::kAnnular: return "annular";
+  }
+  return "?";
+}
+
+RegimeMeasures measure_regime(const Frame& f, const DuctGeometry& duct) {
+  RegimeMeasures m;
+  const double L = duct.x_max - duct.x_min, D = duct.top - duct.bottom, dp = duct.dp;
+  if (!(L > 0) || !(D > 0) || !(dp > 0)) return m;
+  const int heavy = duct.heavy_phase;
+
+  // The fluid inside the analysed box.
+  std::vector<std::size_t> idx;
+  for (std::size_t i = 0; i < f.n; ++i) {
+    if (f.kind[i] != std::int32_t(ParticleKind::kFluid)) continue;
+    const double x = f.pos[3 * i], y = f.pos[3 * i + 1];
+    if (x < duct.x_min || x > duct.x_max || y < duct.bottom || y > duct.top) continue;
+    idx.push_back(i);
+  }
+  if (idx.empty()) return m;
+  auto phase_of = [&](std::size_t i) { return f.phase.empty() ? heavy : int(f.phase[i]); };
+
+  // Slices along x: the equivalent interface height, the bridges and the annular sections.
+  const int slices = std::max(1, int(L / (4 * dp)));
+  m.slice_length = L / slices;
+  std::vector<double> total(std::size_t(slices), 0), heavy_n(std::size_t(slices), 0);
+  std::vector<double> bottom_n(std::size_t(slices), 0), bottom_heavy(std::size_t(slices), 0);
+  std::vector<double> top_n(std::size_t(slices), 0), top_heavy(std::size_t(slices), 0);
+  const double band = 3 * dp;  // the layer next to a wall that decides which phase wets it
+  std::size_t heavy_total = 0;
+  for (std::size_t i : idx) {
+    const int s = std::clamp(int((f.pos[3 * i] - duct.x_min) / m.slice_length), 0, slices - 1);
+    const double y = f.pos[3 * i + 1];
+    const bool h = phase_of(i) == heavy;
+    total[std::size_t(s)] += 1;
+    heavy_n[std::size_t(s)] += h;
+    heavy_total += h;
+    if (y - duct.bottom < band) bottom_n[std::size_t(s)] += 1, bottom_heavy[std::size_t(s)] += h;
+    if (duct.top - y < band) top_n[std::size_t(s)] += 1, top_heavy[std::size_t(s)] += h;
+  }
+  m.holdup_heavy = double(heavy_total) / double(idx.size());
+  int used = 0, bridged = 0, annular = 0;
+  for (int s = 0; s < slices; ++s) {
+    const auto u = std::size_t(s);
+    if (total[u] == 0) {
+      m.interface_height.push_back(std::nan(""));
+      continue;
+    }
+    ++used;
+    const double share = heavy_n[u] / total[u];
+    m.interface_height.push_back(share * D);
+    const bool top_wet = top_n[u] > 0 && top_heavy[u] > 0.5 * top_n[u];
+    const bool bottom_wet = bottom_n[u] > 0 && bottom_heavy[u] > 0.5 * bottom_n[u];
+    if (share >= 0.9 && top_wet) ++bridged;
+    if (top_wet && bottom_wet && share < 0.9 && share > 0) ++annular;
+  }
+  m.bridged_share = used ? double(bridged) / used : 0;
+  m.annular_share = used ? double(annular) / used : 0;
+  std::vector<double> h;
+  for (double v : m.interface_height)
+    if (std::isfinite(v)) h.push_back(v);
+  m.interface_mean = std::accumulate(h.begin(), h.end(), 0.0) / double(h.size());
+  double var = 0;
+  for (double v : h) var += (v - m.interface_mean) * (v - m.interface_mean);
+  m.interface_std = std::sqrt(var / double(h.size()));
+  // Dominant wavelength: the strongest Fourier mode of h(x) (slices without fluid left out).
+  if (m.interface_std > 0.5 * dp && h.size() >= 4) {
+    double best = 0;
+    int best_k = 0;
+    for (int k = 1; k <= slices / 2; ++k) {
+      std::complex<double> c = 0;
+      for (int s = 0; s < slices; ++s) {
+        const double v = m.interface_height[std::size_t(s)];
+        if (std::isfinite(v)) c += (v - m.interface_mean) * std::polar(1.0, -2 * kPi * k * s / slices);
+      }
+      if (std::norm(c) > best) best = std::norm(c), best_k = k;
+    }
+    if (best_k > 0) m.interface_wavelength = L / best_k;
+  }
+
+  // Connected regions of each phase: neighbours closer than 1.5 dp, found on cells of that size.
+  const double r = 1.5 * dp, r2 = r * r;
+  const int nx = std::max(1, int(L / r)), ny = std::max(1, int(D / r)) + 1;
+  auto cell_of = [&](std::size_t i, int& cx, int& cy, int& cz) {
+    cx = std::clamp(int((f.pos[3 * i] - duct.x_min) / (L / nx)), 0, nx - 1);
+    cy = std::clamp(int((f.pos[3 * i + 1] - duct.bottom) / r), 0, ny - 1);
+    cz = duct.dims == 3 ? int(std::floor(f.pos[3 * i + 2] / r)) : 0;
+  };
+  auto key = [&](int cx, int cy, int cz) { return ((std::int64_t(cz) + (1 << 20)) * (ny + 2) + cy + 1) * nx + cx; };
+  std::unordered_map<std::int64_t, std::vector<std::size_t>> cells;
+  for (std::size_t k = 0; k < idx.size(); ++k) {
+    int cx, cy, cz;
+    cell_of(idx[k], cx, cy, cz);
+    cells[key(cx, cy, cz)].push_back(k);
+  }
+  UnionFind uf(idx.size());
+  for (std::size_t k = 0; k < idx.size(); ++k) {
+    const std::size_t i = idx[k];
+    int cx, cy, cz;
+    cell_of(i, cx, cy, cz);
+    for (int dz = duct.dims == 3 ? -1 : 0; dz <= (duct.dims == 3 ? 1 : 0); ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          int x = cx + dx;
+          if (duct.periodic_x) x = (x + nx) % nx;
+          else if (x < 0 || x >= nx) continue;
+          const auto it = cells.find(key(x, cy + dy, cz + dz));
+          if (it == cells.end()) continue;
+          for (std::size_t l : it->second) {
+            if (l <= k) continue;
+            const std::size_t j = idx[l];
+            if (phase_of(i) != phase_of(j)) continue;
+            double ddx = f.pos[3 * i] - f.pos[3 * j];
+            if (duct.periodic_x) ddx -= L * std::round(ddx / L);
+            const double ddy = f.pos[3 * i + 1] - f.pos[3 * j + 1], ddz = f.pos[3 * i + 2] - f.pos[3 * j + 2];
+            if (ddx * ddx + ddy * ddy + ddz * ddz < r2) uf.join(k, l);
+          }
+        }
+  }
+  std::array<std::unordered_map<std::size_t, std::size_t>, 2> sizes;
+  std::array<std::size_t, 2> count{0, 0};
+  for (std::size_t k = 0; k < idx.size(); ++k) {
+    const int p = std::clamp(phase_of(idx[k]), 0, 1);
+    sizes[std::size_t(p)][uf.find(k)]++;
+    count[std::size_t(p)]++;
+  }
+  for (int p = 0; p < 2; ++p) {
+    const auto& sz = sizes[std::size_t(p)];
+    m.regions[std::size_t(p)] = int(sz.size());
+    std::size_t largest = 0;
+    for (const auto& [root, n] : sz) largest = std::max(largest, n);
+    m.largest_share[std::size_t(p)] = count[std::size_t(p)] ? double(largest) / double(count[std::size_t(p)]) : 1;
+    bool skipped_largest = false;
+    for (const auto& [root, n] : sz) {
+      if (n == largest && !skipped_largest) {
+        skipped_largest = true;
+        continue;
+      }
+      const double d = duct.dims == 3 ? std::cbrt(6 * double(n) * dp * dp * dp / kPi)
+                                      : std::sqrt(4 * double(n) * dp * dp / kPi);
+      m.drop_diameters[std::size_t(p)].push_back(d);
+    }
+    std::sort(m.drop_diameters[std::size_t(p)].rbegin(), m.drop_diameters[std::size_t(p)].rend());
+  }
+  return m;
+}
+
+RegimeVerdict classify_regime(const RegimeMeasures& m, const DuctGeometry& duct, const RegimeThresholds& t) {
+  std::ostringstream why;
+  why.precision(3);
+  RegimeVerdict v;
+  const int heavy = duct.heavy_phase, light = 1 - heavy;
+  const double D = duct.top - duct.bottom;
+  if (m.annular_share >= t.annular_share) {
+    why << "the heavy phase wets both walls around a light core in " << 100 * m.annular_share << "% of the slices";
+    v.regime = FlowRegime::kAnnular;
+  } else if (m.bridged_share >= t.bridged_share) {
+    why << "the heavy phase fills the diameter in " << 100 * m.bridged_share << "% of the slices";
+    v.regime = FlowRegime::kSlug;
+  } else {
+    const double dispersed_heavy = 1 - m.largest_share[std::size_t(heavy)];
+    const double dispersed_light = 1 - m.largest_share[std::size_t(light)];
+    const int p = dispersed_light >= dispersed_heavy ? light : heavy;
+    const double share = std::max(dispersed_light, dispersed_heavy);
+    const char* name = p == heavy ? "heavy" : "light";
+    if (share > t.dispersed_share) {
+      why << 100 * share << "% of the " << name << " phase is in " << m.drop_diameters[std::size_t(p)].size()
+          << " drops (largest " << (m.drop_diameters[std::size_t(p)].empty() ? 0 : m.drop_diameters[std::size_t(p)][0])
+          << " m)";
+      v.regime = FlowRegime::kDispersed;
+    } else if (share > t.drop_share) {
+      why << "both phases continuous, with " << 100 * share << "% of the " << name << " phase in drops";
+      v.regime = FlowRegime::kDualContinuous;
+    } else {
+      const double limit = std::max(t.wavy_amplitude_dp * duct.dp, t.wavy_amplitude_d * D);
+      if (m.interface_std > limit) {
+        why << "interface height varies by " << m.interface_std << " m (std) > " << limit << " m, wavelength "
+            << m.interface_wavelength << " m";
+        v.regime = FlowRegime::kStratifiedWavy;
+      } else {
+        why << "one region per phase; interface height std " << m.interface_std << " m <= " << limit << " m";
+        v.regime = FlowRegime::kStratifiedSmooth;
+      }
+    }
+  }
+  v.reason = why.str();
+  return v;
+}
+
+}  // namespace sph
