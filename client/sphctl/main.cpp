@@ -5,7 +5,7 @@
 //   sphctl study CASE --vary PATH=V1,V2,... --error NAME [--out DIR] [--set ...] [--json]
 // Through sphd (--server, SPH_SERVER; --token, SPH_TOKEN):
 //   sphctl submit CASE [--watch] | run CASE | sweep SPEC | sweep CASE --vary P=V1,V2 | watch JOB
-//   sphctl list | show ID | cancel JOB | fetch JOB -o DIR
+//   sphctl list | show ID | cancel JOB | fetch JOB -o DIR | regime-map SWEEP
 // Exit codes: 0 completed; 1 the run stopped (stability guard) or was cancelled; 2 bad command
 // line or bad case; 3 internal error (I/O, out of memory); 4 the daemon cannot be reached or is
 // shutting down; 5 the daemon refused (unknown job, wrong state, queue full, token).
@@ -224,6 +224,15 @@ int main(int argc, char** argv) {
   auto* cancel = app.add_subcommand("cancel", "Cancel a queued or running job");
   cancel->add_option("job", job_id, "Job id")->required();
   remote_flags(cancel);
+  std::string map_x, map_y;
+  bool linear = false;
+  auto* regime_map = app.add_subcommand("regime-map", "A flow-pattern map of a sweep: regime_map.csv and .svg");
+  regime_map->add_option("sweep", sweep_id, "Sweep id")->required();
+  regime_map->add_option("--x", map_x, "The field on the x axis (default: the sweep's first override)");
+  regime_map->add_option("--y", map_y, "The field on the y axis (default: its second)");
+  regime_map->add_option("--out,-o", out_dir, "Folder to write into (default: ./SWEEP)");
+  regime_map->add_flag("--linear", linear, "Linear axes (default: log-log)");
+  remote_flags(regime_map);
   std::vector<std::string> names;
   auto* fetch = app.add_subcommand("fetch", "Download a job's result files");
   fetch->add_option("job", job_id, "Job id")->required();
@@ -250,7 +259,8 @@ int main(int argc, char** argv) {
                                : device == "cuda" ? sph::DeviceChoice::kCuda
                                                   : sph::DeviceChoice::kAuto;
     if (*study) return run_study_command(case_path, sets, vary, error_name, out_dir, device_choice, threads, json, plain);
-    const bool remote_command = *submit || *sweep || *watch_cmd || *list || *show || *cancel || *fetch || (*run && !local);
+    const bool remote_command = *submit || *sweep || *watch_cmd || *list || *show || *cancel || *fetch || *regime_map ||
+                                (*run && !local);
     if (remote_command) {
 #ifdef SPH_HAVE_GRPC_CLIENT
       if (!token_file.empty()) {
@@ -291,6 +301,8 @@ int main(int argc, char** argv) {
       if (*list) return sph::cli::remote_list(remote, states, sweep_id, limit);
       if (*show) return sph::cli::remote_show(remote, job_id);
       if (*cancel) return sph::cli::remote_cancel(remote, job_id);
+      if (*regime_map)
+        return sph::cli::remote_regime_map(remote, sweep_id, map_x, map_y, out_dir.empty() ? sweep_id : out_dir, linear);
       if (*fetch) return sph::cli::remote_fetch(remote, job_id, out_dir.empty() ? job_id : out_dir, names);
 #else
       std::fprintf(stderr, "sphctl: this build has no daemon client (configure with gRPC); use run --local\n");

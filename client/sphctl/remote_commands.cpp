@@ -15,6 +15,7 @@
 
 #include "progress_display.hpp"
 #include "sph/spec/case_file.hpp"
+#include "sph/spec/regime_map.hpp"
 #include "sph/v1/service.grpc.pb.h"
 
 namespace sph::cli {
@@ -400,6 +401,67 @@ int remote_fetch(const RemoteOptions& r, const std::string& job_id, const std::s
   }
   if (!r.json && std::find(files.begin(), files.end(), "frames.xdmf") != files.end())
     std::printf("ParaView: open %s\n", std::filesystem::absolute(std::filesystem::path(dir) / "frames.xdmf").lexically_normal().c_str());
+  return 0;
+}
+
+int remote_regime_map(const RemoteOptions& r, const std::string& sweep_id, std::string x_path, std::string y_path,
+                      const std::string& dir, bool linear) {
+  auto stub = connect(r);
+  v1::Sweep sweep;
+  {
+    grpc::ClientContext ctx;
+    prepare(ctx, r, 30);
+    v1::GetSweepRequest req;
+    req.set_id(sweep_id);
+    if (const auto s = stub->GetSweep(&ctx, req, &sweep); !s.ok()) return report(s, r, "regime-map");
+  }
+  std::vector<spec::RegimePoint> points;
+  for (const auto& id : sweep.job_ids()) {
+    grpc::ClientContext ctx;
+    prepare(ctx, r, 30);
+    v1::GetJobRequest req;
+    req.set_id(id);
+    v1::Job j;
+    if (const auto s = stub->GetJob(&ctx, req, &j); !s.ok()) return report(s, r, "regime-map");
+    if (x_path.empty() && j.overrides_size() >= 1) x_path = j.overrides(0).path();
+    if (y_path.empty() && j.overrides_size() >= 2) y_path = j.overrides(1).path();
+    spec::RegimePoint p;
+    p.job_id = id;
+    p.state = state_name(j.state());
+    p.regime = j.result().regime();
+    p.reason = j.result().regime_reason();
+    bool have_x = false, have_y = false;
+    for (const auto& o : j.overrides()) {
+      try {
+        if (o.path() == x_path) p.x = std::stod(o.value()), have_x = true;
+        if (o.path() == y_path) p.y = std::stod(o.value()), have_y = true;
+      } catch (const std::exception&) {
+        std::fprintf(stderr, "sphctl regime-map: %s = '%s' is not a number\n", o.path().c_str(), o.value().c_str());
+        return 2;
+      }
+    }
+    if (!have_x || !have_y) {
+      std::fprintf(stderr, "sphctl regime-map: job %s does not vary %s and %s (--x, --y name the two fields)\n",
+                   id.c_str(), x_path.c_str(), y_path.c_str());
+      return 2;
+    }
+    points.push_back(p);
+  }
+  std::filesystem::create_directories(dir);
+  spec::RegimeMapAxes axes{x_path, y_path, x_path + " (m/s)", y_path + " (m/s)", !linear};
+  const auto csv = (std::filesystem::path(dir) / "regime_map.csv").string();
+  const auto svg = (std::filesystem::path(dir) / "regime_map.svg").string();
+  spec::write_regime_map_csv(points, axes, csv);
+  spec::write_regime_map_svg(points, axes, "Flow-pattern map, sweep " + sweep_id, svg);
+  if (r.json) {
+    std::cout << "{\"csv\": " << std::quoted(csv) << ", \"svg\": " << std::quoted(svg) << "}\n";
+    return 0;
+  }
+  std::printf("%-12s %12s %12s  %-10s %s\n", "JOB", "x", "y", "STATE", "REGIME");
+  for (const auto& p : points)
+    std::printf("%-12s %12.4g %12.4g  %-10s %s\n", p.job_id.c_str(), p.x, p.y, p.state.c_str(),
+                p.regime.empty() ? "-" : p.regime.c_str());
+  std::printf("table: %s\nmap: %s\n", csv.c_str(), svg.c_str());
   return 0;
 }
 

@@ -103,6 +103,20 @@ start_daemon
 wait $watcher || fail "watch across a restart: exit $? ($(tail -5 "$work/watch_restart.out"))"
 grep -q "reconnected" "$work/watch_restart.out" || fail "no reconnect: $(cat "$work/watch_restart.out")"
 grep -q ": completed$" "$work/watch_restart.out" || fail "not completed after restart"
+
+# 10a. A flow-pattern map from a sweep of the duct (a short, coarse one): one labelled point per job.
+duct=(--set particle_spacing=5e-4 --set domain.box.max.x=0.02 --set "fluid_blocks[0].box.max.x=0.02"
+      --set "fluid_blocks[1].box.max.x=0.02" --set "containers[0].inner.max.x=0.02" --set time.end_time=0.01
+      --set time.output_interval=0.005)
+out=$("$sphctl" sweep "$cases/duct_periodic_2d.yaml" "${duct[@]}" --vary "fluid_blocks[1].velocity.x=0.085,0.65" \
+      --vary "fluid_blocks[0].velocity.x=0.16,1.0" --watch) || fail "duct sweep: $out"
+sweep=$(echo "$out" | sed -n 's/^sweep \(s[0-9a-f]*\): 4 jobs queued/\1/p')
+[ -n "$sweep" ] || fail "no sweep id: $out"
+"$sphctl" regime-map "$sweep" -o "$work/map" > "$work/map.out" || fail "regime-map: $(cat "$work/map.out")"
+[ "$(grep -c stratified_smooth "$work/map/regime_map.csv")" -eq 4 ] || fail "map csv: $(cat "$work/map/regime_map.csv")"
+head -1 "$work/map/regime_map.csv" | grep -q "^fluid_blocks\[1\].velocity.x,fluid_blocks\[0\].velocity.x,job,state,regime" \
+  || fail "map csv header"
+[ "$(grep -c "<circle cx" "$work/map/regime_map.svg")" -eq 5 ] || fail "map svg: 4 points and one legend entry"
 stop_daemon
 
 # 10. A daemon with a token refuses a client without it (exit 5) and serves one with it.
