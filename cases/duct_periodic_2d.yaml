@@ -2,7 +2,7 @@
 # (0.9999 m: a periodic length must be a whole number of dp, 13,332 here),
 # D = 10 mm, oil (840 kg/m³) over water (998 kg/m³), each filling half, both started at uniform
 # x-velocities; 5 s. This file is the seed's case 1 (oil 0.085, water 0.16 m/s: smooth stratified);
-# cases/duct_regime_map.yaml sweeps the four velocity pairs. At the seed's dp (7.5e-5 m) the duct
+# cases/sweeps/duct_regime_map.yaml sweeps the four velocity pairs. At the seed's dp (7.5e-5 m) the duct
 # holds about 1.8 million fluid particles: a GPU case (docs/ducts.md). For a quick look:
 #   sphctl run --local cases/duct_periodic_2d.yaml --set particle_spacing=2.5e-4 --set domain.box.max.x=0.1 \
 #       --set fluid_blocks[0].box.max.x=0.1 --set fluid_blocks[1].box.max.x=0.1 --set containers[0].inner.max.x=0.1

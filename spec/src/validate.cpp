@@ -42,6 +42,10 @@ class Checker {
     finite(path + ".z", v.z());
     if (dims == 2 && v.z() != 0) fail(path + ".z", num(v.z()), "must be 0 in a 2D case");
   }
+  void rotation(const std::string& path, const v1::Rotation& r, int dims) {
+    range(path + ".angle_deg", r.angle_deg(), -360, 360);
+    vec(path + ".pivot", r.pivot(), dims);
+  }
   void box(const std::string& path, bool present, const v1::Box& b, int dims, double dp) {
     if (!present) return fail(path, "", "required");
     vec(path + ".min", b.min(), dims);
@@ -191,6 +195,7 @@ std::vector<FieldError> validate(const v1::CaseSpec& c) {
     }
   }
   if (dims == 2 || dims == 3) k.vec("gravity", c.gravity(), dims);
+  if (c.inclination_deg() != 0) k.range("inclination_deg", c.inclination_deg(), -90, 90);
 
   const int ndim = (dims == 2 || dims == 3) ? dims : 3;
   const double dpv = dp > 0 ? dp : 0;
@@ -213,6 +218,11 @@ std::vector<FieldError> validate(const v1::CaseSpec& c) {
     } else if (c.fluid_blocks(i).above_wave()) {
       k.fail(p + ".above_wave", "true", "needs a wave");
     }
+    if (c.fluid_blocks(i).has_rotation()) {
+      k.rotation(p + ".rotation", c.fluid_blocks(i).rotation(), ndim);
+      if (c.fluid_blocks(i).has_sphere() || c.fluid_blocks(i).has_wave())
+        k.fail(p + ".rotation", "", "a turned block takes no sphere or wave (place those in an unturned block)");
+    }
     const int ph = c.fluid_blocks(i).phase();
     if (two ? (ph < 0 || ph >= c.phases_size()) : ph != 0)
       k.fail(p + ".phase", std::to_string(ph),
@@ -222,6 +232,7 @@ std::vector<FieldError> validate(const v1::CaseSpec& c) {
     const std::string p = "walls[" + std::to_string(i) + "]";
     const auto& w = c.walls(i);
     k.box(p + ".box", w.has_box(), w.box(), ndim, dpv);
+    if (w.has_rotation()) k.rotation(p + ".rotation", w.rotation(), ndim);
     if (w.has_motion()) {
       k.vec(p + ".motion.velocity", w.motion().velocity(), ndim);
       if (w.motion().start_time() < 0) k.fail(p + ".motion.start_time", num(w.motion().start_time()), "must be ≥ 0");
@@ -256,10 +267,13 @@ std::vector<FieldError> validate(const v1::CaseSpec& c) {
     const std::string p = "fluid_blocks[" + std::to_string(i) + "].box";
     for (int j = 0; j < i; ++j)
       if (!c.fluid_blocks(i).has_sphere() && !c.fluid_blocks(j).has_sphere() && !c.fluid_blocks(i).has_wave() &&
-          !c.fluid_blocks(j).has_wave() && overlap(fb, c.fluid_blocks(j).box()))
+          !c.fluid_blocks(j).has_wave() && !c.fluid_blocks(i).has_rotation() && !c.fluid_blocks(j).has_rotation() &&
+          overlap(fb, c.fluid_blocks(j).box()))
         k.fail(p, "", "overlaps fluid_blocks[" + std::to_string(j) + "].box: particles would sit on each other");
+    // Turned blocks: the scene builder checks the particles themselves.
+    if (c.fluid_blocks(i).has_rotation()) continue;
     for (int j = 0; j < c.walls_size(); ++j)
-      if (overlap(fb, c.walls(j).box()))
+      if (!c.walls(j).has_rotation() && overlap(fb, c.walls(j).box()))
         k.fail(p, "", "overlaps walls[" + std::to_string(j) + "].box: fluid and wall particles would sit on each other");
     for (int j = 0; j < c.containers_size(); ++j) {
       const auto& in = c.containers(j).inner();
@@ -443,6 +457,7 @@ SimulationConfig to_config(const v1::CaseSpec& c) {
   }
   s.delta = c.density_diffusion().delta() > 0 ? c.density_diffusion().delta() : 0.1;
   s.gravity = to_vec(c.gravity());
+  if (c.inclination_deg() != 0) s.gravity = Rotation{-c.inclination_deg(), {0, 0, 0}}.apply_vector(s.gravity);
   const bool has_gravity = s.gravity[0] != 0 || s.gravity[1] != 0 || s.gravity[2] != 0;
   for (const auto& b : c.fluid_blocks()) {
     FluidBlock fb;
@@ -450,6 +465,11 @@ SimulationConfig to_config(const v1::CaseSpec& c) {
     fb.velocity = to_vec(b.velocity());
     fb.hydrostatic = b.has_hydrostatic() ? b.hydrostatic() : has_gravity;
     fb.phase = b.phase();
+    if (b.has_rotation()) {
+      fb.rotation = {b.rotation().angle_deg(), to_vec(b.rotation().pivot())};
+      fb.velocity = fb.rotation.apply_vector(fb.velocity);
+      fb.hydrostatic = false;
+    }
     if (b.has_wave()) {
       fb.wave = {b.wave().level(), b.wave().amplitude(), b.wave().wavelength()};
       fb.above_wave = b.above_wave();
@@ -468,6 +488,10 @@ SimulationConfig to_config(const v1::CaseSpec& c) {
     wb.motion.velocity = to_vec(w.motion().velocity());
     wb.motion.start_time = w.motion().start_time();
     wb.motion.stop_time = w.motion().stop_time() > 0 ? w.motion().stop_time() : 1e300;
+    if (w.has_rotation()) {
+      wb.rotation = {w.rotation().angle_deg(), to_vec(w.rotation().pivot())};
+      wb.motion.velocity = wb.rotation.apply_vector(wb.motion.velocity);
+    }
     s.walls.push_back(wb);
   }
   for (const auto& t : c.containers()) {

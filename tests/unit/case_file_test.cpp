@@ -2,8 +2,11 @@
 // field's path, the value and the reason.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
 #include <string>
 
+#include "sph/scene/scene_builder.hpp"
 #include "sph/spec/case_file.hpp"
 
 namespace {
@@ -197,12 +200,66 @@ TEST(CaseFile, ToConfigThrowsWithAllErrors) {
 }
 
 TEST(CaseFile, EveryShippedCaseIsValid) {
-  for (const char* f : {"demo", "dam_break_2d", "dam_break_3d", "hydrostatic_2d", "hydrostatic_3d", "poiseuille_2d",
-                        "couette_2d"}) {
-    const auto c = sph::spec::load_case_file(std::string(SPH_CASES_DIR) + "/" + f + ".yaml");
+  int n = 0;
+  for (const auto& f : std::filesystem::directory_iterator(SPH_CASES_DIR)) {
+    if (f.path().extension() != ".yaml") continue;
+    const auto c = sph::spec::load_case_file(f.path().string());
     const auto e = sph::spec::validate(c);
-    EXPECT_TRUE(e.empty()) << f << ": " << (e.empty() ? "" : e[0].to_string());
+    EXPECT_TRUE(e.empty()) << f.path() << ": " << (e.empty() ? "" : e[0].to_string());
+    ++n;
   }
+  EXPECT_GE(n, 15);
+}
+
+// A block turned by 90° about its corner: the same lattice, each point turned; its velocity too.
+TEST(CaseFile, TurnedBlocksTurnTheirLatticeAndVelocity) {
+  auto c = sph::spec::parse_case(kGood);
+  c.clear_containers();
+  sph::spec::set_field(c, "fluid_blocks[0].box", "{min: {x: 0, y: 0}, max: {x: 0.2, y: 0.08}}");
+  sph::spec::set_field(c, "fluid_blocks[0].velocity", "{x: 1}");
+  sph::spec::set_field(c, "fluid_blocks[0].rotation", "{angle_deg: 90, pivot: {x: 0, y: 0}}");
+  const auto cfg = sph::spec::to_config(c);
+  EXPECT_NEAR(cfg.fluid[0].velocity[0], 0, 1e-15);
+  EXPECT_NEAR(cfg.fluid[0].velocity[1], 1, 1e-15);
+  EXPECT_FALSE(cfg.fluid[0].hydrostatic);
+  const auto scene = sph::build_scene(cfg, 0.03, 30.0);
+  ASSERT_EQ(scene.size(), 40u);  // 10 × 4
+  // The lattice point (0.01, 0.01) goes to (-0.01, 0.01); (0.19, 0.07) to (-0.07, 0.19).
+  EXPECT_NEAR(scene.pos[0][0], -0.01, 1e-12);
+  EXPECT_NEAR(scene.pos[0][1], 0.01, 1e-12);
+  EXPECT_NEAR(scene.pos[39][0], -0.07, 1e-12);
+  EXPECT_NEAR(scene.pos[39][1], 0.19, 1e-12);
+}
+
+TEST(CaseFile, TurnedBlocksThatOverlapAreRefused) {
+  auto c = sph::spec::parse_case(kGood);
+  // A wall turned 45° through the fluid: the box checks cannot see it; the scene builder does.
+  sph::spec::set_field(c, "walls", "[{box: {min: {x: 0.2, y: 0.2}, max: {x: 0.8, y: 0.26}}, rotation: {angle_deg: 45, pivot: {x: 0.5, y: 0.23}}}]");
+  const auto cfg = sph::spec::to_config(c);
+  try {
+    sph::build_scene(cfg, 0.03, 30.0);
+    FAIL() << "overlap not found";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("overlap"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CaseFile, InclinationTurnsGravity) {
+  auto c = sph::spec::parse_case(kGood);
+  c.set_inclination_deg(90);
+  auto cfg = sph::spec::to_config(c);
+  EXPECT_NEAR(cfg.gravity[0], -9.81, 1e-12) << "vertical: gravity against the flow along x";
+  EXPECT_NEAR(cfg.gravity[1], 0, 1e-12);
+  c.set_inclination_deg(30);
+  cfg = sph::spec::to_config(c);
+  EXPECT_NEAR(cfg.gravity[0], -9.81 * 0.5, 1e-12);
+  EXPECT_NEAR(cfg.gravity[1], -9.81 * std::sqrt(3.0) / 2, 1e-12);
+  EXPECT_TRUE(has_error(errors_with("inclination_deg", "120"), "inclination_deg"));
+  EXPECT_TRUE(has_error(errors_with("fluid_blocks[0].rotation", "{angle_deg: 400}"), "fluid_blocks[0].rotation.angle_deg"));
+  auto s = sph::spec::parse_case(kGood);
+  sph::spec::set_field(s, "fluid_blocks[0].sphere", "{center: {x: 0.5, y: 0.2}, radius: 0.1}");
+  sph::spec::set_field(s, "fluid_blocks[0].rotation", "{angle_deg: 10}");
+  EXPECT_TRUE(has_error(sph::spec::validate(s), "fluid_blocks[0].rotation"));
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
+#include <vector>
 
 #include "sph/engine/particles.hpp"
 #include "sph/physics/eos.hpp"
@@ -64,7 +66,52 @@ bool under_column(const FluidBlock& f, const Vec3d& p, const Vec3d& g, int dims,
   return true;
 }
 
+// Turned blocks can overlap in ways the case's box checks cannot see: two particles closer than
+// half a spacing would blow up at the first step. Found on a hash grid of dp cells.
+void check_no_overlap(const InitialParticles& out, int dims, double dp) {
+  std::unordered_map<std::int64_t, std::vector<std::size_t>> cells;
+  auto cell = [&](const Vec3d& p, int d) { return std::int64_t(std::floor(p[std::size_t(d)] / dp)); };
+  auto key = [](std::int64_t x, std::int64_t y, std::int64_t z) {
+    return ((z + (1 << 20)) * (std::int64_t(1) << 21) + (y + (1 << 20))) * (std::int64_t(1) << 21) + (x + (1 << 20));
+  };
+  for (std::size_t i = 0; i < out.size(); ++i) cells[key(cell(out.pos[i], 0), cell(out.pos[i], 1), dims == 3 ? cell(out.pos[i], 2) : 0)].push_back(i);
+  const double min2 = 0.25 * dp * dp;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const auto cx = cell(out.pos[i], 0), cy = cell(out.pos[i], 1), cz = dims == 3 ? cell(out.pos[i], 2) : 0;
+    for (int dz = dims == 3 ? -1 : 0; dz <= (dims == 3 ? 1 : 0); ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const auto it = cells.find(key(cx + dx, cy + dy, cz + dz));
+          if (it == cells.end()) continue;
+          for (std::size_t j : it->second) {
+            if (j <= i) continue;
+            double r2 = 0;
+            for (int d = 0; d < dims; ++d) r2 += (out.pos[i][std::size_t(d)] - out.pos[j][std::size_t(d)]) * (out.pos[i][std::size_t(d)] - out.pos[j][std::size_t(d)]);
+            if (r2 < min2) {
+              auto where = [&](std::size_t k) {
+                return std::string(out.kind[k] == std::uint8_t(ParticleKind::kFluid) ? "fluid" : "wall") + " particle at (" +
+                       std::to_string(out.pos[k][0]) + ", " + std::to_string(out.pos[k][1]) + ")";
+              };
+              throw std::invalid_argument("turned blocks overlap: a " + where(i) + " and a " + where(j) +
+                                          " are closer than dp/2 (move or trim the blocks)");
+            }
+          }
+        }
+  }
+}
+
 }  // namespace
+
+Vec3d Rotation::apply(const Vec3d& p) const {
+  const double a = angle_deg * 3.14159265358979323846 / 180, c = std::cos(a), s = std::sin(a);
+  const double x = p[0] - pivot[0], y = p[1] - pivot[1];
+  return {pivot[0] + c * x - s * y, pivot[1] + s * x + c * y, p[2]};
+}
+
+Vec3d Rotation::apply_vector(const Vec3d& v) const {
+  const double a = angle_deg * 3.14159265358979323846 / 180, c = std::cos(a), s = std::sin(a);
+  return {c * v[0] - s * v[1], s * v[0] + c * v[1], v[2]};
+}
 
 std::size_t InitialParticles::count(std::uint8_t k) const {
   return std::size_t(std::count(kind.begin(), kind.end(), k));
@@ -142,8 +189,15 @@ InitialParticles build_scene(const SimulationConfig& cfg, double h, const std::v
     return double(eos[std::size_t(wall_phase)].density(float(pr)));
   };
 
+  bool turned = false;
   for (const auto& f : cfg.fluid) {
-    for_each_lattice_point(f.box, dims, dp, [&](const Vec3d& p) {
+    turned = turned || f.rotation.active();
+    for_each_lattice_point(f.box, dims, dp, [&](const Vec3d& local) {
+      if (f.rotation.active()) {
+        add(f.rotation.apply(local), f.velocity, rho0[std::size_t(f.phase)], fluid_kind, 0, f.phase);
+        return;
+      }
+      const Vec3d& p = local;
       if (f.sphere.radius > 0) {
         double r2 = 0;
         for (int d = 0; d < dims; ++d) r2 += (p[d] - f.sphere.center[d]) * (p[d] - f.sphere.center[d]);
@@ -164,8 +218,11 @@ InitialParticles build_scene(const SimulationConfig& cfg, double h, const std::v
       body = std::uint16_t(out.motions.size());
     }
     const Vec3d v0 = (w.moving && w.motion.start_time <= 0) ? w.motion.velocity : Vec3d{0, 0, 0};
-    for_each_lattice_point(w.box, dims, dp,
-                           [&](const Vec3d& p) { add(p, v0, wall_density(p), wall_kind, body, wall_phase); });
+    turned = turned || w.rotation.active();
+    for_each_lattice_point(w.box, dims, dp, [&](const Vec3d& local) {
+      const Vec3d p = w.rotation.active() ? w.rotation.apply(local) : local;
+      add(p, v0, wall_density(p), wall_kind, body, wall_phase);
+    });
   }
   for (const auto& c : cfg.containers) {
     const int layers = c.layers > 0 ? c.layers : default_wall_layers(h, dp);
@@ -180,6 +237,7 @@ InitialParticles build_scene(const SimulationConfig& cfg, double h, const std::v
       add(p, {0, 0, 0}, wall_density(p), wall_kind, 0, wall_phase);
     });
   }
+  if (turned) check_no_overlap(out, dims, dp);
   if (out.size() == 0) throw std::invalid_argument("the scene has no particles");
   if (out.count(fluid_kind) == 0) throw std::invalid_argument("the scene has no fluid particles");
   if (out.size() > std::numeric_limits<std::uint32_t>::max())

@@ -42,6 +42,15 @@ struct Wave {
 // outside it with `outside_sphere`, when a sphere is given: two blocks with the same box, one
 // inside and one outside, make a drop in a surrounding fluid on one lattice). Likewise `wave`
 // keeps the points below it (above it with `above_wave`): a perturbed interface.
+// A turn about z through `pivot` (the block's lattice and velocity turn with it).
+struct Rotation {
+  double angle_deg = 0;
+  Vec3d pivot{0, 0, 0};
+  bool active() const { return angle_deg != 0; }
+  Vec3d apply(const Vec3d& p) const;       // a point
+  Vec3d apply_vector(const Vec3d& v) const;  // a direction (velocity)
+};
+
 // Where the flow-regime measures look (analysis/flow_regime.hpp); off unless enabled.
 struct FlowRegimeConfig {
   bool enabled = false;
@@ -58,13 +67,15 @@ struct FluidBlock {
   Vec3d velocity{0, 0, 0};  // initial velocity, m/s
   bool hydrostatic = true;  // initial density from the hydrostatic pressure of the fluid column above
   int phase = 0;            // index into SimulationConfig::phases (two-phase scenes)
+  Rotation rotation;        // velocity above is already turned
 };
 
 // A box of boundary particles on the dp lattice (a wall, plate or piston).
 struct WallBlock {
   Box box;
   bool moving = false;
-  Motion motion;
+  Motion motion;            // its velocity already turned by `rotation`
+  Rotation rotation;
 };
 
 // A rectangular tank: walls `layers` deep outside the inner box on the listed sides.

@@ -1,7 +1,7 @@
 # The seed's four velocity pairs (SPEC §2.2) over the periodic duct, one job each, for a
-# flow-pattern map (sphctl sweep cases/duct_regime_map.yaml --watch; sphctl regime-map SWEEP).
+# flow-pattern map (sphctl sweep cases/sweeps/duct_regime_map.yaml --watch; sphctl regime-map SWEEP).
 # Expected: case 1 stratified smooth, 2 stratified wavy, 3 bubbly (dispersed), 4 dual continuous.
-case: duct_periodic_2d.yaml
+case: ../duct_periodic_2d.yaml
 label: seed duct regimes
 points:
   - { fluid_blocks[1].velocity.x: 0.085, fluid_blocks[0].velocity.x: 0.16 }   # case 1
