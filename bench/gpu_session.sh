@@ -36,9 +36,19 @@ fi
 if [ "$what" = bench ] || [ "$what" = all ]; then
   args="${2:-}"
   if [ -n "$args" ] && [ -f "$args" ]; then
-    # A line is the dam-break bench's arguments, or "two_phase ARGS" for the two-phase duct bench.
+    # A line is the dam-break bench's arguments, "two_phase ARGS" for the two-phase duct bench,
+    # or "case CASE_FILE [--set ...]" for a whole case through sphctl (summary in $OUT/NAME.json).
     while read -r line; do
       [ -z "$line" ] && continue
+      case "$line" in
+        case\ *)
+          set -- ${line#case }
+          name=$(basename "$1" .yaml)
+          timeout "${SPH_BENCH_TIMEOUT:-300}" "$build/client/sphctl" run --local "$@" --device cuda --plain \
+            --out "build/gpu-runs/$name" 2>&1 | grep -v "^progress" | tail -12 | tee -a "$out/bench.log"
+          cp "build/gpu-runs/$name/summary.json" "$out/$name.json" 2>/dev/null
+          continue ;;
+      esac
       bin=sph_bench_dam_break
       case "$line" in two_phase*) bin=sph_bench_two_phase; line="${line#two_phase}" ;; esac
       timeout "${SPH_BENCH_TIMEOUT:-300}" "$build/bench/$bin" $line --device cuda 2>&1 | tail -n +2 | tee -a "$out/bench.log"

@@ -126,6 +126,14 @@ TEST(FlowRegime, AnnularCoreWrappedByTheHeavyPhase) {
   EXPECT_EQ(classify_regime(m, duct()).regime, FlowRegime::kAnnular);
 }
 
+TEST(FlowRegime, AnEmptyDuctSaysSo) {
+  auto g = duct();
+  g.x_min = 2 * kL, g.x_max = 3 * kL;  // beyond the drawn fluid
+  const auto m = measure_regime(draw([](double, double) { return 0; }), g);
+  EXPECT_EQ(m.fluid_particles, 0u);
+  EXPECT_EQ(classify_regime(m, g).regime, FlowRegime::kNoFluid);
+}
+
 TEST(FlowRegime, ADuctThatIsNotPeriodicKeepsItsEndsApart) {
   // Half the duct analysed, its ends not joined: only the particles inside count.
   auto g = duct();

@@ -40,6 +40,7 @@ std::string to_string(FlowRegime r) {
     case FlowRegime::kDualContinuous: return "dual_continuous";
     case FlowRegime::kSlug: return "slug";
     case FlowRegime::kAnnular: return "annular";
+    case FlowRegime::kNoFluid: return "no_fluid";
   }
   return "?";
 }
@@ -58,6 +59,7 @@ RegimeMeasures measure_regime(const Frame& f, const DuctGeometry& duct) {
     if (x < duct.x_min || x > duct.x_max || y < duct.bottom || y > duct.top) continue;
     idx.push_back(i);
   }
+  m.fluid_particles = idx.size();
   if (idx.empty()) return m;
   auto phase_of = [&](std::size_t i) { return f.phase.empty() ? heavy : int(f.phase[i]); };
 
@@ -192,6 +194,11 @@ RegimeVerdict classify_regime(const RegimeMeasures& m, const DuctGeometry& duct,
   RegimeVerdict v;
   const int heavy = duct.heavy_phase, light = 1 - heavy;
   const double D = duct.top - duct.bottom;
+  if (m.fluid_particles == 0) {
+    v.regime = FlowRegime::kNoFluid;
+    v.reason = "no fluid in the analysed length yet";
+    return v;
+  }
   if (m.annular_share >= t.annular_share) {
     why << "the heavy phase wets both walls around a light core in " << 100 * m.annular_share << "% of the slices";
     v.regime = FlowRegime::kAnnular;

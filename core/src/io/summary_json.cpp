@@ -44,6 +44,7 @@ std::string summary_json(const RunSummary& s) {
     json r;
     r["label"] = s.regime;
     r["reason"] = s.regime_reason;
+    r["fluid_particles"] = m.fluid_particles;
     r["holdup_heavy"] = num(m.holdup_heavy);
     r["interface_mean_m"] = num(m.interface_mean);
     r["interface_std_m"] = num(m.interface_std);

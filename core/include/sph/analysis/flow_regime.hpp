@@ -24,6 +24,7 @@ struct DuctGeometry {
 };
 
 struct RegimeMeasures {
+  std::size_t fluid_particles = 0;  // in the analysed box
   double holdup_heavy = 0;           // heavy-phase share of the fluid particles (= volume share)
   // Equivalent interface height h(x) = (heavy share of the fluid in a slice) × D, over slices of
   // `slice_length` along x.
@@ -47,7 +48,8 @@ struct RegimeMeasures {
 // The measures of one frame. Particles outside [x_min, x_max] × [bottom, top] are left out.
 RegimeMeasures measure_regime(const Frame& f, const DuctGeometry& duct);
 
-enum class FlowRegime { kStratifiedSmooth, kStratifiedWavy, kDispersed, kDualContinuous, kSlug, kAnnular };
+// kNoFluid: nothing to read yet (a duct still filling).
+enum class FlowRegime { kStratifiedSmooth, kStratifiedWavy, kDispersed, kDualContinuous, kSlug, kAnnular, kNoFluid };
 std::string to_string(FlowRegime r);
 
 // The thresholds of the rules; docs/ducts.md gives the reasons for each.
