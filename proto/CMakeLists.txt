@@ -6,27 +6,24 @@ target_include_directories(sph_proto PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 protobuf_generate(TARGET sph_proto LANGUAGE cpp IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
                   PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
 
-# The service API (sph.v1.Simulation), with its gRPC stubs: only where gRPC is built (sphd and
-# the remote client; the GPU machine has no gRPC).
-if(SPH_BUILD_SERVER)
-  add_library(sph_service_proto sph/v1/service.proto)
-  add_library(sph::service_proto ALIAS sph_service_proto)
-  target_link_libraries(sph_service_proto PUBLIC sph::proto gRPC::grpc++)
-  target_include_directories(sph_service_proto PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
-  protobuf_generate(TARGET sph_service_proto LANGUAGE cpp IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
+# A library of one .proto with its gRPC stubs.
+function(sph_grpc_proto_library name proto)
+  add_library(${name} ${proto})
+  target_link_libraries(${name} PUBLIC protobuf::libprotobuf gRPC::grpc++ ${ARGN})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+  protobuf_generate(TARGET ${name} LANGUAGE cpp IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
                     PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
-  protobuf_generate(TARGET sph_service_proto LANGUAGE grpc GENERATE_EXTENSIONS .grpc.pb.h .grpc.pb.cc
+  protobuf_generate(TARGET ${name} LANGUAGE grpc GENERATE_EXTENSIONS .grpc.pb.h .grpc.pb.cc
                     PLUGIN "protoc-gen-grpc=$<TARGET_FILE:gRPC::grpc_cpp_plugin>"
                     IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR} PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()
 
-  # grpc.health.v1, the client side of the health service sphd serves.
-  add_library(sph_health_proto grpc/health/v1/health.proto)
+# The service API (sph.v1.Simulation), with its gRPC stubs: only where gRPC is built (sphd and
+# the remote client; the GPU machine has no gRPC). And grpc.health.v1, the client side of the
+# health service sphd serves.
+if(SPH_BUILD_SERVER)
+  sph_grpc_proto_library(sph_service_proto sph/v1/service.proto sph::proto)
+  add_library(sph::service_proto ALIAS sph_service_proto)
+  sph_grpc_proto_library(sph_health_proto grpc/health/v1/health.proto)
   add_library(sph::health_proto ALIAS sph_health_proto)
-  target_link_libraries(sph_health_proto PUBLIC protobuf::libprotobuf gRPC::grpc++)
-  target_include_directories(sph_health_proto PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
-  protobuf_generate(TARGET sph_health_proto LANGUAGE cpp IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
-                    PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
-  protobuf_generate(TARGET sph_health_proto LANGUAGE grpc GENERATE_EXTENSIONS .grpc.pb.h .grpc.pb.cc
-                    PLUGIN "protoc-gen-grpc=$<TARGET_FILE:gRPC::grpc_cpp_plugin>"
-                    IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR} PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
 endif()

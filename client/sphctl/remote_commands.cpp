@@ -92,6 +92,14 @@ std::string when(double unix_s) {
   return b;
 }
 
+grpc::Status get_job(v1::Simulation::Stub& stub, const RemoteOptions& r, const std::string& id, v1::Job* out) {
+  grpc::ClientContext ctx;
+  prepare(ctx, r, 30);
+  v1::GetJobRequest req;
+  req.set_id(id);
+  return stub.GetJob(&ctx, req, out);
+}
+
 int exit_code_of(const v1::Job& j) { return j.state() == v1::COMPLETED ? 0 : 1; }
 
 void print_result(const v1::Job& j) {
@@ -322,10 +330,8 @@ int remote_show(const RemoteOptions& r, const std::string& id) {
     std::cout << to_json(sw);
     return 0;
   }
-  v1::GetJobRequest req;
-  req.set_id(id);
   v1::Job j;
-  if (const auto s = stub->GetJob(&ctx, req, &j); !s.ok()) return report(s, r, "show");
+  if (const auto s = get_job(*stub, r, id, &j); !s.ok()) return report(s, r, "show");
   if (r.json) {
     std::cout << to_json(j);
     return 0;
@@ -359,12 +365,8 @@ int remote_fetch(const RemoteOptions& r, const std::string& job_id, const std::s
   auto stub = connect(r);
   std::vector<std::string> files = names;
   if (files.empty()) {
-    grpc::ClientContext ctx;
-    prepare(ctx, r, 30);
-    v1::GetJobRequest req;
-    req.set_id(job_id);
     v1::Job j;
-    if (const auto s = stub->GetJob(&ctx, req, &j); !s.ok()) return report(s, r, "fetch");
+    if (const auto s = get_job(*stub, r, job_id, &j); !s.ok()) return report(s, r, "fetch");
     files.assign(j.files().begin(), j.files().end());
     if (files.empty()) {
       std::fprintf(stderr, "sphctl fetch: job %s has no result files yet (%s)\n", job_id.c_str(),
@@ -417,12 +419,8 @@ int remote_regime_map(const RemoteOptions& r, const std::string& sweep_id, std::
   }
   std::vector<spec::RegimePoint> points;
   for (const auto& id : sweep.job_ids()) {
-    grpc::ClientContext ctx;
-    prepare(ctx, r, 30);
-    v1::GetJobRequest req;
-    req.set_id(id);
     v1::Job j;
-    if (const auto s = stub->GetJob(&ctx, req, &j); !s.ok()) return report(s, r, "regime-map");
+    if (const auto s = get_job(*stub, r, id, &j); !s.ok()) return report(s, r, "regime-map");
     if (x_path.empty() && j.overrides_size() >= 1) x_path = j.overrides(0).path();
     if (y_path.empty() && j.overrides_size() >= 2) y_path = j.overrides(1).path();
     spec::RegimePoint p;
