@@ -213,6 +213,36 @@ TEST(Sphd, CancelRunningAndQueuedJobs) {
   EXPECT_EQ(d.stop(), 0);
 }
 
+TEST(Sphd, HigherPriorityRunsFirstThenFirstComeFirstServed) {
+  DaemonProcess d(work_dir("priority"), {"--cpu-threads", "1"});
+  auto stub = d.stub();
+  const v1::Job blocker = submit(*stub, demo(20));
+  wait_for(*stub, blocker.id(), [](const v1::Job& j) { return j.state() == v1::RUNNING; });
+  auto submit_with = [&](int priority) {
+    grpc::ClientContext ctx;
+    v1::SubmitCaseRequest req;
+    *req.mutable_spec() = demo(0.02);
+    req.set_device(v1::DEVICE_CPU);
+    req.set_priority(priority);
+    v1::Job j;
+    EXPECT_TRUE(stub->SubmitCase(&ctx, req, &j).ok());
+    return j;
+  };
+  const v1::Job low1 = submit_with(0), low2 = submit_with(0), high = submit_with(5);
+  {
+    grpc::ClientContext ctx;
+    v1::CancelJobRequest req;
+    req.set_id(blocker.id());
+    v1::Job j;
+    ASSERT_TRUE(stub->CancelJob(&ctx, req, &j).ok());
+  }
+  std::vector<v1::Job> done;
+  for (const auto& id : {low1.id(), low2.id(), high.id()})
+    done.push_back(wait_for(*stub, id, [](const v1::Job& j) { return ended(j.state()); }));
+  EXPECT_LT(done[2].started_unix_s(), done[0].started_unix_s()) << "priority 5 before priority 0";
+  EXPECT_LT(done[0].started_unix_s(), done[1].started_unix_s()) << "within one priority, in submission order";
+}
+
 TEST(Sphd, SweepOfFour) {
   DaemonProcess d(work_dir("sweep"), {"--cpu-threads", "2", "--cpu-threads-per-job", "1"});
   auto stub = d.stub();
