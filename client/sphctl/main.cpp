@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
   double checkpoint_every = 0;
   bool resume = false;
 
-  auto* run = app.add_subcommand("run", "Run a case");
+  auto* run = app.add_subcommand("run", "Run a case: through sphd (submit, watch, fetch into --out), or here with --local");
   run->add_option("case", case_path, "Case file (YAML or JSON)")->required();
   run->add_flag("--local", local, "Run the engine in this process (no daemon)");
   run->add_option("--out,-o", out_dir, "Output directory (frames.h5, frames.xdmf, summary.json)");
