@@ -187,4 +187,35 @@ TEST(Validation, RayleighTaylor2D) {
   EXPECT_LT(err(s, "growth_rate_rel_error"), 0.05);
 }
 
+// The seed's periodic duct (SPEC §2.2) against the Kelvin-Helmholtz threshold of its two 5 mm
+// layers (long waves, inviscid: ΔU² > g Δρ (ρ1 h2 + ρ2 h1)/(ρ1 ρ2), ΔU > 0.13 m/s; docs/ducts.md).
+// Case 1 (ΔU = 0.075 m/s, below) must keep a flat interface and no drops; case 3 (ΔU = 0.915 m/s,
+// far above) must deform it and shed drops. 5 cm of duct, dp 5e-4 (10 particles per layer),
+// 0.2 s. Measured: case 1 interface std 1e-18 m, no drops (stratified_smooth); case 3 std
+// 6.2e-4 m (1.2 dp), 17 drops (stratified_wavy).
+TEST(Validation, DuctInterfaceAgainstTheKelvinHelmholtzThreshold) {
+  SKIP_IF_NO_DEVICE();
+  const Overrides duct{{"particle_spacing", "5e-4"},          {"domain.box.max.x", "0.05"},
+                       {"fluid_blocks[0].box.max.x", "0.05"}, {"fluid_blocks[1].box.max.x", "0.05"},
+                       {"containers[0].inner.max.x", "0.05"}, {"time.end_time", "0.2"},
+                       {"time.output_interval", "0.05"}};
+  auto with = [&](const char* water, const char* oil) {
+    Overrides o = duct;
+    o.push_back({"fluid_blocks[0].velocity.x", water});
+    o.push_back({"fluid_blocks[1].velocity.x", oil});
+    return run_case_file("duct_periodic_2d.yaml", o);
+  };
+  const auto stable = with("0.16", "0.085"), unstable = with("1.0", "0.085");
+  ASSERT_EQ(stable.status, "completed");
+  ASSERT_EQ(unstable.status, "completed");
+  ASSERT_TRUE(stable.regime_measures && unstable.regime_measures);
+  const double dp = 5e-4;
+  EXPECT_LT(stable.regime_measures->interface_std, 0.1 * dp);
+  EXPECT_EQ(stable.regime_measures->drop_diameters[0].size() + stable.regime_measures->drop_diameters[1].size(), 0u);
+  EXPECT_EQ(stable.regime, "stratified_smooth");
+  EXPECT_GT(unstable.regime_measures->interface_std, dp);
+  EXPECT_GE(unstable.regime_measures->drop_diameters[0].size() + unstable.regime_measures->drop_diameters[1].size(), 5u);
+  EXPECT_NE(unstable.regime, "stratified_smooth") << unstable.regime_reason;
+}
+
 }  // namespace

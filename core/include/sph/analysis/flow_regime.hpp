@@ -58,7 +58,7 @@ struct RegimeThresholds {
   double bridged_share = 0.05;       // slices the heavy phase fills: slug or plug
   double dispersed_share = 0.2;      // a phase with more than this share in drops is dispersed
   double drop_share = 0.02;          // both continuous, but more than this in drops: dual continuous
-  double wavy_amplitude_dp = 2;      // interface std above this many dp (and above 2 % of D): wavy
+  double wavy_amplitude_dp = 1;      // interface std above this many dp (and above 2 % of D): wavy
   double wavy_amplitude_d = 0.02;
 };
 
