@@ -121,6 +121,10 @@ int main(int argc, char** argv) {
   double checkpoint_every = 0;
   bool resume = false;
 
+  // --device of the commands that run a case (locally, or on the daemon).
+  auto device_option = [&](CLI::App* c, const char* help) {
+    c->add_option("--device", device, help)->check(CLI::IsMember({"auto", "cpu", "cuda"}));
+  };
   auto* run = app.add_subcommand("run", "Run a case: through sphd (submit, watch, fetch into --out), or here with --local");
   run->add_option("case", case_path, "Case file (YAML or JSON)")->required();
   run->add_flag("--local", local, "Run the engine in this process (no daemon)");
@@ -128,8 +132,7 @@ int main(int argc, char** argv) {
   run->add_option("--set", sets, "Override a field: PATH=VALUE (repeatable)");
   run->add_flag("--json", json, "Print the summary as JSON on stdout");
   run->add_flag("--plain", plain, "Plain progress lines even on a terminal");
-  run->add_option("--device", device, "auto (GPU when present), cpu or cuda")
-      ->check(CLI::IsMember({"auto", "cpu", "cuda"}));
+  device_option(run, "auto (GPU when present), cpu or cuda");
   run->add_option("--threads", threads, "CPU threads (0: all)")->check(CLI::Range(0, 1024));
   run->add_option("--checkpoint-every", checkpoint_every, "Write DIR/checkpoint.h5 every this many wall seconds")
       ->check(CLI::NonNegativeNumber);
@@ -149,8 +152,7 @@ int main(int argc, char** argv) {
   study->add_option("--set", sets, "Override a field of every point: PATH=VALUE (repeatable)");
   study->add_flag("--json", json, "Print the result as JSON on stdout");
   study->add_flag("--plain", plain, "Plain progress lines even on a terminal");
-  study->add_option("--device", device, "auto (GPU when present), cpu or cuda")
-      ->check(CLI::IsMember({"auto", "cpu", "cuda"}));
+  device_option(study, "auto (GPU when present), cpu or cuda");
   study->add_option("--threads", threads, "CPU threads (0: all)")->check(CLI::Range(0, 1024));
 
   // The daemon's commands.
@@ -177,8 +179,7 @@ int main(int argc, char** argv) {
   submit->add_option("case", case_path, "Case file (YAML or JSON)")->required();
   submit->add_option("--set", sets, "Override a field: PATH=VALUE (repeatable)");
   submit->add_option("--priority", priority, "Higher runs first (default 0)");
-  submit->add_option("--device", device, "auto (a GPU when the daemon has one), cpu or cuda")
-      ->check(CLI::IsMember({"auto", "cpu", "cuda"}));
+  device_option(submit, "auto (a GPU when the daemon has one), cpu or cuda");
   submit->add_option("--label", label, "Free text shown by list");
   submit->add_flag("--watch,-w", watch, "Follow the job to its end");
   submit->add_option("--fetch", fetch_dir, "With --watch: fetch the result files into this folder at the end");
@@ -197,7 +198,7 @@ int main(int argc, char** argv) {
   sweep->add_option("--set", sets, "With a case file: override a field of every point");
   sweep->add_option("--study-error", study_error, "Compare this summary error across the points (observed order)");
   sweep->add_option("--priority", priority, "Higher runs first");
-  sweep->add_option("--device", device, "auto, cpu or cuda")->check(CLI::IsMember({"auto", "cpu", "cuda"}));
+  device_option(sweep, "auto (a GPU when the daemon has one), cpu or cuda");
   sweep->add_option("--label", label, "Free text shown by list");
   sweep->add_flag("--watch,-w", watch, "Wait for every job and print the totals");
   remote_flags(sweep);
@@ -321,8 +322,7 @@ int main(int argc, char** argv) {
     opt.threads = threads;
     opt.checkpoint_interval_s = checkpoint_every;
     opt.resume = resume;
-    opt.device = device == "cpu" ? sph::DeviceChoice::kCpu
-                 : device == "cuda" ? sph::DeviceChoice::kCuda : sph::DeviceChoice::kAuto;
+    opt.device = device_choice;
     const sph::RunSummary s = sph::run_case(cfg, opt, &display);
     display.finish();
     if (json) {

@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -37,29 +38,30 @@ void load_config_file(const std::string& path, DaemonConfig& cfg) {
     throw std::runtime_error(path + ": " + e.what());
   }
   if (!root.IsMap()) throw std::runtime_error(path + ": expected a map of settings");
-  static const char* known[] = {"listen", "data_dir", "port_file", "token_file", "tls_cert", "tls_key", "gpus",
-                                "cpu_threads", "cpu_threads_per_job", "checkpoint_interval_s",
-                                "progress_interval_s", "max_queued", "max_particles", "log_level"};
+  // Each key read is a known one; whatever else the file holds is refused by name.
+  std::set<std::string> known;
+  auto read = [&](const char* key, auto& out) {
+    known.insert(key);
+    read_key(root, key, out, path);
+  };
+  read("listen", cfg.listen);
+  read("data_dir", cfg.data_dir);
+  read("port_file", cfg.port_file);
+  read("token_file", cfg.token_file);
+  read("tls_cert", cfg.tls_cert);
+  read("tls_key", cfg.tls_key);
+  read("gpus", cfg.gpus);
+  read("cpu_threads", cfg.cpu_threads);
+  read("cpu_threads_per_job", cfg.cpu_threads_per_job);
+  read("checkpoint_interval_s", cfg.checkpoint_interval_s);
+  read("progress_interval_s", cfg.progress_interval_s);
+  read("max_queued", cfg.max_queued);
+  read("max_particles", cfg.max_particles);
+  read("log_level", cfg.log_level);
   for (const auto& kv : root) {
     const auto key = kv.first.as<std::string>();
-    bool ok = false;
-    for (const char* k : known) ok = ok || key == k;
-    if (!ok) throw std::runtime_error(path + ": unknown setting '" + key + "'");
+    if (!known.count(key)) throw std::runtime_error(path + ": unknown setting '" + key + "'");
   }
-  read_key(root, "listen", cfg.listen, path);
-  read_key(root, "data_dir", cfg.data_dir, path);
-  read_key(root, "port_file", cfg.port_file, path);
-  read_key(root, "token_file", cfg.token_file, path);
-  read_key(root, "tls_cert", cfg.tls_cert, path);
-  read_key(root, "tls_key", cfg.tls_key, path);
-  read_key(root, "gpus", cfg.gpus, path);
-  read_key(root, "cpu_threads", cfg.cpu_threads, path);
-  read_key(root, "cpu_threads_per_job", cfg.cpu_threads_per_job, path);
-  read_key(root, "checkpoint_interval_s", cfg.checkpoint_interval_s, path);
-  read_key(root, "progress_interval_s", cfg.progress_interval_s, path);
-  read_key(root, "max_queued", cfg.max_queued, path);
-  read_key(root, "max_particles", cfg.max_particles, path);
-  read_key(root, "log_level", cfg.log_level, path);
 }
 
 void finalize_config(DaemonConfig& cfg) {

@@ -61,6 +61,12 @@ std::int64_t JobEventLog::append(v1::JobEvent event) {
   return seq;
 }
 
+std::int64_t JobEventLog::append_finished(const v1::Job& job) {
+  v1::JobEvent e;
+  *e.mutable_finished() = job;
+  return append(std::move(e));
+}
+
 void JobEventLog::publish_frame(const Frame& f) {
   std::unique_lock lock(mu_);
   const std::int64_t seq = next_sequence_++;

@@ -83,6 +83,16 @@ v1::JobResult to_result(const RunSummary& s) {
 
 }  // namespace
 
+JobOutcome engine_failure(const std::string& what) {
+  JobOutcome out;
+  out.end = JobEnd::kFailed;
+  out.result.set_status("failed");
+  out.result.mutable_failure()->set_limit("engine_error");
+  out.result.mutable_failure()->set_message(what);
+  out.result.mutable_failure()->set_particle(-1);
+  return out;
+}
+
 std::vector<std::string> result_files(const std::filesystem::path& job_dir) {
   std::vector<std::string> out;
   for (const char* f : {"frames.h5", "frames.xdmf", "summary.json", "job.log"})
@@ -127,11 +137,7 @@ JobOutcome run_job(const StoredJob& job, const JobPlacement& where, const Runner
     }
   } catch (const std::exception& e) {
     // The case passed admission, so this is the machine's side: memory, the GPU, the disk.
-    out.end = JobEnd::kFailed;
-    out.result.set_status("failed");
-    out.result.mutable_failure()->set_limit("engine_error");
-    out.result.mutable_failure()->set_message(e.what());
-    out.result.mutable_failure()->set_particle(-1);
+    out = engine_failure(e.what());
     obs.error(std::string("the engine failed: ") + e.what());
   }
   out.files = result_files(settings.job_dir);

@@ -55,6 +55,16 @@ v1::Job parse_job(const std::string& bytes) {
   return j;
 }
 
+// A row of SELECT job, spec, device.
+StoredJob parse_stored_job(const Statement& st) {
+  StoredJob j;
+  j.job = parse_job(st.blob(0));
+  if (!j.spec.ParseFromString(st.blob(1)))
+    throw std::runtime_error("job store: the case of " + j.job.id() + " does not parse");
+  j.device = v1::Device(st.integer(2));
+  return j;
+}
+
 }  // namespace
 
 JobStore::JobStore(const std::filesystem::path& db_file) {
@@ -124,11 +134,7 @@ std::optional<StoredJob> JobStore::get(const std::string& id) {
   Statement st(db_, "SELECT job, spec, device FROM jobs WHERE id = ?");
   st.bind(1, id);
   if (!st.step()) return std::nullopt;
-  StoredJob j;
-  j.job = parse_job(st.blob(0));
-  if (!j.spec.ParseFromString(st.blob(1))) throw std::runtime_error("job store: the case of " + id + " does not parse");
-  j.device = v1::Device(st.integer(2));
-  return j;
+  return parse_stored_job(st);
 }
 
 std::vector<v1::Job> JobStore::list(const std::vector<v1::JobState>& states, const std::string& sweep_id, int limit) {
@@ -153,13 +159,7 @@ std::vector<StoredJob> JobStore::queued() {
   Statement st(db_, "SELECT job, spec, device FROM jobs WHERE state = ? ORDER BY priority DESC, seq ASC");
   st.bind(1, long(v1::QUEUED));
   std::vector<StoredJob> out;
-  while (st.step()) {
-    StoredJob j;
-    j.job = parse_job(st.blob(0));
-    j.spec.ParseFromString(st.blob(1));
-    j.device = v1::Device(st.integer(2));
-    out.push_back(std::move(j));
-  }
+  while (st.step()) out.push_back(parse_stored_job(st));
   return out;
 }
 

@@ -41,23 +41,41 @@ int main(int argc, char** argv) {
   using sph::server::DaemonConfig;
   DaemonConfig cfg;
   std::string config_file;
-  DaemonConfig flags;  // what the command line sets, applied over the file
+  // The settings file comes first and the flags override it: find --config before the full parse,
+  // load the file into `cfg`, then parse every flag into `cfg` itself.
+  {
+    CLI::App pre;
+    pre.set_help_flag();
+    pre.allow_extras();
+    pre.add_option("--config,-c", config_file);
+    try {
+      pre.parse(argc, argv);
+    } catch (const CLI::ParseError&) {
+      // The full parse below reports what is wrong with the command line.
+    }
+  }
+  try {
+    if (!config_file.empty()) sph::server::load_config_file(config_file, cfg);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sphd: %s\n", e.what());
+    return 2;
+  }
   CLI::App app{"sphd: the SPH simulation daemon"};
   app.add_option("--config,-c", config_file, "YAML settings file (docs/operations.md)");
-  auto* o_listen = app.add_option("--listen", flags.listen, "host:port to serve on (port 0: any free port)");
-  auto* o_data = app.add_option("--data-dir", flags.data_dir, "Job database and result folders");
-  auto* o_port = app.add_option("--port-file", flags.port_file, "Write the bound port here once serving");
-  auto* o_token = app.add_option("--token-file", flags.token_file, "File holding the bearer token clients must send");
-  auto* o_cert = app.add_option("--tls-cert", flags.tls_cert, "PEM certificate chain (TLS)");
-  auto* o_key = app.add_option("--tls-key", flags.tls_key, "PEM private key (TLS)");
-  auto* o_gpus = app.add_option("--gpus", flags.gpus, "GPUs to schedule on (-1: all visible, 0: none)");
-  auto* o_cpu = app.add_option("--cpu-threads", flags.cpu_threads, "CPU threads all CPU jobs share (0: every core)");
-  auto* o_cpu_job = app.add_option("--cpu-threads-per-job", flags.cpu_threads_per_job, "Threads of one CPU job (0: all)");
-  auto* o_cp = app.add_option("--checkpoint-interval", flags.checkpoint_interval_s, "Wall seconds between checkpoints");
-  auto* o_pr = app.add_option("--progress-interval", flags.progress_interval_s, "Wall seconds between progress events");
-  auto* o_mq = app.add_option("--max-queued", flags.max_queued, "Queued + running jobs beyond which submits are refused");
-  auto* o_mp = app.add_option("--max-particles", flags.max_particles, "Largest case accepted (0: from memory)");
-  auto* o_log = app.add_option("--log-level", flags.log_level, "trace, debug, info, warn, error");
+  app.add_option("--listen", cfg.listen, "host:port to serve on (port 0: any free port)");
+  app.add_option("--data-dir", cfg.data_dir, "Job database and result folders");
+  app.add_option("--port-file", cfg.port_file, "Write the bound port here once serving");
+  app.add_option("--token-file", cfg.token_file, "File holding the bearer token clients must send");
+  app.add_option("--tls-cert", cfg.tls_cert, "PEM certificate chain (TLS)");
+  app.add_option("--tls-key", cfg.tls_key, "PEM private key (TLS)");
+  app.add_option("--gpus", cfg.gpus, "GPUs to schedule on (-1: all visible, 0: none)");
+  app.add_option("--cpu-threads", cfg.cpu_threads, "CPU threads all CPU jobs share (0: every core)");
+  app.add_option("--cpu-threads-per-job", cfg.cpu_threads_per_job, "Threads of one CPU job (0: all)");
+  app.add_option("--checkpoint-interval", cfg.checkpoint_interval_s, "Wall seconds between checkpoints");
+  app.add_option("--progress-interval", cfg.progress_interval_s, "Wall seconds between progress events");
+  app.add_option("--max-queued", cfg.max_queued, "Queued + running jobs beyond which submits are refused");
+  app.add_option("--max-particles", cfg.max_particles, "Largest case accepted (0: from memory)");
+  app.add_option("--log-level", cfg.log_level, "trace, debug, info, warn, error");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -68,21 +86,6 @@ int main(int argc, char** argv) {
   console->set_pattern("%Y-%m-%d %H:%M:%S.%e [%l] [%n] %v");
   auto log = std::make_shared<spdlog::logger>("sphd", console);
   try {
-    if (!config_file.empty()) sph::server::load_config_file(config_file, cfg);
-    if (*o_listen) cfg.listen = flags.listen;
-    if (*o_data) cfg.data_dir = flags.data_dir;
-    if (*o_port) cfg.port_file = flags.port_file;
-    if (*o_token) cfg.token_file = flags.token_file;
-    if (*o_cert) cfg.tls_cert = flags.tls_cert;
-    if (*o_key) cfg.tls_key = flags.tls_key;
-    if (*o_gpus) cfg.gpus = flags.gpus;
-    if (*o_cpu) cfg.cpu_threads = flags.cpu_threads;
-    if (*o_cpu_job) cfg.cpu_threads_per_job = flags.cpu_threads_per_job;
-    if (*o_cp) cfg.checkpoint_interval_s = flags.checkpoint_interval_s;
-    if (*o_pr) cfg.progress_interval_s = flags.progress_interval_s;
-    if (*o_mq) cfg.max_queued = flags.max_queued;
-    if (*o_mp) cfg.max_particles = flags.max_particles;
-    if (*o_log) cfg.log_level = flags.log_level;
     sph::server::finalize_config(cfg);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sphd: %s\n", e.what());

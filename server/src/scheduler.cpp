@@ -1,18 +1,12 @@
 #include "sph/server/scheduler.hpp"
 
+#include "sph/server/wall_clock.hpp"
+
 #include <spdlog/sinks/basic_file_sink.h>
 
 #include <chrono>
 
 namespace sph::server {
-namespace {
-
-double unix_now() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-
-}  // namespace
-
 Scheduler::Scheduler(JobStore& store, JobEventHub& hub, SchedulerSettings settings,
                      std::shared_ptr<spdlog::logger> log, std::vector<spdlog::sink_ptr> job_log_sinks)
     : store_(store),
@@ -136,10 +130,7 @@ void Scheduler::run_one(StoredJob job, JobPlacement where, std::shared_ptr<JobCo
     };
     outcome = run_job(job, where, rs, *events, *control, log, on_progress);
   } catch (const std::exception& e) {
-    outcome.end = JobEnd::kFailed;
-    outcome.result.set_status("failed");
-    outcome.result.mutable_failure()->set_limit("engine_error");
-    outcome.result.mutable_failure()->set_message(e.what());
+    outcome = engine_failure(e.what());
     log_->error("job {}: {}", record.id(), e.what());
   }
 
@@ -158,11 +149,7 @@ void Scheduler::run_one(StoredJob job, JobPlacement where, std::shared_ptr<JobCo
   for (const auto& f : outcome.files) record.add_files(f);
   try {
     store_.update(record);  // before the final event: a watcher that sees it finds the job ended
-    if (events && outcome.end != JobEnd::kInterrupted) {
-      v1::JobEvent fin;
-      *fin.mutable_finished() = record;
-      events->append(std::move(fin));
-    }
+    if (events && outcome.end != JobEnd::kInterrupted) events->append_finished(record);
   } catch (const std::exception& e) {
     log_->error("job {}: recording its end failed: {}", record.id(), e.what());
   }
@@ -194,9 +181,7 @@ Scheduler::CancelResult Scheduler::cancel(const std::string& id) {
   record.mutable_result()->set_status("cancelled");
   store_.update(record);
   lock.unlock();
-  v1::JobEvent fin;
-  *fin.mutable_finished() = record;
-  hub_.open(id)->append(std::move(fin));
+  hub_.open(id)->append_finished(record);
   log_->info("job {} cancelled while queued", id);
   return CancelResult::kCancelled;
 }

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "sph/server/case_admission.hpp"
+#include "sph/server/wall_clock.hpp"
 #include "sph/spec/case_file.hpp"
 #include "sph/spec/study.hpp"
 
@@ -16,10 +17,6 @@ namespace {
 
 using grpc::Status;
 using grpc::StatusCode;
-
-double unix_now() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
 
 // INVALID_ARGUMENT's message: one line per bad field, "path = 'value': reason".
 Status invalid(const spec::CaseError& e, const std::string& where = "") {
@@ -34,6 +31,19 @@ bool constant_time_equal(const std::string& a, const std::string& b) {
   unsigned char diff = 0;
   for (std::size_t i = 0; i < a.size(); ++i) diff |= static_cast<unsigned char>(a[i] ^ b[i]);
   return diff == 0;
+}
+
+// A job about to be queued (its id and submission time are set under the submission lock).
+StoredJob queued_job(v1::CaseSpec spec, const std::string& name, v1::Device device, const std::string& label,
+                     int priority) {
+  StoredJob j;
+  j.spec = std::move(spec);
+  j.device = device;
+  j.job.set_state(v1::QUEUED);
+  j.job.set_name(name);
+  j.job.set_label(label);
+  j.job.set_priority(priority);
+  return j;
 }
 
 // Particles of one frame chunk: 50,000 × ~48 bytes stays well under gRPC's 4 MiB (trap 7).
@@ -115,14 +125,8 @@ Status SimulationService::SubmitCase(grpc::ServerContext* ctx, const v1::SubmitC
   if (store_.active_count() >= settings_.max_queued)
     return Status(StatusCode::RESOURCE_EXHAUSTED, "the queue is full (" + std::to_string(settings_.max_queued) +
                                                       " jobs queued or running; the daemon's max_queued)");
-  StoredJob j;
-  j.spec = req->spec();
-  j.device = req->device();
+  StoredJob j = queued_job(req->spec(), a.config.name, req->device(), req->label(), req->priority());
   j.job.set_id(new_id('j'));
-  j.job.set_state(v1::QUEUED);
-  j.job.set_name(a.config.name);
-  j.job.set_label(req->label());
-  j.job.set_priority(req->priority());
   j.job.set_submitted_unix_s(unix_now());
   store_.insert({j});
   log_->info("job {} queued: {} ({} particles, priority {})", j.job.id(), a.config.name, a.particles, req->priority());
@@ -185,22 +189,18 @@ Status SimulationService::SubmitSweep(grpc::ServerContext* ctx, const v1::Submit
   // Every point is admitted before any is queued.
   std::vector<StoredJob> jobs;
   for (std::size_t k = 0; k < points.size(); ++k) {
-    StoredJob j;
-    j.spec = req->base();
+    v1::CaseSpec point = req->base();
     const std::string where = "points[" + std::to_string(k) + "]";
+    std::string name;
     try {
-      for (const auto& o : points[k]) spec::set_field(j.spec, o.path(), o.value());
-      const AdmittedCase a = admit_case(j.spec, settings_.max_particles);
-      j.job.set_name(a.config.name);
+      for (const auto& o : points[k]) spec::set_field(point, o.path(), o.value());
+      name = admit_case(point, settings_.max_particles).config.name;
     } catch (const spec::CaseError& e) {
       return invalid(e, where);
     } catch (const CaseTooLarge& e) {
       return Status(StatusCode::RESOURCE_EXHAUSTED, where + ": " + e.what());
     }
-    j.device = req->device();
-    j.job.set_state(v1::QUEUED);
-    j.job.set_label(req->label());
-    j.job.set_priority(req->priority());
+    StoredJob j = queued_job(std::move(point), name, req->device(), req->label(), req->priority());
     for (const auto& o : points[k]) *j.job.add_overrides() = o;
     jobs.push_back(std::move(j));
   }

@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "sph/engine/particles.hpp"
+#include "sph/geometry/close_pairs.hpp"
 
 namespace sph {
 namespace {
@@ -121,45 +122,14 @@ RegimeMeasures measure_regime(const Frame& f, const DuctGeometry& duct) {
     if (best_k > 0) m.interface_wavelength = L / best_k;
   }
 
-  // Connected regions of each phase: neighbours closer than 1.5 dp, found on cells of that size.
-  const double r = 1.5 * dp, r2 = r * r;
-  const int nx = std::max(1, int(L / r)), ny = std::max(1, int(D / r)) + 1;
-  auto cell_of = [&](std::size_t i, int& cx, int& cy, int& cz) {
-    cx = std::clamp(int((f.pos[3 * i] - duct.x_min) / (L / nx)), 0, nx - 1);
-    cy = std::clamp(int((f.pos[3 * i + 1] - duct.bottom) / r), 0, ny - 1);
-    cz = duct.dims == 3 ? int(std::floor(f.pos[3 * i + 2] / r)) : 0;
-  };
-  auto key = [&](int cx, int cy, int cz) { return ((std::int64_t(cz) + (1 << 20)) * (ny + 2) + cy + 1) * nx + cx; };
-  std::unordered_map<std::int64_t, std::vector<std::size_t>> cells;
-  for (std::size_t k = 0; k < idx.size(); ++k) {
-    int cx, cy, cz;
-    cell_of(idx[k], cx, cy, cz);
-    cells[key(cx, cy, cz)].push_back(k);
-  }
+  // Connected regions of each phase: neighbours closer than 1.5 dp.
   UnionFind uf(idx.size());
-  for (std::size_t k = 0; k < idx.size(); ++k) {
-    const std::size_t i = idx[k];
-    int cx, cy, cz;
-    cell_of(i, cx, cy, cz);
-    for (int dz = duct.dims == 3 ? -1 : 0; dz <= (duct.dims == 3 ? 1 : 0); ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          int x = cx + dx;
-          if (duct.periodic_x) x = (x + nx) % nx;
-          else if (x < 0 || x >= nx) continue;
-          const auto it = cells.find(key(x, cy + dy, cz + dz));
-          if (it == cells.end()) continue;
-          for (std::size_t l : it->second) {
-            if (l <= k) continue;
-            const std::size_t j = idx[l];
-            if (phase_of(i) != phase_of(j)) continue;
-            double ddx = f.pos[3 * i] - f.pos[3 * j];
-            if (duct.periodic_x) ddx -= L * std::round(ddx / L);
-            const double ddy = f.pos[3 * i + 1] - f.pos[3 * j + 1], ddz = f.pos[3 * i + 2] - f.pos[3 * j + 2];
-            if (ddx * ddx + ddy * ddy + ddz * ddz < r2) uf.join(k, l);
-          }
-        }
-  }
+  const ClosePairsGrid grid{duct.dims, 1.5 * dp, duct.x_min, duct.periodic_x ? L : 0.0};
+  for_each_close_pair(
+      idx.size(), grid, [&](std::size_t k) { return &f.pos[3 * idx[k]]; },
+      [&](std::size_t k, std::size_t l, double) {
+        if (phase_of(idx[k]) == phase_of(idx[l])) uf.join(k, l);
+      });
   std::array<std::unordered_map<std::size_t, std::size_t>, 2> sizes;
   std::array<std::size_t, 2> count{0, 0};
   for (std::size_t k = 0; k < idx.size(); ++k) {

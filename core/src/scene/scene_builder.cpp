@@ -5,10 +5,9 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
-#include <unordered_map>
-#include <vector>
 
 #include "sph/engine/particles.hpp"
+#include "sph/geometry/close_pairs.hpp"
 #include "sph/physics/eos.hpp"
 
 namespace sph {
@@ -67,50 +66,30 @@ bool under_column(const FluidBlock& f, const Vec3d& p, const Vec3d& g, int dims,
 }
 
 // Turned blocks can overlap in ways the case's box checks cannot see: two particles closer than
-// half a spacing would blow up at the first step. Found on a hash grid of dp cells.
+// half a spacing would blow up at the first step.
 void check_no_overlap(const InitialParticles& out, int dims, double dp) {
-  std::unordered_map<std::int64_t, std::vector<std::size_t>> cells;
-  auto cell = [&](const Vec3d& p, int d) { return std::int64_t(std::floor(p[std::size_t(d)] / dp)); };
-  auto key = [](std::int64_t x, std::int64_t y, std::int64_t z) {
-    return ((z + (1 << 20)) * (std::int64_t(1) << 21) + (y + (1 << 20))) * (std::int64_t(1) << 21) + (x + (1 << 20));
+  auto where = [&](std::size_t k) {
+    return std::string(out.kind[k] == std::uint8_t(ParticleKind::kFluid) ? "fluid" : "wall") + " particle at (" +
+           std::to_string(out.pos[k][0]) + ", " + std::to_string(out.pos[k][1]) + ")";
   };
-  for (std::size_t i = 0; i < out.size(); ++i) cells[key(cell(out.pos[i], 0), cell(out.pos[i], 1), dims == 3 ? cell(out.pos[i], 2) : 0)].push_back(i);
-  const double min2 = 0.25 * dp * dp;
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    const auto cx = cell(out.pos[i], 0), cy = cell(out.pos[i], 1), cz = dims == 3 ? cell(out.pos[i], 2) : 0;
-    for (int dz = dims == 3 ? -1 : 0; dz <= (dims == 3 ? 1 : 0); ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const auto it = cells.find(key(cx + dx, cy + dy, cz + dz));
-          if (it == cells.end()) continue;
-          for (std::size_t j : it->second) {
-            if (j <= i) continue;
-            double r2 = 0;
-            for (int d = 0; d < dims; ++d) r2 += (out.pos[i][std::size_t(d)] - out.pos[j][std::size_t(d)]) * (out.pos[i][std::size_t(d)] - out.pos[j][std::size_t(d)]);
-            if (r2 < min2) {
-              auto where = [&](std::size_t k) {
-                return std::string(out.kind[k] == std::uint8_t(ParticleKind::kFluid) ? "fluid" : "wall") + " particle at (" +
-                       std::to_string(out.pos[k][0]) + ", " + std::to_string(out.pos[k][1]) + ")";
-              };
-              throw std::invalid_argument("turned blocks overlap: a " + where(i) + " and a " + where(j) +
-                                          " are closer than dp/2 (move or trim the blocks)");
-            }
-          }
-        }
-  }
+  for_each_close_pair(
+      out.size(), ClosePairsGrid{dims, 0.5 * dp}, [&](std::size_t k) { return out.pos[k]; },
+      [&](std::size_t i, std::size_t j, double) {
+        throw std::invalid_argument("turned blocks overlap: a " + where(i) + " and a " + where(j) +
+                                    " are closer than dp/2 (move or trim the blocks)");
+      });
 }
 
 }  // namespace
 
-Vec3d Rotation::apply(const Vec3d& p) const {
-  const double a = angle_deg * 3.14159265358979323846 / 180, c = std::cos(a), s = std::sin(a);
-  const double x = p[0] - pivot[0], y = p[1] - pivot[1];
-  return {pivot[0] + c * x - s * y, pivot[1] + s * x + c * y, p[2]};
-}
-
 Vec3d Rotation::apply_vector(const Vec3d& v) const {
   const double a = angle_deg * 3.14159265358979323846 / 180, c = std::cos(a), s = std::sin(a);
   return {c * v[0] - s * v[1], s * v[0] + c * v[1], v[2]};
+}
+
+Vec3d Rotation::apply(const Vec3d& p) const {
+  const Vec3d r = apply_vector({p[0] - pivot[0], p[1] - pivot[1], 0});
+  return {pivot[0] + r[0], pivot[1] + r[1], p[2]};
 }
 
 std::size_t InitialParticles::count(std::uint8_t k) const {

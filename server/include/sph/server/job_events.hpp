@@ -34,6 +34,8 @@ class JobEventLog {
 
   // Assigns the next sequence number, persists, wakes the watchers. Returns the number.
   std::int64_t append(v1::JobEvent event);
+  // The last event: the job with its result.
+  std::int64_t append_finished(const v1::Job& job);
   // Holds `f` as the newest frame (only when someone is watching: copying a large frame that
   // nobody reads would cost the run).
   void publish_frame(const Frame& f);

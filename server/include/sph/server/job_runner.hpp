@@ -49,6 +49,9 @@ JobOutcome run_job(const StoredJob& job, const JobPlacement& where, const Runner
                    JobEventLog& events, JobControl& control, const std::shared_ptr<spdlog::logger>& log,
                    const std::function<void(double progress)>& on_progress);
 
+// A job that failed on the machine's side (memory, the GPU, the disk): limit "engine_error".
+JobOutcome engine_failure(const std::string& what);
+
 // The result files a job's folder offers, in a fixed order.
 std::vector<std::string> result_files(const std::filesystem::path& job_dir);
 
