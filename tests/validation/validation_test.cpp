@@ -34,8 +34,15 @@ sph::DeviceChoice test_device() {
 #define SKIP_IF_NO_DEVICE() \
   if (test_device() == sph::DeviceChoice::kCuda && !sph::cuda_available()) GTEST_SKIP() << "no CUDA GPU visible"
 
+// The cases/ folder: the source tree's, or SPH_CASES_DIR at run time (a binary carried to another
+// machine, as bench/gpu_carried_run.sh does, finds the checkout there).
+std::string cases_dir() {
+  const char* d = std::getenv("SPH_CASES_DIR");
+  return d && *d ? d : SPH_CASES_DIR;
+}
+
 sph::RunSummary run_case_file(const std::string& file, const Overrides& sets) {
-  auto spec = sph::spec::load_case_file(std::string(SPH_CASES_DIR) + "/" + file);
+  auto spec = sph::spec::load_case_file(cases_dir() + "/" + file);
   for (const auto& [k, v] : sets) sph::spec::set_field(spec, k, v);
   const sph::SimulationConfig cfg = sph::spec::to_config(spec);
   sph::RunOptions opt;
