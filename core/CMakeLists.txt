@@ -7,6 +7,7 @@ add_library(sph_core
   src/engine/cpu/cpu_solver_2d_two_phase.cpp
   src/engine/cpu/cpu_solver_3d_two_phase.cpp
   src/engine/run.cpp
+  src/engine/frame.cpp
   src/analysis/reference_check.cpp
   src/analysis/flow_regime.cpp
   src/io/frame_writer.cpp

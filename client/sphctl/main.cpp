@@ -21,6 +21,7 @@
 #include <sstream>
 
 #include "progress_display.hpp"
+#include "remote_options.hpp"
 #ifdef SPH_HAVE_GRPC_CLIENT
 #include "remote_commands.hpp"
 #endif

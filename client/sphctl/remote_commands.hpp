@@ -10,16 +10,9 @@
 
 #include "sph/v1/service.pb.h"
 
-namespace sph::cli {
+#include "remote_options.hpp"
 
-struct RemoteOptions {
-  std::string server;  // host:port
-  std::string token;   // bearer token; "" none
-  std::string tls_ca;  // PEM roots for TLS; "" plaintext (unless tls)
-  bool tls = false;    // TLS with the system's roots
-  bool json = false;
-  bool plain = false;
-};
+namespace sph::cli {
 
 struct SubmitOptions {
   int priority = 0;

@@ -352,6 +352,41 @@ std::vector<FieldError> validate(const v1::CaseSpec& c) {
       k.fail("flow_regime.x_max", num(fr.x_max()), "must exceed x_min = " + num(fr.x_min()));
     if (c.phases_size() < 2) k.fail("flow_regime", "", "measures a two-phase flow: give two `phases`");
   }
+  if (c.has_open_boundaries()) {
+    const auto& ob = c.open_boundaries();
+    const std::string p = "open_boundaries";
+    k.finite(p + ".inlet_x", ob.inlet_x());
+    if (!(ob.outlet_x() > ob.inlet_x())) k.fail(p + ".outlet_x", num(ob.outlet_x()), "must exceed inlet_x = " + num(ob.inlet_x()));
+    if (ob.layers() < 0 || ob.layers() > 20) k.range(p + ".layers", ob.layers(), 0, 20);
+    if (ob.spares() != 0) k.range(p + ".spares", ob.spares(), 0, 100, true);
+    if (ob.inlet_size() == 0) k.fail(p + ".inlet", "", "list at least one band {min, max, phase, velocity}");
+    for (int i = 0; i < ob.inlet_size(); ++i) {
+      const auto& b = ob.inlet(i);
+      const std::string q = p + ".inlet[" + std::to_string(i) + "]";
+      k.finite(q + ".min", b.min());
+      if (!(b.max() > b.min())) k.fail(q + ".max", num(b.max()), "must exceed min = " + num(b.min()));
+      if (two ? (b.phase() < 0 || b.phase() > 1) : b.phase() != 0)
+        k.fail(q + ".phase", std::to_string(b.phase()), two ? "must index phases (0 or 1)" : "a one-fluid case has phase 0 only");
+      k.positive(q + ".velocity", b.velocity());
+      if (dims == 2 && (b.y_min() != 0 || b.y_max() != 0))
+        k.fail(q + ".y_min", num(b.y_min()), "a 2D band spans y with min and max; y_min/y_max are for 3D");
+      if ((b.y_min() != 0 || b.y_max() != 0) && !(b.y_max() > b.y_min()))
+        k.fail(q + ".y_max", num(b.y_max()), "must exceed y_min = " + num(b.y_min()));
+    }
+    if (dom.periodic_x()) k.fail("domain.periodic_x", "true", "open boundaries feed and drain the x axis: it cannot be periodic");
+    if (dom.has_box() && dp > 0 && ob.outlet_x() > ob.inlet_x()) {
+      const double coefh = c.smoothing().coef_h() > 0 ? c.smoothing().coef_h() : 1.0;
+      const double h = coefh * std::sqrt(double(ndim)) * dp;
+      const int layers = ob.layers() > 0 ? ob.layers() : int(std::ceil(2 * h / dp - 1e-9));
+      const double L = layers * dp;
+      if (dom.box().min().x() > ob.inlet_x() - L)
+        k.fail("domain.box.min.x", num(dom.box().min().x()),
+               "must leave room for the inlet buffer: at most inlet_x - " + num(L) + " = " + num(ob.inlet_x() - L) + " m");
+      if (dom.box().max().x() < ob.outlet_x() + L)
+        k.fail("domain.box.max.x", num(dom.box().max().x()),
+               "must leave room for the outlet buffer: at least outlet_x + " + num(L) + " = " + num(ob.outlet_x() + L) + " m");
+    }
+  }
   const auto& r = c.reference();
   const auto& visc0 = two ? c.phases(0).viscosity() : c.fluid().viscosity();
   const bool laminar = visc0.has_laminar() || visc0.has_laminar_sps();
@@ -384,6 +419,16 @@ std::vector<FieldError> validate(const v1::CaseSpec& c) {
       for (const auto& b : c.fluid_blocks()) wave = wave || b.has_wave();
       if (!two || !wave) k.fail("reference.rayleigh_taylor", "", "needs two phases and a fluid block with a wave");
       if (!c.domain().periodic_x()) k.fail("domain.periodic_x", "false", "reference.rayleigh_taylor needs a periodic x axis");
+      break;
+    }
+    case v1::Reference::kDevelopedChannel: {
+      const auto& d = r.developed_channel();
+      times("reference.developed_channel.sample_times", d.sample_times(), false);
+      if (!laminar) k.fail("reference.developed_channel", "", "needs laminar viscosity");
+      if (!c.has_open_boundaries()) k.fail("reference.developed_channel", "", "needs open_boundaries (an inlet)");
+      if (dims != 2) k.fail("reference.developed_channel", "", "is a 2D check");
+      if ((d.x_min() != 0 || d.x_max() != 0) && !(d.x_max() > d.x_min()))
+        k.fail("reference.developed_channel.x_max", num(d.x_max()), "must exceed x_min = " + num(d.x_min()));
       break;
     }
     case v1::Reference::kDroplet:
@@ -543,12 +588,43 @@ SimulationConfig to_config(const v1::CaseSpec& c) {
       s.reference.sample_times.assign(r.rayleigh_taylor().sample_times().begin(), r.rayleigh_taylor().sample_times().end());
       s.reference.sample_times.insert(s.reference.sample_times.begin(), 0.0);  // a0, measured
       break;
+    case v1::Reference::kDevelopedChannel:
+      s.reference.kind = ReferenceKind::kDevelopedChannel;
+      s.reference.sample_times.assign(r.developed_channel().sample_times().begin(),
+                                      r.developed_channel().sample_times().end());
+      if (s.reference.sample_times.empty()) s.reference.sample_times.push_back(s.end_time);
+      s.reference.x_min = r.developed_channel().x_min();
+      s.reference.x_max = r.developed_channel().x_max();
+      break;
     case v1::Reference::kDroplet:
       s.reference.kind = ReferenceKind::kDroplet;
       s.reference.sample_times.assign(r.droplet().sample_times().begin(), r.droplet().sample_times().end());
       if (s.reference.sample_times.empty()) s.reference.sample_times.push_back(s.end_time);
       break;
     default: break;
+  }
+  if (c.has_open_boundaries()) {
+    const auto& ob = c.open_boundaries();
+    s.open_boundary.enabled = true;
+    s.open_boundary.inlet_x = ob.inlet_x();
+    s.open_boundary.outlet_x = ob.outlet_x();
+    s.open_boundary.layers = ob.layers();
+    s.open_boundary.spares = ob.spares() > 0 ? ob.spares() : 2.0;
+    const int vertical = s.dims - 1;  // y in 2D, z in 3D
+    for (const auto& b : ob.inlet()) {
+      InletBand band;
+      band.section.min = {-1e300, -1e300, -1e300};
+      band.section.max = {1e300, 1e300, 1e300};
+      band.section.min[vertical] = b.min();
+      band.section.max[vertical] = b.max();
+      if (s.dims == 3 && (b.y_min() != 0 || b.y_max() != 0)) {
+        band.section.min[1] = b.y_min();
+        band.section.max[1] = b.y_max();
+      }
+      band.phase = b.phase();
+      band.velocity = b.velocity();
+      s.open_boundary.inlet.push_back(band);
+    }
   }
   if (c.has_flow_regime()) {
     s.flow_regime.enabled = true;

@@ -155,4 +155,57 @@ inline TranslationNoise translate_strip(const SolverFactory& make, double x0, do
   return n;
 }
 
+// A short 2D channel fed through open boundaries (cases/channel_inlet_2d.yaml, coarser): plates
+// H = 10 mm apart, 20 mm between the planes, laminar. One fluid entering at 0.1 m/s; or two, water
+// (phase 0, lower half, 0.1 m/s) under oil (phase 1, 0.05 m/s) with gravity.
+inline SimulationConfig open_channel_config(bool two_phase, double dp = 1e-3) {
+  SimulationConfig c;
+  c.name = two_phase ? "open_channel_two_phase" : "open_channel";
+  c.dims = 2;
+  c.dp = dp;
+  c.coefh = 1.2;
+  c.viscosity = ViscosityType::kLaminar;
+  c.nu = 1e-4;
+  c.c0 = 3;
+  c.rho0 = 1000;
+  c.gravity = {0, two_phase ? -9.81 : 0.0, 0};
+  c.integrator = IntegratorType::kSymplectic;
+  c.end_time = 0.1;
+  c.output_interval = 0;
+  const double H = 0.01, L = 0.02;
+  auto block = [&](double y0, double y1, int phase, double u) {
+    FluidBlock f;
+    f.box.min = {0, y0, 0};
+    f.box.max = {L, y1, 0};
+    f.velocity = {u, 0, 0};
+    f.phase = phase;
+    f.hydrostatic = two_phase;
+    c.fluid.push_back(f);
+    InletBand b;
+    b.section.min = {-1e300, y0, -1e300};
+    b.section.max = {1e300, y1, 1e300};
+    b.phase = phase;
+    b.velocity = u;
+    c.open_boundary.inlet.push_back(b);
+  };
+  if (two_phase) {
+    c.phases = {PhaseConfig{"water", 1000, 3, 7, 0.01, 1e-4}, PhaseConfig{"oil", 840, 3, 7, 0.01, 1e-4}};
+    block(0, H / 2, 0, 0.1);
+    block(H / 2, H, 1, 0.05);
+  } else {
+    block(0, H, 0, 0.1);
+  }
+  Container t;
+  t.inner.min = {-0.006, 0, 0};
+  t.inner.max = {L + 0.006, H, 0};
+  t.sides = {false, false, true, true, false, false};
+  c.containers.push_back(t);
+  c.domain.min = {-0.008, -0.005, 0};
+  c.domain.max = {L + 0.008, H + 0.005, 0};
+  c.open_boundary.enabled = true;
+  c.open_boundary.inlet_x = 0;
+  c.open_boundary.outlet_x = L;
+  return c;
+}
+
 }  // namespace sph::test

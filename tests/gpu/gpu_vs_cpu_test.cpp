@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <cstdio>
 
@@ -197,6 +198,56 @@ TEST(GpuPrecision, ThreeMetreStripTranslates) {
   // The maxima are over 60× more particles in the long strip, so they may sit a little higher.
   EXPECT_LT(long_strip.velocity, 4 * at0.velocity);
   EXPECT_LT(long_strip.drift, 4 * at0.drift + 1e-9);
+}
+
+}  // namespace
+
+namespace {
+
+// Open boundaries: the channel fed through its inlet, 200 steps on each backend. The GPU hands
+// parked slots to the inlet in whatever order its threads arrive, so particles are matched by
+// position (nearest of the same type), not by slot.
+TEST(GpuVsCpu, OpenBoundaryStepsAgree) {
+  SKIP_WITHOUT_GPU();
+  for (bool two : {false, true}) {
+    const sph::SimulationConfig c = sph::test::open_channel_config(two);
+    const auto scene = sph::build_scene(c, c.coefh * std::sqrt(2.0) * c.dp, sph::scene_sound_speeds(c));
+    const sph::ResolvedParams prm = sph::resolve_params(c, scene);
+    auto cpu = sph::make_cpu_solver(c, prm, scene);
+    auto gpu = sph::make_cuda_solver(c, prm, scene);
+    for (int k = 0; k < 200; ++k) {
+      const auto rc = cpu->step(1e9), rg = gpu->step(1e9);
+      ASSERT_FALSE(rc.failure || rg.failure);
+      EXPECT_NEAR(rg.dt, rc.dt, 1e-5 * rc.dt);
+    }
+    const sph::Frame a = gpu->frame(), b = cpu->frame();
+    ASSERT_EQ(a.n, b.n);
+    std::map<int, int> ta, tb;
+    for (std::size_t i = 0; i < a.n; ++i) ++ta[a.kind[i]], ++tb[b.kind[i]];
+    EXPECT_EQ(ta, tb);
+    double dx = 0, dv = 0, dr = 0;
+    for (std::size_t i = 0; i < b.n; ++i) {
+      std::size_t best = a.n;
+      double best_d = 1e300;
+      for (std::size_t j = 0; j < a.n; ++j) {
+        if (a.kind[j] != b.kind[i]) continue;
+        double d2 = 0;
+        for (int d = 0; d < 3; ++d) d2 += (a.pos[3 * j + d] - b.pos[3 * i + d]) * (a.pos[3 * j + d] - b.pos[3 * i + d]);
+        if (d2 < best_d) best_d = d2, best = j;
+      }
+      ASSERT_LT(best, a.n);
+      dx = std::max(dx, std::sqrt(best_d));
+      for (int d = 0; d < 3; ++d) dv = std::max(dv, double(std::abs(a.vel[3 * best + d] - b.vel[3 * i + d])));
+      dr = std::max(dr, double(std::abs(a.rho[best] - b.rho[i])));
+    }
+    std::printf("[gpu] open boundaries (%s), 200 steps: types %s, max |dx| %.2e m, |dv| %.2e m/s, |drho| %.2e\n",
+                two ? "two phases" : "one fluid", ta == tb ? "equal" : "DIFFER", dx, dv, dr);
+    EXPECT_LT(dx, 1e-6);
+    EXPECT_LT(dv, 1e-3);
+    EXPECT_LT(dr, 1e-2);
+    const auto da = gpu->diagnostics(), db = cpu->diagnostics();
+    EXPECT_NEAR(da.mass, db.mass, 1e-9 * db.mass);
+  }
 }
 
 }  // namespace

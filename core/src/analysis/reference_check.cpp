@@ -389,6 +389,70 @@ class RayleighTaylorCheck final : public ReferenceCheck {
   std::map<std::string, double> errs_;
 };
 
+// A channel fed through an open-boundary inlet at mean velocity U (the flux-weighted mean of the
+// inlet bands) between walls H apart: far enough downstream the laminar profile is the developed
+// one, u(y) = 6 U s (H - s) / H², s = y - bottom (White, Viscous Fluid Flow, §3-3.2), whatever the
+// inlet's profile. Compared over [x_min, x_max]: the relative L2 error of u, the largest |v| / U,
+// and the mean u over U (the flux the outlet lets through, 1 when nothing leaks or piles up).
+class DevelopedChannelCheck final : public ReferenceCheck {
+ public:
+  DevelopedChannelCheck(const SimulationConfig& c) {
+    if (!c.open_boundary.enabled) throw std::invalid_argument("reference.developed_channel needs open_boundaries");
+    if (!has_laminar_term(c.viscosity)) throw std::invalid_argument("reference.developed_channel needs viscosity.laminar");
+    if (c.dims != 2) throw std::invalid_argument("reference.developed_channel is a 2D check");
+    fluid_extent(c, 1, y0_, y1_);
+    double flux = 0;
+    for (const auto& b : c.open_boundary.inlet) {
+      const double lo = std::max(b.section.min[1], y0_), hi = std::min(b.section.max[1], y1_);
+      if (hi > lo) flux += b.velocity * (hi - lo);
+    }
+    u_ = flux / (y1_ - y0_);
+    x0_ = c.reference.x_min;
+    x1_ = c.reference.x_max;
+    if (x0_ == 0 && x1_ == 0) {
+      x1_ = c.open_boundary.outlet_x;
+      x0_ = 0.5 * (c.open_boundary.inlet_x + x1_);
+    }
+  }
+  void sample(const Frame& f) override {
+    const double H = y1_ - y0_;
+    double num = 0, den = 0, vmax = 0, usum = 0;
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < f.n; ++i) {
+      if (!fluid(f, i)) continue;
+      const double x = f.pos[3 * i];
+      if (x < x0_ || x > x1_) continue;
+      const double s = std::clamp(f.pos[3 * i + 1] - y0_, 0.0, H);
+      const double ue = 6 * u_ * s * (H - s) / (H * H);
+      const double d = f.vel[3 * i] - ue;
+      num += d * d;
+      den += ue * ue;
+      vmax = std::max(vmax, std::abs(double(f.vel[3 * i + 1])));
+      usum += f.vel[3 * i];
+      ++count;
+    }
+    if (count == 0) throw std::runtime_error("reference.developed_channel: no fluid particle in the compared stretch");
+    l2_ = std::sqrt(num / den);
+    v_ = vmax / u_;
+    flux_ = usum / double(count) / u_;
+    errs_[time_key("u_rel_l2", f.time)] = l2_;
+    errs_[time_key("v_max_over_U", f.time)] = v_;
+    errs_[time_key("mean_u_over_U", f.time)] = flux_;
+  }
+  std::map<std::string, double> errors() const override {
+    auto e = errs_;
+    e["u_rel_l2"] = l2_;
+    e["v_max_over_U"] = v_;
+    e["mean_u_over_U"] = flux_;
+    return e;
+  }
+
+ private:
+  double y0_ = 0, y1_ = 0, u_ = 0, x0_ = 0, x1_ = 0;
+  double l2_ = 0, v_ = 0, flux_ = 0;
+  std::map<std::string, double> errs_;
+};
+
 }  // namespace
 
 double dam_break_front(const Frame& f) {
@@ -407,6 +471,7 @@ std::unique_ptr<ReferenceCheck> make_reference_check(const SimulationConfig& cfg
     case ReferenceKind::kDamBreakFront: return std::make_unique<DamBreakCheck>(cfg);
     case ReferenceKind::kDroplet: return std::make_unique<DropletCheck>(cfg, prm);
     case ReferenceKind::kRayleighTaylor: return std::make_unique<RayleighTaylorCheck>(cfg);
+    case ReferenceKind::kDevelopedChannel: return std::make_unique<DevelopedChannelCheck>(cfg);
   }
   return nullptr;
 }

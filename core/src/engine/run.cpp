@@ -167,6 +167,19 @@ RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObser
   log("particles " + std::to_string(s.particles) + " (fluid " + std::to_string(s.fluid_particles) +
       "), h " + std::to_string(prm.h) + " m, c0 " + std::to_string(prm.c0) + " m/s");
 
+  if (cfg.open_boundary.enabled) {
+    std::size_t in = 0, out = 0, parked = 0;
+    for (std::uint8_t z : scene.zone) {
+      in += z == std::uint8_t(Zone::kInlet);
+      out += z == std::uint8_t(Zone::kOutlet);
+      parked += z == std::uint8_t(Zone::kParked);
+    }
+    const OpenBoundaryPlanes pl = open_boundary_planes(cfg, prm.h);
+    log("open boundaries: inlet at x = " + std::to_string(pl.inlet_x) + " m, outlet at " + std::to_string(pl.outlet_x) +
+        " m, buffers " + std::to_string(pl.length) + " m deep; " + std::to_string(in) + " inlet, " +
+        std::to_string(out) + " outlet and " + std::to_string(parked) + " parked particles");
+  }
+
   // Times at which the run must land exactly: output frames and reference samples.
   std::set<double> frame_times, samples, stops;
   if (cfg.output_interval > 0)
@@ -188,7 +201,10 @@ RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObser
     g.top = cfg.flow_regime.top;
     g.x_min = cfg.flow_regime.x_min;
     g.x_max = cfg.flow_regime.x_max;
-    if (g.x_min == 0 && g.x_max == 0) g.x_min = prm.domain.min[0], g.x_max = prm.domain.max[0];
+    if (g.x_min == 0 && g.x_max == 0) {
+      g.x_min = prm.domain.min[0], g.x_max = prm.domain.max[0];
+      if (cfg.open_boundary.enabled) g.x_min = cfg.open_boundary.inlet_x, g.x_max = cfg.open_boundary.outlet_x;
+    }
     g.periodic_x = cfg.periodic[0];
     g.dp = cfg.dp;
     g.dims = cfg.dims;

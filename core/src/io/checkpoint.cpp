@@ -74,6 +74,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
     put(f, "rho_old", c.rho_old);
     put(f, "kind", c.kind);
     put(f, "body", c.body);
+    if (!c.zone.empty()) put(f, "zone", c.zone);
   } catch (...) {
     H5Fclose(f);
     throw;
@@ -97,6 +98,7 @@ Checkpoint read_checkpoint(const std::string& path) {
     c.rho_old = get<float>(f, "rho_old", c.n);
     c.kind = get<std::int32_t>(f, "kind", c.n);
     c.body = get<std::int32_t>(f, "body", c.n);
+    if (H5Lexists(f, "zone", H5P_DEFAULT) > 0) c.zone = get<std::uint8_t>(f, "zone", c.n);
   } catch (...) {
     H5Fclose(f);
     throw;

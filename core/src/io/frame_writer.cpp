@@ -84,6 +84,7 @@ FrameWriter::FrameWriter(const std::string& dir, double keep_until, const std::s
     const double t = frame_time(g);
     const std::size_t n = frame_particles(g);
     const bool phase = H5Lexists(g, "Phase", H5P_DEFAULT) > 0;
+    const bool ided = H5Lexists(g, "Id", H5P_DEFAULT) > 0;
     H5Gclose(g);
     if (t > keep_until * (1 + 1e-12) + 1e-300) {
       // This and every later frame are written again from the checkpoint on.
@@ -97,6 +98,7 @@ FrameWriter::FrameWriter(const std::string& dir, double keep_until, const std::s
     times_.push_back(t);
     counts_.push_back(n);
     phased_.push_back(phase);
+    ided_.push_back(ided);
   }
   write_xdmf();
 }
@@ -119,6 +121,7 @@ void FrameWriter::write(const Frame& f) {
   write_dataset(g, "Pressure", f.pressure, f.n, 1);
   write_dataset(g, "Type", f.kind, f.n, 1);
   if (!f.phase.empty()) write_dataset(g, "Phase", f.phase, f.n, 1);
+  if (!f.id.empty()) write_dataset(g, "Id", f.id, f.n, 1);
   // The time as an attribute of the group.
   const hid_t sp = H5Screate(H5S_SCALAR);
   const hid_t at = H5Acreate2(g, "Time", H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, H5P_DEFAULT);
@@ -130,6 +133,7 @@ void FrameWriter::write(const Frame& f) {
   times_.push_back(f.time);
   counts_.push_back(f.n);
   phased_.push_back(!f.phase.empty());
+  ided_.push_back(!f.id.empty());
   write_xdmf();
 }
 
@@ -164,6 +168,7 @@ void FrameWriter::write_xdmf() const {
       attr("Pressure", "Scalar", "", "Float");
       attr("Type", "Scalar", "", "Int");
       if (phased_[k]) attr("Phase", "Scalar", "", "Int");
+      if (ided_[k]) attr("Id", "Scalar", "", "UInt");
       x << "      </Grid>\n";
     }
     x << "    </Grid>\n  </Domain>\n</Xdmf>\n";
@@ -189,6 +194,7 @@ Frame read_frame(const std::string& h5_path, int k) {
   f.pressure = read_dataset<float>(g, "Pressure", n);
   f.kind = read_dataset<std::int32_t>(g, "Type", n);
   if (H5Lexists(g, "Phase", H5P_DEFAULT) > 0) f.phase = read_dataset<std::int32_t>(g, "Phase", n);
+  if (H5Lexists(g, "Id", H5P_DEFAULT) > 0) f.id = read_dataset<std::uint32_t>(g, "Id", n);
   f.time = frame_time(g);
   H5Gclose(g);
   H5Fclose(file);

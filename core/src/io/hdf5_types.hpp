@@ -14,5 +14,9 @@ template <>
 inline hid_t native<float>() { return H5T_NATIVE_FLOAT; }
 template <>
 inline hid_t native<std::int32_t>() { return H5T_NATIVE_INT32; }
+template <>
+inline hid_t native<std::uint32_t>() { return H5T_NATIVE_UINT32; }
+template <>
+inline hid_t native<std::uint8_t>() { return H5T_NATIVE_UINT8; }
 
 }  // namespace sph::h5

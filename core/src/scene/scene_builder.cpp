@@ -67,17 +67,78 @@ bool under_column(const FluidBlock& f, const Vec3d& p, const Vec3d& g, int dims,
 
 // Turned blocks can overlap in ways the case's box checks cannot see: two particles closer than
 // half a spacing would blow up at the first step.
-void check_no_overlap(const InitialParticles& out, int dims, double dp) {
+void check_no_overlap(const InitialParticles& out, std::size_t n, int dims, double dp) {
   auto where = [&](std::size_t k) {
     return std::string(out.kind[k] == std::uint8_t(ParticleKind::kFluid) ? "fluid" : "wall") + " particle at (" +
            std::to_string(out.pos[k][0]) + ", " + std::to_string(out.pos[k][1]) + ")";
   };
   for_each_close_pair(
-      out.size(), ClosePairsGrid{dims, 0.5 * dp}, [&](std::size_t k) { return out.pos[k]; },
+      n, ClosePairsGrid{dims, 0.5 * dp}, [&](std::size_t k) { return out.pos[k]; },
       [&](std::size_t i, std::size_t j, double) {
-        throw std::invalid_argument("turned blocks overlap: a " + where(i) + " and a " + where(j) +
+        throw std::invalid_argument("blocks overlap: a " + where(i) + " and a " + where(j) +
                                     " are closer than dp/2 (move or trim the blocks)");
       });
+}
+
+// The buffers of an open-boundary duct (physics/open_boundary.hpp), made from the fluid the
+// blocks put between the planes: the inlet buffer repeats the lattice of the first L of the duct
+// upstream of x_in, with each band's phase and velocity; the outlet buffer repeats the last L
+// downstream of x_out, as it is. `add` appends one particle. Returns, per phase, the spare
+// parked particles to add (added last, after the walls: they share one spot and sit outside the
+// overlap check) and that spot.
+struct Spares {
+  std::vector<std::size_t> count;
+  std::vector<Vec3d> spot;
+};
+
+template <class Add>
+Spares add_open_boundary_buffers(const SimulationConfig& cfg, double h, const std::vector<double>& rho0, Add&& add,
+                               InitialParticles& out) {
+  const OpenBoundaryConfig& ob = cfg.open_boundary;
+  const OpenBoundaryPlanes pl = open_boundary_planes(cfg, h);
+  const int dims = cfg.dims;
+  const double eps = 1e-9 * cfg.dp;
+  const bool two = cfg.two_phase();
+  const std::size_t n_fluid = out.size();
+  for (std::size_t i = 0; i < n_fluid; ++i) {
+    const double x = out.pos[i][0];
+    if (x < pl.inlet_x - eps || x > pl.outlet_x + eps)
+      throw std::invalid_argument("fluid_blocks: a fluid particle at x = " + std::to_string(x) +
+                                  " m lies outside the duct between open_boundaries.inlet_x (" +
+                                  std::to_string(pl.inlet_x) + ") and outlet_x (" + std::to_string(pl.outlet_x) +
+                                  "): the buffers beyond the planes are made by the solver");
+  }
+  auto band_of = [&](const Vec3d& p) -> const InletBand* {
+    for (const auto& b : ob.inlet) {
+      bool in = true;
+      for (int d = 1; d < dims; ++d) in = in && p[d] >= b.section.min[d] - eps && p[d] <= b.section.max[d] + eps;
+      if (in) return &b;
+    }
+    return nullptr;
+  };
+  const auto fluid_kind = std::uint8_t(ParticleKind::kFluid);
+  std::vector<std::size_t> inlet_count(rho0.size(), 0);
+  std::vector<Vec3d> inlet_spot(rho0.size());
+  for (std::size_t i = 0; i < n_fluid; ++i) {
+    const Vec3d p = out.pos[i];
+    const int phase = two ? out.phase[i] : 0;
+    if (p[0] < pl.inlet_x + pl.length - eps) {
+      const InletBand* b = band_of(p);
+      if (!b)
+        throw std::invalid_argument("open_boundaries.inlet: no band covers the inlet section at (y, z) = (" +
+                                    std::to_string(p[1]) + ", " + std::to_string(p[2]) + ") m, where the duct holds fluid");
+      const double rho = b->phase == phase ? out.rho[i] : rho0[std::size_t(b->phase)];
+      const Vec3d q{p[0] - pl.length, p[1], p[2]};
+      add(q, Vec3d{b->velocity, 0, 0}, rho, fluid_kind, 0, b->phase, Zone::kInlet);
+      if (inlet_count[std::size_t(b->phase)]++ == 0) inlet_spot[std::size_t(b->phase)] = q;
+    }
+    if (p[0] >= pl.outlet_x - pl.length - eps) {
+      add(Vec3d{p[0] + pl.length, p[1], p[2]}, out.vel[i], out.rho[i], fluid_kind, 0, phase, Zone::kOutlet);
+    }
+  }
+  Spares sp{std::vector<std::size_t>(rho0.size()), inlet_spot};
+  for (std::size_t k = 0; k < rho0.size(); ++k) sp.count[k] = std::size_t(std::ceil(ob.spares * double(inlet_count[k])));
+  return sp;
 }
 
 }  // namespace
@@ -97,6 +158,11 @@ std::size_t InitialParticles::count(std::uint8_t k) const {
 }
 
 int default_wall_layers(double h, double dp) { return int(std::ceil(2.0 * h / dp - 1e-9)); }
+
+OpenBoundaryPlanes open_boundary_planes(const SimulationConfig& cfg, double h) {
+  const int layers = cfg.open_boundary.layers > 0 ? cfg.open_boundary.layers : default_wall_layers(h, cfg.dp);
+  return {cfg.open_boundary.inlet_x, cfg.open_boundary.outlet_x, layers * cfg.dp};
+}
 
 InitialParticles build_scene(const SimulationConfig& cfg, double h, double c0) {
   return build_scene(cfg, h, std::vector<double>{c0});
@@ -131,14 +197,16 @@ InitialParticles build_scene(const SimulationConfig& cfg, double h, const std::v
   for (int d = 0; d < 3; ++d)
     if (cfg.periodic[d]) g[d] = 0;
 
+  const bool open = cfg.open_boundary.enabled;
   auto add = [&](const Vec3d& p, const Vec3d& v, double rho, std::uint8_t kind,
-                 std::uint16_t body, int phase) {
+                 std::uint16_t body, int phase, Zone zone = Zone::kFluid) {
     out.pos.push_back(p);
     out.vel.push_back(v);
     out.rho.push_back(float(rho));
     out.kind.push_back(kind);
     out.body.push_back(body);
     if (two) out.phase.push_back(std::uint8_t(phase));
+    if (open) out.zone.push_back(std::uint8_t(zone));
   };
   // Hydrostatic pressure at p: the weight of the fluid above it, block by block, so stacked
   // layers (oil over water) start in balance. `margin`: how far across gravity a column reaches.
@@ -190,6 +258,8 @@ InitialParticles build_scene(const SimulationConfig& cfg, double h, const std::v
       add(p, f.velocity, eos[std::size_t(f.phase)].density(float(pr)), fluid_kind, 0, f.phase);
     });
   }
+  Spares spares;
+  if (open) spares = add_open_boundary_buffers(cfg, h, rho0, add, out);
   for (const auto& w : cfg.walls) {
     std::uint16_t body = 0;
     if (w.moving) {
@@ -216,7 +286,10 @@ InitialParticles build_scene(const SimulationConfig& cfg, double h, const std::v
       add(p, {0, 0, 0}, wall_density(p), wall_kind, 0, wall_phase);
     });
   }
-  if (turned) check_no_overlap(out, dims, dp);
+  if (turned || open) check_no_overlap(out, out.size(), dims, dp);
+  for (std::size_t k = 0; k < spares.count.size(); ++k)
+    for (std::size_t s = 0; s < spares.count[k]; ++s)
+      add(spares.spot[k], Vec3d{0, 0, 0}, rho0[k], fluid_kind, 0, int(k), Zone::kParked);
   if (out.size() == 0) throw std::invalid_argument("the scene has no particles");
   if (out.count(fluid_kind) == 0) throw std::invalid_argument("the scene has no fluid particles");
   if (out.size() > std::numeric_limits<std::uint32_t>::max())

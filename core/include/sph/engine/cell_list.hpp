@@ -2,7 +2,9 @@
 // Neighbour search by cells (seed §3.1; STYLE.md #7): cells of side ≥ 2h, particles sorted by
 // cell, arrays reordered. The sort key is 2·cell + kind, so inside a cell boundary particles come
 // before fluid ones: a boundary particle, which interacts with fluid only, visits just the fluid
-// part of each cell, a fluid particle both parts. Periodic axes wrap the cell index.
+// part of each cell, a fluid particle both parts. Periodic axes wrap the cell index. Parked
+// particles of an open-boundary run (open_boundary.hpp) take the key past every cell: they sort
+// to the end, [active(), size()), and no loop sees them.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,6 +15,7 @@
 
 #include "sph/engine/particles.hpp"
 #include "sph/physics/integration.hpp"
+#include "sph/physics/open_boundary.hpp"
 
 namespace sph {
 
@@ -92,13 +95,16 @@ template <int D>
 class CellList {
  public:
   CellGrid<D> grid;
-  std::vector<std::uint32_t> begin;  // size 2·cells + 1
+  std::vector<std::uint32_t> begin;  // size 2·cells + 2 (the last bin: parked particles)
   std::array<std::vector<float>, D> offset;  // m, cell-relative position of each sorted particle
   std::array<std::vector<std::int32_t>, D> cell;  // cell coordinate of each sorted particle
 
-  // After the store is sorted: offsets and cell coordinates of every particle.
+  // After the sort: the particles that take part, [0, active()); parked ones follow.
+  std::size_t active() const { return begin[2 * grid.num_cells()]; }
+
+  // After the store is sorted: offsets and cell coordinates of every active particle.
   void compute_offsets(const ParticleStore<D>& s) {
-    const std::ptrdiff_t n = std::ptrdiff_t(s.size());
+    const std::ptrdiff_t n = std::ptrdiff_t(active());
     for (int d = 0; d < D; ++d) {
       offset[d].resize(s.size());
       cell[d].resize(s.size());
@@ -161,13 +167,15 @@ class CellList {
   // to every array (ParticlePermuter), then `begin` indexes the sorted store.
   const std::vector<std::uint32_t>& sort_order(const ParticleStore<D>& s) {
     const std::size_t np = s.size();
-    const std::size_t nkeys = 2 * grid.num_cells();
+    const std::size_t nkeys = 2 * grid.num_cells() + 1;
     keys_.resize(np);
     begin.assign(nkeys + 1, 0);
+    const bool zoned = !s.zone.empty();
     for (std::size_t i = 0; i < np; ++i) {
       std::array<int, D> c;
       for (int d = 0; d < D; ++d) c[d] = grid.coord(d, s.pos[d][i]);
-      const std::uint32_t key = std::uint32_t(2 * grid.linear(c) + s.kind[i]);
+      const std::uint32_t key = zoned && is_parked(s.zone[i]) ? std::uint32_t(nkeys - 1)
+                                                               : std::uint32_t(2 * grid.linear(c) + s.kind[i]);
       keys_[i] = key;
       ++begin[key + 1];
     }

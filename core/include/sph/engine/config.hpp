@@ -114,6 +114,22 @@ struct ShiftingConfig {
   double free_surface_threshold = 0;  // ∇·r under which a particle is not shifted; 0: d - 0.5
 };
 
+// One band of the inlet section, fed by one phase at one velocity (open_boundary.hpp).
+struct InletBand {
+  Box section;          // m: the band across the duct (y, and z in 3D); its x is ignored
+  int phase = 0;        // index into SimulationConfig::phases (0 for one fluid)
+  double velocity = 0;  // m/s along +x, > 0
+};
+
+// Inlet and outlet buffers of a duct along x (physics/open_boundary.hpp). Off unless enabled.
+struct OpenBoundaryConfig {
+  bool enabled = false;
+  double inlet_x = 0, outlet_x = 0;  // m: the planes; fluid blocks fill the duct between them
+  int layers = 0;                    // buffer depth in dp; 0: ceil(2h/dp)
+  double spares = 2;                 // parked particles per phase, as a multiple of its inlet buffer
+  std::vector<InletBand> inlet;      // covering every fluid lattice point of the inlet section
+};
+
 enum class IntegratorType { kVerlet, kSymplectic };
 
 // Which exact or published answer a run is compared with (analysis/).
@@ -121,6 +137,7 @@ enum class ReferenceKind {
   kNone, kHydrostatic, kPoiseuille, kCouette, kDamBreakFront,
   kDroplet,         // a 2D drop at rest: the Laplace pressure jump σ/R
   kRayleighTaylor,  // the early growth rate of a perturbed heavy-over-light interface
+  kDevelopedChannel,  // open boundaries: the fully developed laminar profile downstream of the inlet
 };
 
 struct ReferenceConfig {
@@ -128,6 +145,8 @@ struct ReferenceConfig {
   std::vector<double> sample_times;  // s; errors are evaluated at these times
   // Dam break: the column (width, height) the front data are scaled to, and the data itself.
   std::vector<std::array<double, 2>> front_data;  // (t s, x m)
+  // Developed channel: the stretch of the duct compared (m); both 0: the last half before the outlet.
+  double x_min = 0, x_max = 0;
 };
 
 struct SimulationConfig {
@@ -178,6 +197,7 @@ struct SimulationConfig {
 
   ReferenceConfig reference;
   FlowRegimeConfig flow_regime;
+  OpenBoundaryConfig open_boundary;
 };
 
 }  // namespace sph

@@ -29,6 +29,14 @@ inline GuardFailure left_domain(long particle, double coordinate) {
           coordinate, 0};
 }
 
+// Open boundaries: the inlet needs a parked particle of `phase` and the outlet has returned none.
+inline GuardFailure particle_budget(int phase, std::size_t spares) {
+  return {"particle_budget",
+          "the inlet of phase " + std::to_string(phase) + " needs more particles than the outlet has returned (" +
+              std::to_string(spares) + " parked at the last sort): raise open_boundaries.spares",
+          -1, double(spares), 0};
+}
+
 // The step a backend takes from its reductions: the case's fixed Δt or the governing limit,
 // refused under the floor, shortened to land on the next output time. nu_max: 0 unless laminar.
 inline StepResult step_from_reductions(const SimulationConfig& cfg, const ResolvedParams& prm, double max_force2,

@@ -9,6 +9,7 @@
 #include "sph/engine/solver.hpp"
 #include "sph/physics/fluid_interaction.hpp"
 #include "sph/physics/integration.hpp"
+#include "sph/physics/open_boundary.hpp"
 
 namespace sph {
 
@@ -111,6 +112,46 @@ SPH_HD float frame_pressure(const PairParams<F>& p, float rho, bool fluid, int p
   if (!fluid) return p.phases.wall.eos.pressure(rho);
   const PhaseProps& ph = p.phases.phase[phase];
   return ph.eos.pressure(rho) - 0.5f * ph.cohesion * rho * rho;
+}
+
+// Open boundaries: the pressure of a fluid particle as the buffers extrapolate it (a frame's
+// pressure: without background, and with the lighter phase's cohesion offset taken off), and its
+// inverse, the density a buffer particle of `phase` takes for a pressure p.
+template <class F>
+SPH_HD float buffer_pressure(const PairParams<F>& p, const TaitEos& eos, float rho, int phase) {
+  if constexpr (F::multiphase) return frame_pressure(p, rho, true, phase);
+  else return eos.pressure(rho);
+}
+template <class F>
+SPH_HD float buffer_density(const PairParams<F>& p, const TaitEos& eos, float pressure, int phase) {
+  if constexpr (F::multiphase) {
+    const PhaseProps& ph = p.phases.phase[phase];
+    return ph.eos.density(pressure + 0.5f * ph.cohesion * ph.eos.rho0 * ph.eos.rho0);
+  } else {
+    return eos.density(pressure);
+  }
+}
+// A fluid particle's mass, for the buffers' Shepard volumes m/ρ.
+template <class F>
+SPH_HD float fluid_mass(const PairParams<F>& p, int phase) {
+  if constexpr (F::multiphase) return p.phases.phase[phase].mass;
+  else return p.mass;
+}
+
+// The outlet's prescribed pressure from the inlet bands (open_boundary.hpp).
+inline OutletPressure make_outlet_pressure(const SimulationConfig& cfg) {
+  OutletPressure o;
+  const int vertical = cfg.dims - 1;
+  const double g = -cfg.gravity[std::size_t(vertical)];
+  for (const auto& b : cfg.open_boundary.inlet) {
+    if (o.bands == OutletPressure::kMaxBands) break;
+    const double rho0 = cfg.two_phase() ? cfg.phases[std::size_t(b.phase)].rho0 : cfg.rho0;
+    o.bottom[o.bands] = float(b.section.min[std::size_t(vertical)]);
+    o.top[o.bands] = float(b.section.max[std::size_t(vertical)]);
+    o.rho_g[o.bands] = float(rho0 * g);
+    ++o.bands;
+  }
+  return o;
 }
 
 template <int D>

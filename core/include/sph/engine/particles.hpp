@@ -20,6 +20,7 @@ struct ParticleStore {
   std::vector<std::uint16_t> body;         // boundary motion index; 0 = fixed
   std::vector<std::uint32_t> id;           // index in the initial scene, stable across sorts
   std::vector<std::uint8_t> phase;         // two-phase scenes: the particle's phase; else empty
+  std::vector<std::uint8_t> zone;          // open-boundary scenes: Zone (open_boundary.hpp); else empty
 
   // Integrator history (Verlet: n-1; Symplectic: start of step). Empty if unused.
   std::array<std::vector<float>, D> vel_old;
@@ -48,6 +49,7 @@ class ParticlePermuter {
     if (history) permute(s.rho_old, order, fbuf_);
     permute(s.kind, order, u8buf_);
     permute(s.phase, order, u8buf_);
+    permute(s.zone, order, u8buf_);
     permute(s.body, order, u16buf_);
     permute(s.id, order, u32buf_);
   }

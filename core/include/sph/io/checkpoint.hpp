@@ -18,6 +18,7 @@ struct Checkpoint {
   std::vector<float> rho;        // n
   std::vector<float> rho_old;    // n
   std::vector<std::int32_t> kind, body;  // n
+  std::vector<std::uint8_t> zone;        // n, open-boundary runs (Zone); else empty
 };
 
 void write_checkpoint(const std::string& path, const Checkpoint& c);

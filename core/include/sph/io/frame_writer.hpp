@@ -34,6 +34,7 @@ class FrameWriter {
   std::vector<double> times_;
   std::vector<std::size_t> counts_;
   std::vector<bool> phased_;  // whether frame k has a Phase dataset
+  std::vector<bool> ided_;   // frames with an Id dataset (open boundaries)
 };
 
 // Reads frame k back (tests, restarts, analysis scripts).

@@ -97,7 +97,9 @@ struct StateLimits {
 };
 
 // What the guard found in one particle's new state, by precedence (a lower code wins).
-enum GuardCode : int { kGuardOk = 0, kGuardNonFinite = 1, kGuardDensity = 2, kGuardDomain = 3 };
+// kGuardBudget is not a state test: the open-boundary pass sets it when the inlet finds no parked
+// particle (open_boundary.hpp).
+enum GuardCode : int { kGuardOk = 0, kGuardNonFinite = 1, kGuardDensity = 2, kGuardDomain = 3, kGuardBudget = 4 };
 
 // `value` receives |ρ/ρ0 - 1| for a density failure, the offending coordinate for a domain one.
 template <int D>

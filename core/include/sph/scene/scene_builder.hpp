@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sph/engine/config.hpp"
+#include "sph/physics/open_boundary.hpp"
 
 namespace sph {
 
@@ -16,6 +17,7 @@ struct InitialParticles {
   std::vector<std::uint8_t> kind;     // ParticleKind
   std::vector<std::uint16_t> body;    // 0 fixed; k ≥ 1: motions[k-1]
   std::vector<std::uint8_t> phase;    // two-phase scenes: fluid phase (walls: the boundary phase)
+  std::vector<std::uint8_t> zone;     // open-boundary scenes: Zone (walls: kFluid); else empty
   std::vector<Motion> motions;
 
   std::size_t size() const { return pos.size(); }
@@ -27,6 +29,9 @@ struct InitialParticles {
 InitialParticles build_scene(const SimulationConfig& cfg, double h, double c0);
 // Two phases: c0 of each phase (scene_sound_speeds in run.hpp); one entry for one fluid.
 InitialParticles build_scene(const SimulationConfig& cfg, double h, const std::vector<double>& c0);
+
+// The buffer planes of a case with open boundaries (L = layers·dp, layers ≥ 1).
+OpenBoundaryPlanes open_boundary_planes(const SimulationConfig& cfg, double h);
 
 // Boundary layers a wall needs so that a fluid particle at the wall sees a full support.
 int default_wall_layers(double h, double dp);

@@ -12,6 +12,7 @@
 #include "sph/engine/pair_params.hpp"
 #include "sph/engine/particles.hpp"
 #include "sph/engine/solver.hpp"
+#include "sph/physics/open_boundary.hpp"
 
 namespace sph::cpu {
 
@@ -36,6 +37,12 @@ class CpuSolver final : public Solver {
       if (scene.phase.size() != n) throw std::invalid_argument("a two-phase solver needs each particle's phase");
       s_.phase = scene.phase;
       scene_phase_ = scene.phase;
+    }
+    if (cfg.open_boundary.enabled) {
+      if (scene.zone.size() != n) throw std::invalid_argument("an open-boundary solver needs each particle's zone");
+      s_.zone = scene.zone;
+      planes_ = open_boundary_planes(cfg, prm.h);
+      outlet_ = make_outlet_pressure(cfg);
     }
     s_.id.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -83,7 +90,7 @@ class CpuSolver final : public Solver {
         f.vel[3 * k + d] = s_.vel[d][i];
       }
       f.rho[k] = s_.rho[i];
-      f.kind[k] = s_.kind[i];
+      f.kind[k] = frame_type(s_.kind[i] == std::uint8_t(ParticleKind::kFluid), zone(i));
       if constexpr (F::multiphase) {
         f.phase[k] = s_.phase[i];
         f.pressure[k] = frame_pressure(pair_, s_.rho[i], is_fluid(i), s_.phase[i]);
@@ -91,6 +98,7 @@ class CpuSolver final : public Solver {
         f.pressure[k] = eos_.pressure(s_.rho[i]);
       }
     }
+    if (open()) drop_parked(f);
     return f;
   }
 
@@ -125,8 +133,10 @@ class CpuSolver final : public Solver {
     c.rho_old.resize(n);
     c.kind.resize(n);
     c.body.resize(n);
+    if (open()) c.zone.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t k = s_.id[i];
+      if (open()) c.zone[k] = s_.zone[i];
       for (int d = 0; d < D; ++d) {
         c.pos[3 * k + d] = s_.pos[d][i];
         c.vel[3 * k + d] = s_.vel[d][i];
@@ -145,7 +155,10 @@ class CpuSolver final : public Solver {
     if (c.n != n)
       throw std::invalid_argument("the checkpoint holds " + std::to_string(c.n) + " particles, the case " +
                                   std::to_string(n));
+    if (open() && c.zone.size() != n)
+      throw std::invalid_argument("the checkpoint has no open-boundary zones, the case has open boundaries");
     for (std::size_t k = 0; k < n; ++k) {
+      if (open()) s_.zone[k] = c.zone[k];
       for (int d = 0; d < D; ++d) {
         s_.pos[d][k] = c.pos[3 * k + d];
         s_.vel[d][k] = c.vel[3 * k + d];
@@ -165,7 +178,7 @@ class CpuSolver final : public Solver {
   Diagnostics diagnostics() const override {
     Diagnostics g;
     for (std::size_t i = 0; i < s_.size(); ++i) {
-      if (s_.kind[i] != std::uint8_t(ParticleKind::kFluid)) continue;
+      if (!integrated(i)) continue;  // open boundaries: the fluid between the planes only
       const int ph = F::multiphase ? s_.phase[i] : 0;
       const double m = F::multiphase ? prm_.phases[std::size_t(ph)].mass : prm_.mass;
       g.max_density_error = std::max(g.max_density_error, std::abs(s_.rho[i] / limits_.phase_rho0[ph] - 1.0));
@@ -182,6 +195,10 @@ class CpuSolver final : public Solver {
 
  private:
   bool is_fluid(std::size_t i) const { return s_.kind[i] == std::uint8_t(ParticleKind::kFluid); }
+  bool open() const { return !s_.zone.empty(); }
+  std::uint8_t zone(std::size_t i) const { return open() ? s_.zone[i] : std::uint8_t(Zone::kFluid); }
+  // A fluid particle the forces move (not a buffer particle, not parked).
+  bool integrated(std::size_t i) const { return is_fluid(i) && integrates_forces(zone(i)); }
 
   // `history`: also carry the integrator's *_old arrays along (not needed where the step is
   // about to overwrite them: the Symplectic predictor).
@@ -205,7 +222,7 @@ class CpuSolver final : public Solver {
 #pragma omp atomic write
         bad = long(i);
       }
-      if (is_fluid(i)) {
+      if (integrated(i)) {
         max_f2 = std::max(max_f2, f2);
         max_visc = std::max(max_visc, double(der_.visc_max[i]));
       }
@@ -227,7 +244,7 @@ class CpuSolver final : public Solver {
     double value = 0;
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-      if (!is_fluid(i)) continue;
+      if (!is_fluid(i) || is_parked(zone(i))) continue;
       double p[D], v = 0;
       float u[D];
       for (int d = 0; d < D; ++d) {
@@ -275,6 +292,7 @@ class CpuSolver final : public Solver {
   // every N_s-th step the Euler step v^{n+1} = v^n + Δt F^n, ρ^{n+1} = ρ^n + Δt R^n.
   StepResult verlet_step(double dt_cap) {
     sort_and_evaluate();
+    if (open()) extrapolate_buffers();
     StepResult r = choose_step(dt_cap);
     if (r.failure) return r;
     ensure_alt();
@@ -288,13 +306,19 @@ class CpuSolver final : public Solver {
       if (is_fluid(i)) {
         double p[D];
         float u[D];
+        // Open boundaries: a buffer particle keeps its velocity (the forces' a = 0 below), a
+        // parked one stays as it is.
+        const std::uint8_t z = zone(i);
+        const bool forced = integrates_forces(z), parked = is_parked(z);
         for (int d = 0; d < D; ++d) {
-          const float a = der_.acc[d][i];
-          p[d] = st.position(s_.pos[d][i], s_.vel[d][i], a);
-          u[d] = st.velocity(s_.vel[d][i], s_.vel_old[d][i], a);
+          const float a = forced ? der_.acc[d][i] : 0.f;
+          p[d] = parked ? s_.pos[d][i] : st.position(s_.pos[d][i], s_.vel[d][i], a);
+          u[d] = forced ? st.velocity(s_.vel[d][i], s_.vel_old[d][i], a) : s_.vel[d][i];
         }
-        float rho = st.density(s_.rho[i], s_.rho_old[i], der_.drho[i]);
-        if constexpr (F::shifting) shift(i, r.dt, p, u, rho);
+        float rho = forced ? st.density(s_.rho[i], s_.rho_old[i], der_.drho[i]) : s_.rho[i];
+        if constexpr (F::shifting) {
+          if (forced) shift(i, r.dt, p, u, rho);
+        }
         for (int d = 0; d < D; ++d) {
           pos_alt_[d][i] = limits_.wrap(d, p[d]);
           vel_alt_[d][i] = u[d];
@@ -322,6 +346,7 @@ class CpuSolver final : public Solver {
     s_.rho.swap(rho_alt_);
     t_ += r.dt;
     ++steps_;
+    if (open()) r.failure = open_boundary_pass();
     return r;
   }
 
@@ -330,6 +355,7 @@ class CpuSolver final : public Solver {
   //   v^{n+1} = v^n + Δt F^{n+½},  r^{n+1} = r^n + ½Δt (v^n + v^{n+1}),  ρ^{n+1} = ρ^n + Δt R^{n+½}.
   StepResult symplectic_step(double dt_cap) {
     sort_and_evaluate(false);  // the predictor rewrites *_old
+    if (open()) extrapolate_buffers();
     StepResult r = choose_step(dt_cap);
     if (r.failure) return r;
     ensure_alt();
@@ -347,11 +373,14 @@ class CpuSolver final : public Solver {
       }
       s_.rho_old[i] = s_.rho[i];
       if (is_fluid(i)) {
+        const std::uint8_t z = zone(i);
+        if (is_parked(z)) continue;
+        const bool forced = integrates_forces(z);
         for (int d = 0; d < D; ++d) {
           s_.pos[d][i] = limits_.wrap(d, st.predict_position(s_.pos[d][i], s_.vel[d][i]));
-          s_.vel[d][i] = st.predict(s_.vel[d][i], der_.acc[d][i]);
+          if (forced) s_.vel[d][i] = st.predict(s_.vel[d][i], der_.acc[d][i]);
         }
-        s_.rho[i] = st.predict(s_.rho[i], der_.drho[i]);
+        if (forced) s_.rho[i] = st.predict(s_.rho[i], der_.drho[i]);
       } else {
         s_.rho[i] = boundary_density(st.predict(s_.rho[i], der_.drho[i]), rho0);
         const std::uint16_t b = s_.body[i];
@@ -367,12 +396,16 @@ class CpuSolver final : public Solver {
       if (is_fluid(i)) {
         double p[D];
         float u[D];
+        const std::uint8_t z = zone(i);
+        const bool forced = integrates_forces(z), parked = is_parked(z);
         for (int d = 0; d < D; ++d) {
-          u[d] = st.correct(s_.vel_old[d][i], der_.acc[d][i]);
-          p[d] = st.correct_position(s_.pos_old[d][i], s_.vel_old[d][i], u[d]);
+          u[d] = forced ? st.correct(s_.vel_old[d][i], der_.acc[d][i]) : s_.vel_old[d][i];
+          p[d] = parked ? s_.pos_old[d][i] : st.correct_position(s_.pos_old[d][i], s_.vel_old[d][i], u[d]);
         }
-        float rho = st.correct(s_.rho_old[i], der_.drho[i]);
-        if constexpr (F::shifting) shift(i, dt, p, u, rho);
+        float rho = forced ? st.correct(s_.rho_old[i], der_.drho[i]) : s_.rho_old[i];
+        if constexpr (F::shifting) {
+          if (forced) shift(i, dt, p, u, rho);
+        }
         for (int d = 0; d < D; ++d) {
           pos_alt_[d][i] = limits_.wrap(d, p[d]);
           vel_alt_[d][i] = u[d];
@@ -404,7 +437,90 @@ class CpuSolver final : public Solver {
     s_.rho.swap(rho_alt_);
     t_ += dt;
     ++steps_;
+    if (open()) r.failure = open_boundary_pass();
     return r;
+  }
+
+  // After a step of an open-boundary run: each active fluid particle's zone change, and a parked
+  // particle of the same phase made an inlet particle at x - L for each that entered the domain
+  // (the parked ones of this step's sort, taken in sorted order). Serial: O(n) next to the
+  // interactions' O(n · neighbours).
+  std::optional<GuardFailure> open_boundary_pass() {
+    const std::size_t n = s_.size(), active = cells_.active();
+    std::array<std::vector<std::uint32_t>, kMaxPhases> free;
+    for (std::size_t j = active; j < n; ++j) free[phase_of(j)].push_back(std::uint32_t(j));
+    // Taken by slot, whatever the sort did: a run restored from a checkpoint recycles the same slots.
+    for (auto& f : free) std::sort(f.begin(), f.end(), [&](std::uint32_t a, std::uint32_t b) { return s_.id[a] < s_.id[b]; });
+    std::array<std::size_t, kMaxPhases> used{};
+    std::optional<GuardFailure> failure;
+    for (std::size_t i = 0; i < active; ++i) {
+      if (!is_fluid(i) || is_parked(s_.zone[i])) continue;
+      const ZoneChange c = zone_after_step(planes_, Zone(s_.zone[i]), s_.pos[0][i]);
+      s_.zone[i] = std::uint8_t(c.zone);
+      if (!c.spawn) continue;
+      const int ph = phase_of(i);
+      if (used[ph] == free[ph].size()) {
+        if (!failure) failure = guard::particle_budget(ph, free[ph].size());
+        continue;
+      }
+      const std::uint32_t j = free[ph][used[ph]++];
+      for (int d = 0; d < D; ++d) {
+        s_.pos[d][j] = s_.pos[d][i];
+        s_.vel[d][j] = s_.vel_old[d][j] = s_.vel[d][i];
+      }
+      s_.pos[0][j] -= planes_.length;
+      s_.rho[j] = s_.rho_old[j] = s_.rho[i];
+      s_.zone[j] = std::uint8_t(Zone::kInlet);
+    }
+    return failure;
+  }
+
+  int phase_of(std::size_t i) const { return F::multiphase ? s_.phase[i] : 0; }
+
+  // Open boundaries, after a sort and force evaluation: each buffer particle's extrapolated
+  // pressure (inlet) or velocity (outlet), from the Shepard sums of the fluid around its mirror
+  // point (open_boundary.hpp); the outlet's density from its prescribed pressure.
+  void extrapolate_buffers() {
+    const std::ptrdiff_t n = std::ptrdiff_t(cells_.active());
+    const float support2 = 4.f * pair_.h * pair_.h;
+    const auto& g = cells_.grid;
+#pragma omp parallel for schedule(dynamic, 64)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      if (!is_fluid(std::size_t(i)) || !is_buffer(s_.zone[i])) continue;
+      const std::uint8_t z = s_.zone[i];
+      std::array<int, D> c;
+      float o[D];
+      for (int d = 0; d < D; ++d) {
+        const double q = d == 0 ? mirror_x(planes_, z, s_.pos[0][i]) : s_.pos[d][i];
+        c[d] = g.coord(d, q);
+        o[d] = float(q - (g.origin[d] + c[d] * g.cell_size[d]));
+      }
+      MirrorSums<D> ms;
+      cells_.for_each_cell(c, true, [&](std::uint32_t b0, std::uint32_t b1, const std::array<float, D>& shift) {
+        for (std::uint32_t b = b0; b < b1; ++b) {
+          if (!integrated(b)) continue;
+          float r2 = 0.f;
+          for (int d = 0; d < D; ++d) {
+            const float r = o[d] + shift[d] - cells_.offset[d][b];
+            r2 += r * r;
+          }
+          if (r2 >= support2) continue;
+          Vec<D> v;
+          for (int d = 0; d < D; ++d) v[d] = s_.vel[d][b];
+          const int pb = phase_of(b);
+          ms.add(pair_.kernel.value(std::sqrt(r2)), fluid_mass(pair_, pb) / s_.rho[b],
+                 buffer_pressure(pair_, eos_, s_.rho[b], pb), v);
+        }
+      });
+      if (!ms.enough()) continue;
+      const int ph = phase_of(std::size_t(i));
+      if (z == std::uint8_t(Zone::kInlet)) {
+        s_.rho[i] = buffer_density(pair_, eos_, ms.p / ms.w, ph);
+      } else {
+        for (int d = 0; d < D; ++d) s_.vel[d][i] = ms.v[d] / ms.w;
+        s_.rho[i] = buffer_density(pair_, eos_, outlet_.at(float(s_.pos[D - 1][i])), ph);
+      }
+    }
   }
 
   SimulationConfig cfg_;
@@ -423,6 +539,8 @@ class CpuSolver final : public Solver {
   std::vector<PrescribedMotion> motions_;
   std::vector<std::uint8_t> scene_phase_;  // two phases: each particle's, in initial-scene order
   StateLimits<D> limits_{};
+  OpenBoundaryPlanes planes_{};
+  OutletPressure outlet_{};
   double nu_max_ = 0;
   double t_ = 0;
   long steps_ = 0;

@@ -11,6 +11,7 @@
 
 #include "device_array.cuh"
 #include "kernels.cuh"
+#include "open_boundary_kernels.cuh"
 #include "sph/engine/cell_list.hpp"
 #include "sph/engine/guard.hpp"
 #include "sph/engine/particles.hpp"
@@ -66,6 +67,16 @@ class CudaSolver final : public Solver {
     kind_.upload(hk);
     body_.upload(hb);
     id_.upload(hid);
+    if (cfg.open_boundary.enabled) {
+      if (scene.zone.size() != scene.size()) throw std::invalid_argument("an open-boundary solver needs each particle's zone");
+      std::vector<std::uint8_t> hz(n_);
+      for (int i = 0; i < n_; ++i) hz[i] = scene.zone[order[i]];
+      zone_.upload(hz);
+      u8buf_.resize(n_);
+      claimed_.resize(kSpecies<F>);
+      planes_ = open_boundary_planes(cfg, prm.h);
+      outlet_ = make_outlet_pressure(cfg);
+    }
     if (cfg.integrator == IntegratorType::kSymplectic)
       for (int d = 0; d < D; ++d) pos_old_[d].copy_from(pos_[d]);
 
@@ -82,11 +93,12 @@ class CudaSolver final : public Solver {
       grid_.periodic[d] = cg.periodic[d];
     }
     grid_.cells = int(cg.num_cells());
-    if (double(kSpecies<F>) * double(grid_.cells) + 1 > 4.0e9)
+    grid_.stride = grid_.cells + (open() ? 1 : 0);
+    if (double(kSpecies<F>) * double(grid_.stride) + 1 > 4.0e9)
       throw std::runtime_error("the domain has too many cells for 32-bit keys");
     nu_max_ = max_kinematic_viscosity<F>(cfg);
 
-    nkeys_ = std::uint32_t(kSpecies<F>) * std::uint32_t(grid_.cells);
+    nkeys_ = std::uint32_t(kSpecies<F>) * std::uint32_t(grid_.stride);
     begin_.resize(nkeys_ + 1);
     keys_.resize(n_);
     keys_sorted_.resize(n_);
@@ -157,11 +169,13 @@ class CudaSolver final : public Solver {
       }
     }
     rho_.download(hf);
+    std::vector<std::uint8_t> hz;
+    if (open()) zone_.download(hz);
     if constexpr (F::multiphase) f.phase.resize(f.n);
     for (int i = 0; i < n_; ++i) {
       const bool fluid = i >= nb_;
       f.rho[id[i]] = hf[i];
-      f.kind[id[i]] = fluid ? std::int32_t(ParticleKind::kFluid) : std::int32_t(ParticleKind::kBoundary);
+      f.kind[id[i]] = frame_type(fluid, open() ? hz[i] : std::uint8_t(Zone::kFluid));
       if constexpr (F::multiphase) {
         const int ph = fluid ? (i >= phase1_begin_ ? 1 : 0) : cfg_.multiphase.boundary_phase;
         f.phase[id[i]] = ph;
@@ -170,6 +184,7 @@ class CudaSolver final : public Solver {
         f.pressure[id[i]] = eos_.pressure(hf[i]);
       }
     }
+    if (open()) drop_parked(f);
     return f;
   }
 
@@ -178,6 +193,7 @@ class CudaSolver final : public Solver {
     VelocityView<D> vv;
     for (int d = 0; d < D; ++d) vv.vel[d] = vel_[d].data();
     vv.rho = rho_.data();
+    vv.zone = open() ? zone_.data() : nullptr;
     const double m0 = F::multiphase ? prm_.phases[0].mass : prm_.mass;
     const double m1 = F::multiphase ? prm_.phases[1].mass : prm_.mass;
     diagnostics_kernel<D><<<264, kBlock>>>(vv, nb_, phase1_begin_, n_, m0, m1, float(limits_.phase_rho0[0]),
@@ -227,7 +243,13 @@ class CudaSolver final : public Solver {
     std::vector<std::uint16_t> hb;
     kind_.download(hk);
     body_.download(hb);
+    std::vector<std::uint8_t> hz;
+    if (open()) {
+      zone_.download(hz);
+      c.zone.resize(c.n);
+    }
     for (int i = 0; i < n_; ++i) {
+      if (open()) c.zone[id[i]] = hz[i];
       c.rho[id[i]] = hf[i];
       c.rho_old[id[i]] = hg[i];
       c.kind[id[i]] = hk[i] == 0 ? std::int32_t(ParticleKind::kBoundary) : std::int32_t(ParticleKind::kFluid);
@@ -265,6 +287,13 @@ class CudaSolver final : public Solver {
     for (int i = 0; i < n_; ++i) hb[i] = std::uint16_t(c.body[order[i]]);
     body_.upload(hb);
     id_.upload(order);
+    if (open()) {
+      if (c.zone.size() != c.n)
+        throw std::invalid_argument("the checkpoint has no open-boundary zones, the case has open boundaries");
+      std::vector<std::uint8_t> hz(n_);
+      for (int i = 0; i < n_; ++i) hz[i] = c.zone[order[i]];
+      zone_.upload(hz);
+    }
     t_ = c.time;
     steps_ = c.steps;
   }
@@ -323,7 +352,8 @@ class CudaSolver final : public Solver {
   // about to overwrite them: the Symplectic predictor).
   void sort_and_evaluate(bool history = true) {
     StateView<D> sv = state_view();
-    compute_keys<D><<<blocks_for(n_), kBlock>>>(grid_, sv, kind_.data(), n_, keys_.data(), idx_.data());
+    compute_keys<D><<<blocks_for(n_), kBlock>>>(grid_, sv, kind_.data(), open() ? zone_.data() : nullptr, n_, keys_.data(),
+                                                idx_.data());
     std::size_t temp = sort_temp_.size();
     check(cub::DeviceRadixSort::SortPairs(sort_temp_.data(), temp, keys_.data(), keys_sorted_.data(), idx_.data(),
                                           perm_.data(), n_, 0, sort_bits_),
@@ -340,6 +370,7 @@ class CudaSolver final : public Solver {
     if (history) permute(rho_old_, fbuf_);
     permute(body_, u16buf_);
     permute(id_, u32buf_);
+    permute(zone_, u8buf_);
     // kind needs no permutation: species-major order keeps every species in its index range.
     cell_begin<<<blocks_for(long(nkeys_) + 1), kBlock>>>(keys_sorted_.data(), n_, nkeys_, begin_.data());
     OffsetView<D> ov;
@@ -418,12 +449,54 @@ class CudaSolver final : public Solver {
     }
     v.shift_drho = F::shifting ? shift_drho_.data() : nullptr;
     v.phase1_begin = phase1_begin_;
+    v.zone = open() ? zone_.data() : nullptr;
     return v;
+  }
+
+  bool open() const { return cfg_.open_boundary.enabled; }
+
+  BufferView<D> buffer_view() {
+    BufferView<D> v;
+    for (int d = 0; d < D; ++d) {
+      v.pos[d] = pos_[d].data();
+      v.vel[d] = vel_[d].data();
+      v.vel_old[d] = vel_old_[d].data();
+      v.cell[d] = cell_[d].data();
+    }
+    v.rho = rho_.data();
+    v.rho_old = rho_old_.data();
+    v.zone = zone_.data();
+    v.near = near_.data();
+    v.state = state_.data();
+    v.begin = begin_.data();
+    v.phase1_begin = phase1_begin_;
+    return v;
+  }
+
+  // Open boundaries, after the step's first sort and force evaluation.
+  void extrapolate() {
+    if (!open() || n_ == nb_) return;
+    const float support2 = float(4.0 * prm_.h * prm_.h);
+    extrapolate_buffers<F><<<blocks_for(n_ - nb_), kBlock>>>(grid_, buffer_view(), pair_, eos_, planes_, outlet_, nb_, n_,
+                                                             support2);
+  }
+
+  // Open boundaries, after a step: zone changes and the inlet's new particles.
+  std::optional<GuardFailure> open_boundary_step() {
+    if (!open() || n_ == nb_) return std::nullopt;
+    reset_guard();
+    check(cudaMemsetAsync(claimed_.data(), 0, sizeof(unsigned int) * kSpecies<F>), "claims reset");
+    open_boundary_pass<F><<<blocks_for(n_ - nb_), kBlock>>>(buffer_view(), planes_, grid_.cells, grid_.stride, nb_, n_,
+                                                            claimed_.data(), rec_.data());
+    GuardRecord g{};
+    check(cudaMemcpy(&g, rec_.data(), sizeof g, cudaMemcpyDeviceToHost), "open boundary pass");
+    if (g.code == kGuardBudget) return guard::particle_budget(g.particle, std::size_t(g.value));
+    return std::nullopt;
   }
 
   StepResult choose_step(double dt_cap) {
     check(cudaMemsetAsync(red_.data(), 0, sizeof(StepReduction)), "reduction reset");  // all-zero bits: 0.f, no failure
-    reduce_step<D><<<264, kBlock>>>(deriv_view(), nb_, n_, red_.data());
+    reduce_step<D><<<264, kBlock>>>(deriv_view(), open() ? zone_.data() : nullptr, nb_, n_, red_.data());
     StepReduction r{};
     check(cudaMemcpy(&r, red_.data(), sizeof r, cudaMemcpyDeviceToHost), "reduction");
     StepResult res;
@@ -458,6 +531,7 @@ class CudaSolver final : public Solver {
 
   StepResult verlet_step(double dt_cap) {
     sort_and_evaluate();
+    extrapolate();
     StepResult r = choose_step(dt_cap);
     if (r.failure) return r;
     const bool euler = cfg_.verlet_corrector_steps > 0 && (steps_ + 1) % cfg_.verlet_corrector_steps == 0;
@@ -477,11 +551,13 @@ class CudaSolver final : public Solver {
     rho_.swap(rho_new_);
     t_ += r.dt;
     ++steps_;
+    r.failure = open_boundary_step();
     return r;
   }
 
   StepResult symplectic_step(double dt_cap) {
     sort_and_evaluate(false);  // the predictor rewrites *_old
+    extrapolate();
     StepResult r = choose_step(dt_cap);
     if (r.failure) return r;
     const SymplecticStep st = SymplecticStep::make(r.dt);
@@ -506,6 +582,7 @@ class CudaSolver final : public Solver {
     rho_.swap(rho_new_);
     t_ += r.dt;
     ++steps_;
+    r.failure = open_boundary_step();
     return r;
   }
 
@@ -522,6 +599,8 @@ class CudaSolver final : public Solver {
   int sort_bits_ = 1;
   std::array<float, D> gravity_{};
   DeviceGrid<D> grid_{};
+  OpenBoundaryPlanes planes_{};
+  OutletPressure outlet_{};
   StateLimits<D> limits_{};
   double nu_max_ = 0;
   double t_ = 0;
@@ -534,7 +613,8 @@ class CudaSolver final : public Solver {
   std::array<DeviceArray<int>, D> cell_;
   DeviceArray<float> rho_, rho_old_, rho_new_, drho_, visc_max_;
   DeviceArray<float4> near_, state_;
-  DeviceArray<std::uint8_t> kind_;
+  DeviceArray<std::uint8_t> kind_, zone_, u8buf_;
+  DeviceArray<unsigned int> claimed_;
   DeviceArray<std::uint16_t> body_, u16buf_;
   DeviceArray<std::uint32_t> id_, u32buf_, keys_, keys_sorted_, idx_, perm_, begin_;
   DeviceArray<double> dbuf_;

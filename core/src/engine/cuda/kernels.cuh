@@ -1,7 +1,7 @@
 #pragma once
 // The CUDA backend's kernels. Like the OpenMP loops, they own iteration and memory only: every
 // formula comes from core/include/sph/physics/. Particles are sorted species-major
-// (key = species·cells + cell; species 0 = boundary, 1 + phase = fluid of that phase), so boundary
+// (key = species·stride + cell; species 0 = boundary, 1 + phase = fluid of that phase), so boundary
 // particles are [0, nb), phase 0 [nb, phase1_begin) and phase 1 [phase1_begin, n): a warp mostly
 // holds one species, each neighbour cell is one range per species, and a particle's phase is
 // known from its index without being stored.
@@ -11,6 +11,7 @@
 
 #include "sph/physics/fluid_interaction.hpp"
 #include "sph/physics/integration.hpp"
+#include "sph/physics/open_boundary.hpp"
 
 namespace sph::cuda {
 
@@ -21,6 +22,9 @@ struct DeviceGrid {
   int n[D];
   bool periodic[D];
   int cells;
+  // Keys per species: cells, or cells + 1 in an open-boundary run, whose parked particles take
+  // each species' last key (species·stride + cells), past its cells: no neighbour loop sees them.
+  int stride;
 
   SPH_HD int coord(int d, double x) const {
     int c = int(floor((x - origin[d]) / cell_size[d]));
@@ -45,7 +49,7 @@ struct StateView {
   const int* cell[D];
   const float4* near;
   const float4* state;
-  const std::uint32_t* begin;  // species·cells + 1
+  const std::uint32_t* begin;  // species·stride + 1
   int phase1_begin;            // first index of phase 1 (n with one phase)
 };
 
@@ -71,14 +75,16 @@ __device__ __forceinline__ int phase_of(int i, int phase1_begin) { return i >= p
 constexpr int kBlock = 256;
 inline int blocks_for(long n) { return int((n + kBlock - 1) / kBlock); }
 
+// `zone`: null unless the run has open boundaries.
 template <int D>
-__global__ void compute_keys(DeviceGrid<D> g, StateView<D> s, const std::uint8_t* kind, int n,
-                             std::uint32_t* keys, std::uint32_t* idx) {
+__global__ void compute_keys(DeviceGrid<D> g, StateView<D> s, const std::uint8_t* kind, const std::uint8_t* zone,
+                             int n, std::uint32_t* keys, std::uint32_t* idx) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
   int c[D];
   for (int d = 0; d < D; ++d) c[d] = g.coord(d, s.pos[d][i]);
-  keys[i] = std::uint32_t(kind[i]) * std::uint32_t(g.cells) + std::uint32_t(g.linear(c));
+  const bool parked = zone && is_parked(zone[i]);
+  keys[i] = std::uint32_t(kind[i]) * std::uint32_t(g.stride) + std::uint32_t(parked ? g.cells : g.linear(c));
   idx[i] = std::uint32_t(i);
 }
 
@@ -208,7 +214,7 @@ __global__ void boundary_pass(DeviceGrid<F::dim> g, StateView<F::dim> s, PairPar
   NoSlipAccumulator<D> ns;
   for_each_neighbour_cell<D>(g, c, [&](int lin, const float* shift) {
     for (int species = 1; species < kSpecies<F>; ++species) {
-      const std::uint32_t key = std::uint32_t(species) * std::uint32_t(g.cells) + std::uint32_t(lin);
+      const std::uint32_t key = std::uint32_t(species) * std::uint32_t(g.stride) + std::uint32_t(lin);
       const std::uint32_t b0 = s.begin[key], b1 = s.begin[key + 1];
       for (std::uint32_t b = b0; b < b1; ++b) {
         Vec<D> r;
@@ -262,7 +268,7 @@ __global__ void prepass(DeviceGrid<F::dim> g, StateView<F::dim> s, PairParams<F>
       if constexpr (!F::sps) {
         if (species - 1 == sa.phase) continue;  // same-phase pairs add nothing to ∇C
       }
-      const std::uint32_t key = std::uint32_t(species) * std::uint32_t(g.cells) + std::uint32_t(lin);
+      const std::uint32_t key = std::uint32_t(species) * std::uint32_t(g.stride) + std::uint32_t(lin);
       const std::uint32_t b0 = s.begin[key], b1 = s.begin[key + 1];
       for (std::uint32_t b = b0; b < b1; ++b) {
         Vec<D> r;
@@ -305,7 +311,7 @@ __global__ void fluid_pass(DeviceGrid<F::dim> g, StateView<F::dim> s, PairParams
   FluidGather<F> acc;
   for_each_neighbour_cell<D>(g, c, [&](int lin, const float* shift) {
     for (int species = 0; species < kSpecies<F>; ++species) {
-      const std::uint32_t key = std::uint32_t(species) * std::uint32_t(g.cells) + std::uint32_t(lin);
+      const std::uint32_t key = std::uint32_t(species) * std::uint32_t(g.stride) + std::uint32_t(lin);
       const std::uint32_t b0 = s.begin[key], b1 = s.begin[key + 1];
       const bool b_fluid = species > 0;
       for (std::uint32_t b = b0; b < b1; ++b) {
@@ -354,14 +360,18 @@ struct StepReduction {
   int non_finite;              // sorted index + 1 of a particle with a non-finite derivative, 0 if none
 };
 
+// `zone` (open boundaries, else null): only particles the forces move set Δt; parked ones are
+// not checked.
 template <int D>
-__global__ void reduce_step(DerivView<D> der, int nb, int n, StepReduction* out) {
+__global__ void reduce_step(DerivView<D> der, const std::uint8_t* zone, int nb, int n, StepReduction* out) {
   float f2max = 0.f, vmax = 0.f;
   for (int i = blockIdx.x * blockDim.x + threadIdx.x; i < n; i += gridDim.x * blockDim.x) {
+    const std::uint8_t z = zone && i >= nb ? zone[i] : std::uint8_t(Zone::kFluid);
+    if (is_parked(z)) continue;
     float f2 = 0.f;
     for (int d = 0; d < D; ++d) f2 += der.acc[d][i] * der.acc[d][i];
     if (!isfinite(f2) || !isfinite(der.drho[i])) atomicMax(&out->non_finite, i + 1);
-    if (i >= nb) {
+    if (i >= nb && integrates_forces(z)) {
       f2max = fmaxf(f2max, f2);
       vmax = fmaxf(vmax, der.visc_max[i]);
     }
@@ -415,7 +425,13 @@ struct IntegratorView {
   const float* shift_dv[D];
   const float* shift_drho;
   int phase1_begin;
+  const std::uint8_t* zone;  // open boundaries (open_boundary.hpp); null otherwise
 };
+
+template <int D>
+__device__ __forceinline__ std::uint8_t zone_at(const IntegratorView<D>& v, int i) {
+  return v.zone ? v.zone[i] : std::uint8_t(Zone::kFluid);
+}
 
 // Shifting of fluid particle i's new state, when the scene shifts.
 template <int D>
@@ -439,20 +455,23 @@ __global__ void verlet_update(IntegratorView<D> v, StateLimits<D> lim, const Pre
   if (i >= nb) {
     double p[D];
     float u[D];
+    // Open boundaries: a buffer particle moves at its own velocity, a parked one not at all.
+    const std::uint8_t z = zone_at(v, i);
+    const bool forced = integrates_forces(z), parked = is_parked(z);
     for (int d = 0; d < D; ++d) {
-      const float a = v.acc[d][i];
-      p[d] = st.position(v.pos[d][i], v.vel[d][i], a);
-      u[d] = st.velocity(v.vel[d][i], v.vel_old[d][i], a);
+      const float a = forced ? v.acc[d][i] : 0.f;
+      p[d] = parked ? v.pos[d][i] : st.position(v.pos[d][i], v.vel[d][i], a);
+      u[d] = forced ? st.velocity(v.vel[d][i], v.vel_old[d][i], a) : v.vel[d][i];
     }
-    float r = st.density(v.rho[i], v.rho_old[i], v.drho[i]);
-    shift_state<D>(v, i, st.dt, p, u, r);
+    float r = forced ? st.density(v.rho[i], v.rho_old[i], v.drho[i]) : v.rho[i];
+    if (forced) shift_state<D>(v, i, st.dt, p, u, r);
     for (int d = 0; d < D; ++d) {
       p[d] = lim.wrap(d, p[d]);
       v.pos_new[d][i] = p[d];
       v.vel_new[d][i] = u[d];
     }
     v.rho_new[i] = r;
-    guard_check<D>(lim, i, p, u, r, phase_of(i, v.phase1_begin), rec);
+    if (!parked) guard_check<D>(lim, i, p, u, r, phase_of(i, v.phase1_begin), rec);
   } else {
     v.rho_new[i] = boundary_density(st.density(v.rho[i], v.rho_old[i], v.drho[i]), float(lim.rho0));
     const std::uint16_t b = v.body[i];
@@ -475,11 +494,14 @@ __global__ void symplectic_predict(IntegratorView<D> v, StateLimits<D> lim, cons
   }
   v.rho_old[i] = v.rho[i];
   if (i >= nb) {
+    const std::uint8_t z = zone_at(v, i);
+    if (is_parked(z)) return;
+    const bool forced = integrates_forces(z);
     for (int d = 0; d < D; ++d) {
       v.pos[d][i] = lim.wrap(d, st.predict_position(v.pos[d][i], v.vel[d][i]));
-      v.vel[d][i] = st.predict(v.vel[d][i], v.acc[d][i]);
+      if (forced) v.vel[d][i] = st.predict(v.vel[d][i], v.acc[d][i]);
     }
-    v.rho[i] = st.predict(v.rho[i], v.drho[i]);
+    if (forced) v.rho[i] = st.predict(v.rho[i], v.drho[i]);
   } else {
     v.rho[i] = boundary_density(st.predict(v.rho[i], v.drho[i]), float(lim.rho0));
     const std::uint16_t b = v.body[i];
@@ -499,19 +521,21 @@ __global__ void symplectic_correct(IntegratorView<D> v, StateLimits<D> lim, cons
   if (i >= nb) {
     double p[D];
     float u[D];
+    const std::uint8_t z = zone_at(v, i);
+    const bool forced = integrates_forces(z), parked = is_parked(z);
     for (int d = 0; d < D; ++d) {
-      u[d] = st.correct(v.vel_old[d][i], v.acc[d][i]);
-      p[d] = st.correct_position(v.pos_old[d][i], v.vel_old[d][i], u[d]);
+      u[d] = forced ? st.correct(v.vel_old[d][i], v.acc[d][i]) : v.vel_old[d][i];
+      p[d] = parked ? v.pos_old[d][i] : st.correct_position(v.pos_old[d][i], v.vel_old[d][i], u[d]);
     }
-    float r = st.correct(v.rho_old[i], v.drho[i]);
-    shift_state<D>(v, i, st.dt, p, u, r);
+    float r = forced ? st.correct(v.rho_old[i], v.drho[i]) : v.rho_old[i];
+    if (forced) shift_state<D>(v, i, st.dt, p, u, r);
     for (int d = 0; d < D; ++d) {
       p[d] = lim.wrap(d, p[d]);
       v.pos_new[d][i] = p[d];
       v.vel_new[d][i] = u[d];
     }
     v.rho_new[i] = r;
-    guard_check<D>(lim, i, p, u, r, phase_of(i, v.phase1_begin), rec);
+    if (!parked) guard_check<D>(lim, i, p, u, r, phase_of(i, v.phase1_begin), rec);
   } else {
     v.rho_new[i] = boundary_density(st.correct(v.rho_old[i], v.drho[i]), float(lim.rho0));
     const std::uint16_t b = v.body[i];
@@ -532,6 +556,7 @@ template <int D>
 struct VelocityView {
   const float* vel[D];
   const float* rho;
+  const std::uint8_t* zone;  // open boundaries: only the fluid between the planes counts; else null
 };
 
 template <int D>
@@ -542,6 +567,7 @@ __global__ void diagnostics_kernel(VelocityView<D> v, int nb, int phase1_begin, 
   double ke = 0, mom[3] = {0, 0, 0}, mass_sum = 0;
   float derr = 0.f;
   for (int i = nb + blockIdx.x * blockDim.x + threadIdx.x; i < n; i += gridDim.x * blockDim.x) {
+    if (v.zone && !integrates_forces(v.zone[i])) continue;
     const bool one = i >= phase1_begin;
     const double mass = one ? mass1 : mass0;
     double v2 = 0;

@@ -139,8 +139,14 @@ void compute_interactions(const ParticleStore<F::dim>& s, const std::vector<floa
                           const CellList<F::dim>& cells, const PairParams<F>& prm,
                           const std::array<float, F::dim>& gravity, Derivatives<F::dim>& out) {
   constexpr int D = F::dim;
-  const std::ptrdiff_t n = std::ptrdiff_t(s.size());
+  // Parked particles of an open-boundary run, [active, size), take no part: zero rates.
+  const std::ptrdiff_t n = std::ptrdiff_t(cells.active());
   out.resize(s.size(), F::laminar, F::shifting, F::surface_tension, F::sps);
+  for (std::size_t a = cells.active(); a < s.size(); ++a) {
+    for (int d = 0; d < D; ++d) out.acc[d][a] = 0.f;
+    out.drho[a] = 0.f;
+    out.visc_max[a] = 0.f;
+  }
   const float support2 = 4.f * prm.h * prm.h;
 
   const float* vx[D];

@@ -1,0 +1,187 @@
+// Open boundaries (physics/open_boundary.hpp): the zone rules, the outlet's prescribed pressure,
+// the buffers the scene builder makes, and the recycling that keeps a run's particle budget.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "../common/test_scenes.hpp"
+#include "sph/engine/pair_params.hpp"
+#include "sph/engine/particles.hpp"
+#include "sph/engine/run.hpp"
+#include "sph/physics/open_boundary.hpp"
+
+namespace {
+
+using sph::Zone;
+
+TEST(OpenBoundary, ZoneRules) {
+  const sph::OpenBoundaryPlanes ob{0.0, 1.0, 0.1};
+  // An inlet particle stays until it crosses the inlet plane, then becomes fluid and spawns.
+  EXPECT_EQ(sph::zone_after_step(ob, Zone::kInlet, -0.01).zone, Zone::kInlet);
+  EXPECT_FALSE(sph::zone_after_step(ob, Zone::kInlet, -0.01).spawn);
+  EXPECT_EQ(sph::zone_after_step(ob, Zone::kInlet, 0.0).zone, Zone::kFluid);
+  EXPECT_TRUE(sph::zone_after_step(ob, Zone::kInlet, 0.0).spawn);
+  // Fluid: into the outlet past x_out; parked if it drifts back under the inlet.
+  EXPECT_EQ(sph::zone_after_step(ob, Zone::kFluid, 0.5).zone, Zone::kFluid);
+  EXPECT_EQ(sph::zone_after_step(ob, Zone::kFluid, 1.0).zone, Zone::kOutlet);
+  EXPECT_EQ(sph::zone_after_step(ob, Zone::kFluid, -1e-6).zone, Zone::kParked);
+  // Outlet: parked past x_out + L.
+  EXPECT_EQ(sph::zone_after_step(ob, Zone::kOutlet, 1.09).zone, Zone::kOutlet);
+  EXPECT_EQ(sph::zone_after_step(ob, Zone::kOutlet, 1.1).zone, Zone::kParked);
+  for (Zone z : {Zone::kFluid, Zone::kOutlet, Zone::kParked}) EXPECT_FALSE(sph::zone_after_step(ob, z, 2.0).spawn);
+  // Mirror points lie inside the fluid.
+  EXPECT_DOUBLE_EQ(sph::mirror_x(ob, std::uint8_t(Zone::kInlet), -0.03), 0.03);
+  EXPECT_DOUBLE_EQ(sph::mirror_x(ob, std::uint8_t(Zone::kOutlet), 1.03), 0.97);
+  // Frame types round-trip through zones.
+  for (std::uint8_t z = 0; z < 4; ++z) EXPECT_EQ(sph::zone_of_type(sph::frame_type(true, z)), z);
+  EXPECT_EQ(sph::frame_type(false, 0), sph::kTypeBoundary);
+}
+
+TEST(OpenBoundary, OutletPressureIsTheInletLayersHydrostatic) {
+  const sph::SimulationConfig c = sph::test::open_channel_config(true);
+  const sph::OutletPressure o = sph::make_outlet_pressure(c);
+  ASSERT_EQ(o.bands, 2);
+  const double g = 9.81;
+  EXPECT_NEAR(o.at(0.01f), 0.0, 1e-6);
+  EXPECT_NEAR(o.at(0.0075f), 840 * g * 0.0025, 1e-3);                    // inside the oil
+  EXPECT_NEAR(o.at(0.0025f), 840 * g * 0.005 + 1000 * g * 0.0025, 1e-3);  // inside the water
+  EXPECT_NEAR(o.at(-1.f), 840 * g * 0.005 + 1000 * g * 0.005, 1e-3);      // below the bottom: the whole column
+  EXPECT_EQ(sph::make_outlet_pressure(sph::test::open_channel_config(false)).at(0.003f), 0.f);  // no gravity
+}
+
+TEST(OpenBoundary, SceneBuilderMakesBothBuffersAndTheSpares) {
+  for (bool two : {false, true}) {
+    const sph::SimulationConfig c = sph::test::open_channel_config(two);
+    const double h = c.coefh * std::sqrt(2.0) * c.dp;
+    const auto scene = sph::build_scene(c, h, sph::scene_sound_speeds(c));
+    const sph::OpenBoundaryPlanes pl = sph::open_boundary_planes(c, h);
+    EXPECT_NEAR(pl.length, 4 * c.dp, 1e-12);  // layers = ceil(2h/dp) = ceil(3.39) = 4
+    ASSERT_EQ(scene.zone.size(), scene.size());
+    std::map<int, std::size_t> count;
+    std::map<int, std::map<int, std::size_t>> by_phase;
+    for (std::size_t i = 0; i < scene.size(); ++i) {
+      if (scene.kind[i] != std::uint8_t(sph::ParticleKind::kFluid)) {
+        EXPECT_EQ(scene.zone[i], 0);
+        continue;
+      }
+      ++count[scene.zone[i]];
+      ++by_phase[scene.zone[i]][two ? scene.phase[i] : 0];
+      const double x = scene.pos[i][0];
+      switch (Zone(scene.zone[i])) {
+        case Zone::kFluid: EXPECT_TRUE(x > 0 && x < 0.02); break;
+        case Zone::kInlet:
+          EXPECT_TRUE(x > -pl.length && x < 0);
+          // Each band's velocity: water 0.1, oil 0.05 m/s.
+          EXPECT_DOUBLE_EQ(scene.vel[i][0], (!two || scene.pos[i][1] < 0.005) ? 0.1 : 0.05);
+          break;
+        case Zone::kOutlet: EXPECT_TRUE(x > 0.02 && x < 0.02 + pl.length); break;
+        default: break;
+      }
+    }
+    const std::size_t rows = 10, layers = std::size_t(std::lround(pl.length / c.dp));
+    EXPECT_EQ(count[0], 20 * rows);
+    EXPECT_EQ(count[1], layers * rows);
+    EXPECT_EQ(count[2], layers * rows);
+    EXPECT_EQ(count[3], 2 * layers * rows);  // spares: twice the inlet buffer (default)
+    if (two) {
+      EXPECT_EQ(by_phase[1][0], layers * 5);
+      EXPECT_EQ(by_phase[3][1], 2 * layers * 5);
+    }
+  }
+}
+
+TEST(OpenBoundary, SceneBuilderRefusesFluidOutsideTheDuctAndUncoveredInlets) {
+  sph::SimulationConfig c = sph::test::open_channel_config(false);
+  const double h = c.coefh * std::sqrt(2.0) * c.dp;
+  sph::SimulationConfig beyond = c;
+  beyond.fluid[0].box.max[0] = 0.025;
+  try {
+    sph::build_scene(beyond, h, sph::scene_sound_speeds(beyond));
+    FAIL() << "fluid past the outlet plane was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("outside the duct"), std::string::npos) << e.what();
+  }
+  sph::SimulationConfig gap = c;
+  gap.open_boundary.inlet[0].section.max[1] = 0.006;
+  try {
+    sph::build_scene(gap, h, sph::scene_sound_speeds(gap));
+    FAIL() << "an inlet section without a band was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("no band covers"), std::string::npos) << e.what();
+  }
+}
+
+// A run of many buffer lengths: particles enter, leave and come back; the budget stays fixed, the
+// mass between the planes stays within 3 % of its start, and no particle is lost or duplicated.
+TEST(OpenBoundary, RecyclingKeepsTheBudget) {
+  for (bool two : {false, true}) {
+    sph::SimulationConfig c = sph::test::open_channel_config(two);
+    c.end_time = 0.2;  // the inlet feeds 0.02 m: ten buffer lengths, the whole duct once
+    sph::RunOptions opt;
+    opt.device = sph::DeviceChoice::kCpu;
+    struct Frames : sph::RunObserver {
+      std::vector<sph::Frame> frames;
+      void on_frame(const sph::Frame& f) override { frames.push_back(f); }
+    } obs;
+    const sph::RunSummary s = sph::run_case(c, opt, &obs);
+    ASSERT_EQ(s.status, "completed") << (s.failure ? s.failure->message : "");
+    ASSERT_GE(obs.frames.size(), 2u);
+    const sph::Frame& last = obs.frames.back();
+    std::map<int, std::size_t> types;
+    std::set<std::uint32_t> ids(last.id.begin(), last.id.end());
+    EXPECT_EQ(ids.size(), last.n);  // no slot twice
+    for (std::size_t i = 0; i < last.n; ++i) ++types[last.kind[i]];
+    // The inlet buffer is whole again after every step: its count is the scene's (4 layers × 10 rows).
+    EXPECT_EQ(types[sph::kTypeInletBuffer], 40u);
+    // The inlet fed the duct: fluid that started as an inlet particle or a parked spare (slots
+    // 200 on; slots 0-199 are the starting fluid). Most of what entered mid-channel has left again
+    // (1.5 U there); the slow layers at the walls are still the starting fluid.
+    std::size_t recycled = 0;
+    for (std::size_t i = 0; i < last.n; ++i)
+      if (last.kind[i] == sph::kTypeFluid && last.id[i] >= 200) ++recycled;
+    EXPECT_GT(recycled, 40u) << "the inlet fed less than its own buffer";
+    EXPECT_NEAR(s.final_mass, s.initial_mass, 0.03 * s.initial_mass);
+    std::printf("[open] %s: %zu particles, %ld steps, fluid %zu, inlet %zu, outlet %zu, recycled %zu, mass %.4g -> %.4g\n",
+                two ? "two phases" : "one fluid", s.particles, s.steps, types[sph::kTypeFluid],
+                types[sph::kTypeInletBuffer], types[sph::kTypeOutletBuffer], recycled, s.initial_mass, s.final_mass);
+  }
+}
+
+TEST(OpenBoundary, RunStopsWhenTheOutletCannotRefillTheInlet) {
+  sph::SimulationConfig c = sph::test::open_channel_config(false);
+  c.open_boundary.inlet[0].velocity = 0.3;  // three times what leaves
+  c.open_boundary.spares = 1e-9;           // one spare
+  c.max_density_error = 0.9;               // let the inlet compress the duct
+  c.end_time = 0.2;
+  sph::RunOptions opt;
+  opt.device = sph::DeviceChoice::kCpu;
+  const sph::RunSummary s = sph::run_case(c, opt);
+  ASSERT_TRUE(s.failure.has_value());
+  EXPECT_EQ(s.failure->limit, "particle_budget") << s.failure->message;
+}
+
+// A checkpoint holds the zones: a restored solver goes on exactly as the original.
+TEST(OpenBoundary, CheckpointRestoresZones) {
+  const sph::SimulationConfig c = sph::test::open_channel_config(true);
+  const auto scene = sph::build_scene(c, c.coefh * std::sqrt(2.0) * c.dp, sph::scene_sound_speeds(c));
+  const sph::ResolvedParams prm = sph::resolve_params(c, scene);
+  auto a = sph::make_cpu_solver(c, prm, scene);
+  for (int k = 0; k < 200; ++k) ASSERT_FALSE(a->step(1e9).failure);
+  const sph::Checkpoint cp = a->checkpoint();
+  ASSERT_EQ(cp.zone.size(), cp.n);
+  auto b = sph::make_cpu_solver(c, prm, scene);
+  b->restore(cp);
+  for (int k = 0; k < 50; ++k) {
+    ASSERT_FALSE(a->step(1e9).failure);
+    ASSERT_FALSE(b->step(1e9).failure);
+  }
+  const sph::Frame fa = a->frame(), fb = b->frame();
+  ASSERT_EQ(fa.n, fb.n);
+  EXPECT_EQ(fa.id, fb.id);
+  EXPECT_EQ(fa.kind, fb.kind);
+  for (std::size_t i = 0; i < 3 * fa.n; ++i) ASSERT_NEAR(fa.pos[i], fb.pos[i], 1e-9);
+}
+
+}  // namespace
