@@ -3,7 +3,7 @@
 #   bench/gpu_carried_run.sh tests          the `gpu` tests (CPU against GPU)
 #   bench/gpu_carried_run.sh validation     the validation cases on the GPU (coarse, as in CI)
 #   bench/gpu_carried_run.sh ARGS_FILE      the benchmark lines of ARGS_FILE, as gpu_session.sh
-#                                           reads them ("case" lines skipped: sphctl is not packed)
+#                                           reads them ("case CASE --set ..." lines: sph_bench_case)
 # Several may follow each other in one call. Logs in $OUT.
 set -uo pipefail
 out="${OUT:-gpu-out}"; mkdir -p "$out"
@@ -26,8 +26,8 @@ for what in "${@:-bench/gpu_short.args}"; do
     *)
       while read -r line; do
         [ -z "$line" ] && continue
-        case "$line" in case\ *) continue ;; esac
         bin=sph_bench_dam_break
+        case "$line" in case\ *) bin=sph_bench_case; line="${line#case }" ;; esac
         case "$line" in two_phase*) bin=sph_bench_two_phase; line="${line#two_phase}" ;; esac
         timeout "${SPH_BENCH_TIMEOUT:-120}" "$bins/$bin" $line --device cuda 2>&1 | tail -n +2 | tee -a "$out/bench.log"
       done < "$what" ;;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Packs the GPU tests, the validation cases and the benchmarks built here (CUDA, sm_90) for the
+# Packs the GPU tests, the validation cases and the benchmarks (sph_bench_case runs any case file) built here (CUDA, sm_90) for the
 # device tool's `carry`, so a GPU session spends its minutes running, not building: stripped and
 # xz'd they are ~15 MB (the carry limit is 64 MiB). They need libcudart.so.13, libgomp,
 # libhdf5_serial.so.103 and libprotobuf.so.32 there (Ubuntu 24.04 has them); yaml-cpp is 0.8 there
@@ -8,12 +8,13 @@
 # On the GPU machine: bash bench/gpu_carried_run.sh (carry: ["build/gpu_bins.tar.xz"]).
 set -euo pipefail
 build="${1:-build/ci}"
-cmake --build "$build" --target sph_gpu_tests sph_validation_tests sph_bench_two_phase sph_bench_dam_break
+cmake --build "$build" --target sph_gpu_tests sph_validation_tests sph_bench_two_phase sph_bench_dam_break sph_bench_case
 tmp=$(mktemp -d)
 strip -o "$tmp/sph_gpu_tests" "$build/tests/gpu/sph_gpu_tests"
 strip -o "$tmp/sph_validation_tests" "$build/tests/validation/sph_validation_tests"
 strip -o "$tmp/sph_bench_two_phase" "$build/bench/sph_bench_two_phase"
 strip -o "$tmp/sph_bench_dam_break" "$build/bench/sph_bench_dam_break"
+strip -o "$tmp/sph_bench_case" "$build/bench/sph_bench_case"
 mkdir "$tmp/lib"
 cp -L "$(ldconfig -p | awk '/libyaml-cpp.so.0.7 / {print $NF; exit}')" "$tmp/lib/"
 tar cf - -C "$tmp" . | xz -T0 -6 > build/gpu_bins.tar.xz

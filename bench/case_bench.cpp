@@ -1,0 +1,51 @@
+// Throughput of any case file, particle-steps per second: the cases of cases/ (the Y-junction, the
+// duct fed through inlets) timed on a machine without sphctl's daemon client (the GPU machine has
+// no gRPC). Prints one line: case, particles, steps, simulated time, wall, particle-steps/s, device,
+// status, and the flow regime when the case measures it.
+//   sph_bench_case CASE.yaml [--set PATH=VALUE ...] [--device cpu|cuda|auto] [--out DIR]
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "sph/engine/run.hpp"
+#include "sph/spec/case_file.hpp"
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: sph_bench_case CASE.yaml [--set PATH=VALUE ...] [--device cpu|cuda|auto] [--out DIR]\n");
+    return 2;
+  }
+  try {
+    auto spec = sph::spec::load_case_file(argv[1]);
+    sph::RunOptions opt;
+    for (int i = 2; i < argc; ++i) {
+      const std::string a = argv[i];
+      if (a == "--set" && i + 1 < argc) {
+        const std::string kv = argv[++i];
+        const auto eq = kv.find('=');
+        if (eq == std::string::npos) throw std::invalid_argument("--set wants PATH=VALUE, got " + kv);
+        sph::spec::set_field(spec, kv.substr(0, eq), kv.substr(eq + 1));
+      } else if (a == "--device" && i + 1 < argc) {
+        const std::string d = argv[++i];
+        opt.device = d == "cpu" ? sph::DeviceChoice::kCpu : d == "cuda" ? sph::DeviceChoice::kCuda : sph::DeviceChoice::kAuto;
+      } else if (a == "--out" && i + 1 < argc) {
+        opt.out_dir = argv[++i];
+      } else {
+        throw std::invalid_argument("unknown argument " + a);
+      }
+    }
+    const sph::SimulationConfig cfg = sph::spec::to_config(spec);
+    const sph::RunSummary s = sph::run_case(cfg, opt);
+    std::printf("%-22s %10s %9s %9s %9s %12s %s\n", "case", "particles", "steps", "t_end_s", "wall_s",
+                "p_steps_s", "device / status / regime");
+    std::printf("%-22s %10zu %9ld %9.4g %9.4g %12.4g %s / %s / %s\n", cfg.name.c_str(), s.particles, s.steps, s.t_end,
+                s.wall_s, s.wall_s > 0 ? double(s.particles) * double(s.steps) / s.wall_s : 0.0, s.device.c_str(),
+                s.status.c_str(), s.regime.empty() ? "-" : s.regime.c_str());
+    if (s.failure) std::printf("  stopped by %s: %s\n", s.failure->limit.c_str(), s.failure->message.c_str());
+    return s.status == "completed" ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sph_bench_case: %s\n", e.what());
+    return 2;
+  }
+}
