@@ -4,7 +4,8 @@
 # that leave come back through the inlet, so the 0.3 m duct runs for as long as wanted with a
 # fixed budget (about 197,000 particles, the seed's Y-junction count, at dp 1.25e-4 m: a GPU case).
 # Velocities of the seed's case 1 (oil 0.085, water 0.16 m/s: smooth stratified); set
-# open_boundaries.inlet[k].velocity (and the blocks' start velocity) for the other pairs.
+# open_boundaries.inlet[k].velocity (and the blocks' start velocity) for the other pairs, and
+# raise the sound speeds to 10 × the fastest (12 m/s for case 3's 1 m/s water).
 # A quick look on a CPU (docs/ducts.md):
 #   sphctl run --local cases/duct_inlet_2d.yaml --set particle_spacing=5e-4 --set time.end_time=0.5
 name: duct_inlet_2d
@@ -14,11 +15,11 @@ smoothing: { kernel: KERNEL_WENDLAND_C2, coef_h: 1.2 }
 phases:
   - name: water
     density: 998
-    sound_speed: 12
+    sound_speed: 4              # m/s: ≥ 10 × the fastest inlet velocity (0.16) and ≥ 10 sqrt(g D) = 3.1
     viscosity: { artificial: { alpha: 0.01 } }
   - name: oil
     density: 840
-    sound_speed: 12
+    sound_speed: 4
     viscosity: { artificial: { alpha: 0.045 } }
 density_diffusion: { kind: DENSITY_DIFFUSION_FOURTAKAS, delta: 0.1 }
 shifting: { mode: SHIFTING_FULL }
@@ -41,6 +42,6 @@ open_boundaries:
   inlet:
     - { min: 0, max: 0.005, phase: 0, velocity: 0.16 }
     - { min: 0.005, max: 0.010, phase: 1, velocity: 0.085 }
-time: { end_time: 4.0, output_interval: 0.1, integrator: INTEGRATOR_SYMPLECTIC }
+time: { end_time: 4.0, output_interval: 0.1, integrator: INTEGRATOR_VERLET }
 stability: { max_density_error: 0.05 }
 flow_regime: { duct_bottom: 0, duct_top: 0.010 }

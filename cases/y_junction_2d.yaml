@@ -15,11 +15,13 @@ smoothing: { kernel: KERNEL_WENDLAND_C2, coef_h: 1.2 }
 phases:
   - name: water
     density: 998
-    sound_speed: 15             # m/s: ≥ 10 × the water piston's 1 m/s
+    # m/s: the 1 m/s water jet strikes the duct's floor and compresses it by about v/c0 (15 m/s
+    # gave 6.7 %, past the 5 % limit, at t = 0.093 s on the GPU); 25 m/s keeps it near 4 %.
+    sound_speed: 25
     viscosity: { artificial: { alpha: 0.01 } }
   - name: oil
     density: 840
-    sound_speed: 15
+    sound_speed: 25
     viscosity: { artificial: { alpha: 0.045 } }
 density_diffusion: { kind: DENSITY_DIFFUSION_FOURTAKAS, delta: 0.1 }
 shifting: { mode: SHIFTING_FULL }

@@ -358,7 +358,7 @@ std::vector<FieldError> validate(const v1::CaseSpec& c) {
     k.finite(p + ".inlet_x", ob.inlet_x());
     if (!(ob.outlet_x() > ob.inlet_x())) k.fail(p + ".outlet_x", num(ob.outlet_x()), "must exceed inlet_x = " + num(ob.inlet_x()));
     if (ob.layers() < 0 || ob.layers() > 20) k.range(p + ".layers", ob.layers(), 0, 20);
-    if (ob.spares() != 0) k.range(p + ".spares", ob.spares(), 0, 100, true);
+    if (ob.spares() != 0) k.range(p + ".spares", ob.spares(), 0, 1, true);
     if (ob.inlet_size() == 0) k.fail(p + ".inlet", "", "list at least one band {min, max, phase, velocity}");
     for (int i = 0; i < ob.inlet_size(); ++i) {
       const auto& b = ob.inlet(i);
@@ -609,7 +609,7 @@ SimulationConfig to_config(const v1::CaseSpec& c) {
     s.open_boundary.inlet_x = ob.inlet_x();
     s.open_boundary.outlet_x = ob.outlet_x();
     s.open_boundary.layers = ob.layers();
-    s.open_boundary.spares = ob.spares() > 0 ? ob.spares() : 2.0;
+    s.open_boundary.spares = ob.spares() > 0 ? ob.spares() : 0.05;
     const int vertical = s.dims - 1;  // y in 2D, z in 3D
     for (const auto& b : ob.inlet()) {
       InletBand band;

@@ -262,4 +262,33 @@ TEST(CaseFile, InclinationTurnsGravity) {
   EXPECT_TRUE(has_error(sph::spec::validate(s), "fluid_blocks[0].rotation"));
 }
 
+// open_boundaries: each bad field named; the shipped channel translates to planes and bands.
+TEST(CaseFile, OpenBoundariesAreCheckedAndTranslated) {
+  const auto path = std::string(SPH_CASES_DIR) + "/channel_inlet_2d.yaml";
+  auto good = sph::spec::load_case_file(path);
+  const auto cfg = sph::spec::to_config(good);
+  ASSERT_TRUE(cfg.open_boundary.enabled);
+  EXPECT_DOUBLE_EQ(cfg.open_boundary.outlet_x, 0.04);
+  ASSERT_EQ(cfg.open_boundary.inlet.size(), 1u);
+  EXPECT_DOUBLE_EQ(cfg.open_boundary.inlet[0].velocity, 0.1);
+  EXPECT_DOUBLE_EQ(cfg.open_boundary.inlet[0].section.max[1], 0.01);
+  EXPECT_DOUBLE_EQ(cfg.open_boundary.spares, 0.05);
+  auto bad = [&](const std::string& field, const std::string& value, const std::string& expect) {
+    auto c = sph::spec::load_case_file(path);
+    sph::spec::set_field(c, field, value);
+    const auto e = sph::spec::validate(c);
+    EXPECT_TRUE(has_error(e, expect)) << field << " = " << value << " should be refused at " << expect;
+  };
+  bad("open_boundaries.outlet_x", "-0.01", "open_boundaries.outlet_x");
+  bad("open_boundaries.layers", "40", "open_boundaries.layers");
+  bad("open_boundaries.spares", "3", "open_boundaries.spares");
+  bad("open_boundaries.inlet[0].velocity", "-0.1", "open_boundaries.inlet[0].velocity");
+  bad("open_boundaries.inlet[0].phase", "1", "open_boundaries.inlet[0].phase");
+  bad("open_boundaries.inlet[0].max", "-1", "open_boundaries.inlet[0].max");
+  bad("domain.periodic_x", "true", "domain.periodic_x");
+  bad("domain.box.max.x", "0.041", "domain.box.max.x");  // no room for the outlet buffer (2 mm)
+  bad("domain.box.min.x", "-0.001", "domain.box.min.x");
+  bad("open_boundaries.inlet_x", "nan", "open_boundaries.inlet_x");
+}
+
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "../common/test_scenes.hpp"
@@ -84,10 +85,10 @@ TEST(OpenBoundary, SceneBuilderMakesBothBuffersAndTheSpares) {
     EXPECT_EQ(count[0], 20 * rows);
     EXPECT_EQ(count[1], layers * rows);
     EXPECT_EQ(count[2], layers * rows);
-    EXPECT_EQ(count[3], 2 * layers * rows);  // spares: twice the inlet buffer (default)
+    EXPECT_EQ(count[3], layers * rows + 10);  // spares: the inlet buffer + 5 % of the duct (200 particles)
     if (two) {
       EXPECT_EQ(by_phase[1][0], layers * 5);
-      EXPECT_EQ(by_phase[3][1], 2 * layers * 5);
+      EXPECT_EQ(by_phase[3][1], layers * 5 + 5);
     }
   }
 }
@@ -149,17 +150,26 @@ TEST(OpenBoundary, RecyclingKeepsTheBudget) {
   }
 }
 
+// With its spares taken away (one parked particle left) and an inlet that feeds three times what
+// the duct lets out, the run must stop with particle_budget, not lose or invent particles.
 TEST(OpenBoundary, RunStopsWhenTheOutletCannotRefillTheInlet) {
   sph::SimulationConfig c = sph::test::open_channel_config(false);
-  c.open_boundary.inlet[0].velocity = 0.3;  // three times what leaves
-  c.open_boundary.spares = 1e-9;           // one spare
-  c.max_density_error = 0.9;               // let the inlet compress the duct
-  c.end_time = 0.2;
-  sph::RunOptions opt;
-  opt.device = sph::DeviceChoice::kCpu;
-  const sph::RunSummary s = sph::run_case(c, opt);
-  ASSERT_TRUE(s.failure.has_value());
-  EXPECT_EQ(s.failure->limit, "particle_budget") << s.failure->message;
+  c.open_boundary.inlet[0].velocity = 0.3;
+  c.max_density_error = 0.9;  // let the inlet compress the duct
+  sph::InitialParticles scene = sph::build_scene(c, c.coefh * std::sqrt(2.0) * c.dp, sph::scene_sound_speeds(c));
+  // The spares are the scene's last particles: keep one.
+  std::size_t keep = scene.size();
+  while (keep > 0 && scene.zone[keep - 1] == std::uint8_t(Zone::kParked)) --keep;
+  ++keep;
+  for (auto* v : {&scene.rho}) v->resize(keep);
+  scene.pos.resize(keep), scene.vel.resize(keep), scene.kind.resize(keep), scene.body.resize(keep), scene.zone.resize(keep);
+  const sph::ResolvedParams prm = sph::resolve_params(c, scene);
+  auto solver = sph::make_cpu_solver(c, prm, scene);
+  std::optional<sph::GuardFailure> failure;
+  for (int k = 0; k < 5000 && !failure; ++k) failure = solver->step(1e9).failure;
+  ASSERT_TRUE(failure.has_value()) << "5000 steps without running out";
+  EXPECT_EQ(failure->limit, "particle_budget") << failure->message;
+  EXPECT_NE(failure->message.find("open_boundaries.spares"), std::string::npos) << failure->message;
 }
 
 // A checkpoint holds the zones: a restored solver goes on exactly as the original.

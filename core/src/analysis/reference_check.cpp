@@ -393,7 +393,8 @@ class RayleighTaylorCheck final : public ReferenceCheck {
 // inlet bands) between walls H apart: far enough downstream the laminar profile is the developed
 // one, u(y) = 6 U s (H - s) / H², s = y - bottom (White, Viscous Fluid Flow, §3-3.2), whatever the
 // inlet's profile. Compared over [x_min, x_max]: the relative L2 error of u, the largest |v| / U,
-// and the mean u over U (the flux the outlet lets through, 1 when nothing leaks or piles up).
+// and the flux over U H (1 when nothing leaks or piles up): ∫ u dy from the mean u of each
+// layer dp thick, so particles bunched at a wall do not weigh more than their share of H.
 class DevelopedChannelCheck final : public ReferenceCheck {
  public:
   DevelopedChannelCheck(const SimulationConfig& c) {
@@ -401,6 +402,7 @@ class DevelopedChannelCheck final : public ReferenceCheck {
     if (!has_laminar_term(c.viscosity)) throw std::invalid_argument("reference.developed_channel needs viscosity.laminar");
     if (c.dims != 2) throw std::invalid_argument("reference.developed_channel is a 2D check");
     fluid_extent(c, 1, y0_, y1_);
+    dp_ = c.dp;
     double flux = 0;
     for (const auto& b : c.open_boundary.inlet) {
       const double lo = std::max(b.section.min[1], y0_), hi = std::min(b.section.max[1], y1_);
@@ -416,8 +418,11 @@ class DevelopedChannelCheck final : public ReferenceCheck {
   }
   void sample(const Frame& f) override {
     const double H = y1_ - y0_;
-    double num = 0, den = 0, vmax = 0, usum = 0;
+    double num = 0, den = 0, vmax = 0;
     std::size_t count = 0;
+    const int layers = std::max(1, int(std::lround(H / dp_)));
+    std::vector<double> layer_u(std::size_t(layers), 0.0);
+    std::vector<std::size_t> layer_n(std::size_t(layers), 0);
     for (std::size_t i = 0; i < f.n; ++i) {
       if (!fluid(f, i)) continue;
       const double x = f.pos[3 * i];
@@ -428,13 +433,18 @@ class DevelopedChannelCheck final : public ReferenceCheck {
       num += d * d;
       den += ue * ue;
       vmax = std::max(vmax, std::abs(double(f.vel[3 * i + 1])));
-      usum += f.vel[3 * i];
+      const auto k = std::size_t(std::min(layers - 1, int(s / H * layers)));
+      layer_u[k] += f.vel[3 * i];
+      ++layer_n[k];
       ++count;
     }
     if (count == 0) throw std::runtime_error("reference.developed_channel: no fluid particle in the compared stretch");
     l2_ = std::sqrt(num / den);
     v_ = vmax / u_;
-    flux_ = usum / double(count) / u_;
+    double flux = 0;
+    for (int k = 0; k < layers; ++k)
+      if (layer_n[std::size_t(k)] > 0) flux += layer_u[std::size_t(k)] / double(layer_n[std::size_t(k)]) * (H / layers);
+    flux_ = flux / (u_ * H);
     errs_[time_key("u_rel_l2", f.time)] = l2_;
     errs_[time_key("v_max_over_U", f.time)] = v_;
     errs_[time_key("mean_u_over_U", f.time)] = flux_;
@@ -448,7 +458,7 @@ class DevelopedChannelCheck final : public ReferenceCheck {
   }
 
  private:
-  double y0_ = 0, y1_ = 0, u_ = 0, x0_ = 0, x1_ = 0;
+  double y0_ = 0, y1_ = 0, u_ = 0, x0_ = 0, x1_ = 0, dp_ = 0;
   double l2_ = 0, v_ = 0, flux_ = 0;
   std::map<std::string, double> errs_;
 };

@@ -117,11 +117,12 @@ Spares add_open_boundary_buffers(const SimulationConfig& cfg, double h, const st
     return nullptr;
   };
   const auto fluid_kind = std::uint8_t(ParticleKind::kFluid);
-  std::vector<std::size_t> inlet_count(rho0.size(), 0);
+  std::vector<std::size_t> inlet_count(rho0.size(), 0), duct_count(rho0.size(), 0);
   std::vector<Vec3d> inlet_spot(rho0.size());
   for (std::size_t i = 0; i < n_fluid; ++i) {
     const Vec3d p = out.pos[i];
     const int phase = two ? out.phase[i] : 0;
+    ++duct_count[std::size_t(phase)];
     if (p[0] < pl.inlet_x + pl.length - eps) {
       const InletBand* b = band_of(p);
       if (!b)
@@ -137,7 +138,8 @@ Spares add_open_boundary_buffers(const SimulationConfig& cfg, double h, const st
     }
   }
   Spares sp{std::vector<std::size_t>(rho0.size()), inlet_spot};
-  for (std::size_t k = 0; k < rho0.size(); ++k) sp.count[k] = std::size_t(std::ceil(ob.spares * double(inlet_count[k])));
+  for (std::size_t k = 0; k < rho0.size(); ++k)
+    sp.count[k] = inlet_count[k] + std::size_t(std::ceil(ob.spares * double(duct_count[k])));
   return sp;
 }
 

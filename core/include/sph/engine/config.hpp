@@ -126,7 +126,9 @@ struct OpenBoundaryConfig {
   bool enabled = false;
   double inlet_x = 0, outlet_x = 0;  // m: the planes; fluid blocks fill the duct between them
   int layers = 0;                    // buffer depth in dp; 0: ceil(2h/dp)
-  double spares = 2;                 // parked particles per phase, as a multiple of its inlet buffer
+  // Parked particles per phase: its inlet buffer's count, plus this fraction of its particles
+  // between the planes (what a change of holdup moves in or out of the duct).
+  double spares = 0.05;
   std::vector<InletBand> inlet;      // covering every fluid lattice point of the inlet section
 };
 

@@ -408,6 +408,7 @@ class CudaSolver final : public Solver {
     v.state = state_.data();
     v.begin = begin_.data();
     v.phase1_begin = phase1_begin_;
+    v.zone = open() ? zone_.data() : nullptr;
     return v;
   }
   DerivView<D> deriv_view() {

@@ -51,6 +51,7 @@ struct StateView {
   const float4* state;
   const std::uint32_t* begin;  // species·stride + 1
   int phase1_begin;            // first index of phase 1 (n with one phase)
+  const std::uint8_t* zone;    // open boundaries: parked particles skip the passes; else null
 };
 
 template <int D>
@@ -253,6 +254,7 @@ __global__ void prepass(DeviceGrid<F::dim> g, StateView<F::dim> s, PairParams<F>
   constexpr int D = F::dim;
   const int a = nb + blockIdx.x * blockDim.x + threadIdx.x;
   if (a >= n) return;
+  if (s.zone && is_parked(s.zone[a])) return;
   int c[D];
   ParticleState<D> sa;
   for (int d = 0; d < D; ++d) {
@@ -296,6 +298,7 @@ __global__ void fluid_pass(DeviceGrid<F::dim> g, StateView<F::dim> s, PairParams
   constexpr int D = F::dim;
   const int a = nb + blockIdx.x * blockDim.x + threadIdx.x;
   if (a >= n) return;
+  if (s.zone && is_parked(s.zone[a])) return;  // its rates are never read (reduce_step, integrators)
   int c[D];
   ParticleState<D> sa;
   for (int d = 0; d < D; ++d) {
