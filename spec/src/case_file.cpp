@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -29,7 +30,16 @@ json scalar_to_json(const YAML::Node& n) {
   if (end && *end == '\0' && errno == 0) return i;
   errno = 0;
   const double d = std::strtod(s.c_str(), &end);
-  if (end && *end == '\0' && errno == 0) return d;
+  // Non-finite numbers travel as protobuf JSON's "NaN"/"Infinity" (JSON has no NaN: nlohmann
+  // would print null and the field would silently read 0), so validation refuses them by path.
+  if (end && *end == '\0' && errno == 0) {
+    if (std::isnan(d)) return "NaN";
+    if (std::isinf(d)) return d > 0 ? "Infinity" : "-Infinity";
+    return d;
+  }
+  if (s == ".nan" || s == ".NaN" || s == ".NAN") return "NaN";
+  if (s == ".inf" || s == ".Inf" || s == ".INF" || s == "+.inf" || s == "+.Inf" || s == "+.INF") return "Infinity";
+  if (s == "-.inf" || s == "-.Inf" || s == "-.INF") return "-Infinity";
   return s;
 }
 

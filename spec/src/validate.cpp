@@ -609,7 +609,7 @@ SimulationConfig to_config(const v1::CaseSpec& c) {
     s.open_boundary.inlet_x = ob.inlet_x();
     s.open_boundary.outlet_x = ob.outlet_x();
     s.open_boundary.layers = ob.layers();
-    s.open_boundary.spares = ob.spares() > 0 ? ob.spares() : 0.05;
+    s.open_boundary.spares = ob.spares() > 0 ? ob.spares() : 0.3;
     const int vertical = s.dims - 1;  // y in 2D, z in 3D
     for (const auto& b : ob.inlet()) {
       InletBand band;

@@ -272,12 +272,14 @@ TEST(CaseFile, OpenBoundariesAreCheckedAndTranslated) {
   ASSERT_EQ(cfg.open_boundary.inlet.size(), 1u);
   EXPECT_DOUBLE_EQ(cfg.open_boundary.inlet[0].velocity, 0.1);
   EXPECT_DOUBLE_EQ(cfg.open_boundary.inlet[0].section.max[1], 0.01);
-  EXPECT_DOUBLE_EQ(cfg.open_boundary.spares, 0.05);
+  EXPECT_DOUBLE_EQ(cfg.open_boundary.spares, 0.3);
   auto bad = [&](const std::string& field, const std::string& value, const std::string& expect) {
     auto c = sph::spec::load_case_file(path);
     sph::spec::set_field(c, field, value);
     const auto e = sph::spec::validate(c);
-    EXPECT_TRUE(has_error(e, expect)) << field << " = " << value << " should be refused at " << expect;
+    std::string got;
+    for (const auto& x : e) got += " [" + x.path + ": " + x.reason + "]";
+    EXPECT_TRUE(has_error(e, expect)) << field << " = " << value << " should be refused at " << expect << "; got" << got;
   };
   bad("open_boundaries.outlet_x", "-0.01", "open_boundaries.outlet_x");
   bad("open_boundaries.layers", "40", "open_boundaries.layers");
@@ -288,7 +290,8 @@ TEST(CaseFile, OpenBoundariesAreCheckedAndTranslated) {
   bad("domain.periodic_x", "true", "domain.periodic_x");
   bad("domain.box.max.x", "0.041", "domain.box.max.x");  // no room for the outlet buffer (2 mm)
   bad("domain.box.min.x", "-0.001", "domain.box.min.x");
-  bad("open_boundaries.inlet_x", "nan", "open_boundaries.inlet_x");
+  bad("open_boundaries.inlet_x", "nan", "open_boundaries.inlet_x");     // never read as 0
+  bad("open_boundaries.inlet[0].velocity", ".inf", "open_boundaries.inlet[0].velocity");
 }
 
 }  // namespace

@@ -147,5 +147,30 @@ TEST(FlowRegime, ADuctThatIsNotPeriodicKeepsItsEndsApart) {
   EXPECT_NEAR(m.slice_length * double(m.interface_height.size()), kL / 2, 1e-12);
 }
 
+// An open duct whose layer thickens downstream (the holdup still developing from the inlet): the
+// tilt is reported as the slope and taken off before the std, so a smooth layer stays smooth;
+// waves on the tilted layer still count. A periodic duct has no trend to remove.
+TEST(FlowRegime, AnOpenDuctsTiltIsASlopeNotAWave) {
+  DuctGeometry open = duct();
+  open.periodic_x = false;
+  const double slope = 0.02;  // 2 mm over the 0.1 m duct: 8 dp
+  const Frame tilted = draw([&](double x, double y) { return y < 0.4 * kD + slope * x ? 0 : 1; });
+  const auto m = measure_regime(tilted, open);
+  EXPECT_NEAR(m.interface_slope, slope, 0.05 * slope);
+  EXPECT_LT(m.interface_std, 0.5 * kDp);
+  EXPECT_EQ(classify_regime(m, open).regime, FlowRegime::kStratifiedSmooth) << classify_regime(m, open).reason;
+  const auto p = measure_regime(tilted, duct());
+  EXPECT_EQ(p.interface_slope, 0);
+  EXPECT_GT(p.interface_std, 2 * kDp) << "periodic: the tilt is a wave of the period's length";
+  const double A = 0.15 * kD, lambda = kL / 4;
+  const Frame wavy = draw([&](double x, double y) {
+    return y < 0.4 * kD + slope * x + A * std::sin(2 * kPi * x / lambda) ? 0 : 1;
+  });
+  const auto w = measure_regime(wavy, open);
+  EXPECT_NEAR(w.interface_wavelength, lambda, 1e-12);
+  EXPECT_NEAR(w.interface_std, A / std::sqrt(2.0), 0.5 * kDp);
+  EXPECT_EQ(classify_regime(w, open).regime, FlowRegime::kStratifiedWavy);
+}
+
 }  // namespace
 }  // namespace sph

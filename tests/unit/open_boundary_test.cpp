@@ -85,10 +85,10 @@ TEST(OpenBoundary, SceneBuilderMakesBothBuffersAndTheSpares) {
     EXPECT_EQ(count[0], 20 * rows);
     EXPECT_EQ(count[1], layers * rows);
     EXPECT_EQ(count[2], layers * rows);
-    EXPECT_EQ(count[3], layers * rows + 10);  // spares: the inlet buffer + 5 % of the duct (200 particles)
+    EXPECT_EQ(count[3], layers * rows + 60);  // spares: the inlet buffer + 30 % of the duct (200 particles)
     if (two) {
       EXPECT_EQ(by_phase[1][0], layers * 5);
-      EXPECT_EQ(by_phase[3][1], layers * 5 + 5);
+      EXPECT_EQ(by_phase[3][1], layers * 5 + 30);
     }
   }
 }

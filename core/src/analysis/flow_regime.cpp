@@ -104,8 +104,30 @@ RegimeMeasures measure_regime(const Frame& f, const DuctGeometry& duct) {
   for (double v : m.interface_height)
     if (std::isfinite(v)) h.push_back(v);
   m.interface_mean = std::accumulate(h.begin(), h.end(), 0.0) / double(h.size());
+  // An open duct's layers still developing from the inlet (a holdup that grows downstream) tilt
+  // the interface over the whole length: that slope is not a wave. Its least-squares line is
+  // taken off before the std and the wavelength (a periodic duct has no trend to remove).
+  std::vector<double> trend(std::size_t(slices), m.interface_mean);
+  if (!duct.periodic_x && h.size() >= 2) {
+    double sx = 0, sy = 0, sxx = 0, sxy = 0, cnt = 0;
+    for (int s = 0; s < slices; ++s) {
+      const double v = m.interface_height[std::size_t(s)];
+      if (!std::isfinite(v)) continue;
+      const double x = (s + 0.5) * L / slices;
+      sx += x, sy += v, sxx += x * x, sxy += x * v, cnt += 1;
+    }
+    const double den = cnt * sxx - sx * sx;
+    if (den > 0) {
+      m.interface_slope = (cnt * sxy - sx * sy) / den;
+      const double a = (sy - m.interface_slope * sx) / cnt;
+      for (int s = 0; s < slices; ++s) trend[std::size_t(s)] = a + m.interface_slope * (s + 0.5) * L / slices;
+    }
+  }
   double var = 0;
-  for (double v : h) var += (v - m.interface_mean) * (v - m.interface_mean);
+  for (int s = 0; s < slices; ++s) {
+    const double v = m.interface_height[std::size_t(s)];
+    if (std::isfinite(v)) var += (v - trend[std::size_t(s)]) * (v - trend[std::size_t(s)]);
+  }
   m.interface_std = std::sqrt(var / double(h.size()));
   // Dominant wavelength: the strongest Fourier mode of h(x) (slices without fluid left out).
   if (m.interface_std > 0.5 * dp && h.size() >= 4) {
@@ -115,7 +137,7 @@ RegimeMeasures measure_regime(const Frame& f, const DuctGeometry& duct) {
       std::complex<double> c = 0;
       for (int s = 0; s < slices; ++s) {
         const double v = m.interface_height[std::size_t(s)];
-        if (std::isfinite(v)) c += (v - m.interface_mean) * std::polar(1.0, -2 * kPi * k * s / slices);
+        if (std::isfinite(v)) c += (v - trend[std::size_t(s)]) * std::polar(1.0, -2 * kPi * k * s / slices);
       }
       if (std::norm(c) > best) best = std::norm(c), best_k = k;
     }

@@ -48,6 +48,7 @@ std::string summary_json(const RunSummary& s) {
     r["holdup_heavy"] = num(m.holdup_heavy);
     r["interface_mean_m"] = num(m.interface_mean);
     r["interface_std_m"] = num(m.interface_std);
+    r["interface_slope"] = num(m.interface_slope);
     r["interface_wavelength_m"] = num(m.interface_wavelength);
     r["regions"] = {m.regions[0], m.regions[1]};
     r["largest_region_share"] = {num(m.largest_share[0]), num(m.largest_share[1])};

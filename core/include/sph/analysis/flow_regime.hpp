@@ -31,7 +31,8 @@ struct RegimeMeasures {
   double slice_length = 0;           // m
   std::vector<double> interface_height;  // m above the bottom, one per slice
   double interface_mean = 0;         // m
-  double interface_std = 0;          // m
+  double interface_std = 0;          // m; an open duct's: about its linear trend (interface_slope)
+  double interface_slope = 0;        // m/m: an open (not periodic) duct's mean interface rise along x
   double interface_wavelength = 0;   // m; 0 when h(x) is flat (no mode above the noise)
   // Connected regions (particles closer than 1.5 dp): per phase, how many, and the share of the
   // phase's particles in its largest one.

@@ -128,7 +128,7 @@ struct OpenBoundaryConfig {
   int layers = 0;                    // buffer depth in dp; 0: ceil(2h/dp)
   // Parked particles per phase: its inlet buffer's count, plus this fraction of its particles
   // between the planes (what a change of holdup moves in or out of the duct).
-  double spares = 0.05;
+  double spares = 0.3;
   std::vector<InletBand> inlet;      // covering every fluid lattice point of the inlet section
 };
 
