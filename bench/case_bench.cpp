@@ -1,8 +1,11 @@
 // Throughput of any case file, particle-steps per second: the cases of cases/ (the Y-junction, the
 // duct fed through inlets) timed on a machine without sphctl's daemon client (the GPU machine has
 // no gRPC). Prints one line: case, particles, steps, simulated time, wall, particle-steps/s, device,
-// status, and the flow regime when the case measures it.
+// status, and the flow regime when the case measures it. A run stopped by the stability guard
+// also prints where: the offending particle and the five largest density errors of the last frame.
 //   sph_bench_case CASE.yaml [--set PATH=VALUE ...] [--device cpu|cuda|auto] [--out DIR]
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -36,13 +39,39 @@ int main(int argc, char** argv) {
       }
     }
     const sph::SimulationConfig cfg = sph::spec::to_config(spec);
-    const sph::RunSummary s = sph::run_case(cfg, opt);
+    struct LastFrame : sph::RunObserver {
+      sph::Frame f;
+      void on_frame(const sph::Frame& x) override { f = x; }
+    } last;
+    const sph::RunSummary s = sph::run_case(cfg, opt, &last);
     std::printf("%-22s %10s %9s %9s %9s %12s %s\n", "case", "particles", "steps", "t_end_s", "wall_s",
                 "p_steps_s", "device / status / regime");
     std::printf("%-22s %10zu %9ld %9.4g %9.4g %12.4g %s / %s / %s\n", cfg.name.c_str(), s.particles, s.steps, s.t_end,
                 s.wall_s, s.wall_s > 0 ? double(s.particles) * double(s.steps) / s.wall_s : 0.0, s.device.c_str(),
                 s.status.c_str(), s.regime.empty() ? "-" : s.regime.c_str());
-    if (s.failure) std::printf("  stopped by %s: %s\n", s.failure->limit.c_str(), s.failure->message.c_str());
+    if (s.failure) {
+      std::printf("  stopped by %s: %s\n", s.failure->limit.c_str(), s.failure->message.c_str());
+      const sph::Frame& f = last.f;
+      auto rho0 = [&](std::size_t i) {
+        return cfg.two_phase() && !f.phase.empty() ? cfg.phases[std::size_t(f.phase[i])].rho0 : cfg.rho0;
+      };
+      auto show = [&](const char* what, std::size_t i) {
+        std::printf("  %s: slot %u type %d phase %d at (%.5g, %.5g, %.5g) m, v (%.3g, %.3g, %.3g) m/s, rho/rho0 - 1 = %.4f\n",
+                    what, f.id.empty() ? unsigned(i) : f.id[i], f.kind[i], f.phase.empty() ? 0 : f.phase[i], f.pos[3 * i],
+                    f.pos[3 * i + 1], f.pos[3 * i + 2], f.vel[3 * i], f.vel[3 * i + 1], f.vel[3 * i + 2],
+                    f.rho[i] / rho0(i) - 1);
+      };
+      for (std::size_t i = 0; i < f.n; ++i)
+        if ((f.id.empty() ? long(i) : long(f.id[i])) == s.failure->particle) show("offending particle (last frame)", i);
+      std::vector<std::size_t> order;
+      for (std::size_t i = 0; i < f.n; ++i)
+        if (f.kind[i] == 1) order.push_back(i);
+      const std::size_t top = std::min<std::size_t>(5, order.size());
+      std::partial_sort(order.begin(), order.begin() + long(top), order.end(), [&](std::size_t a, std::size_t b) {
+        return std::abs(f.rho[a] / rho0(a) - 1) > std::abs(f.rho[b] / rho0(b) - 1);
+      });
+      for (std::size_t k = 0; k < top; ++k) show("largest density error", order[k]);
+    }
     return s.status == "completed" ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sph_bench_case: %s\n", e.what());

@@ -309,11 +309,10 @@ RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObser
     }
   }
 
-  // The last good state is always the last frame (a failed step was never applied).
-  if (writer && (s.status != "completed" || writer->frames() == 0 ||
-                 solver->time() < cfg.end_time * (1 - 1e-12))) {
-    emit_frame(solver->frame());
-  }
+  // The last good state is always the last frame (a failed step was never applied); an observer
+  // without a writer gets it too when the run failed, so it can see where.
+  const bool short_of_end = s.status != "completed" || solver->time() < cfg.end_time * (1 - 1e-12);
+  if (writer ? (short_of_end || writer->frames() == 0) : (obs && s.status == "failed")) emit_frame(solver->frame());
   write_cp();
   const Diagnostics dg = solver->diagnostics();
   max_rho_err = std::max(max_rho_err, dg.max_density_error);
