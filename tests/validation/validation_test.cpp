@@ -230,7 +230,8 @@ TEST(Validation, DuctInterfaceAgainstTheKelvinHelmholtzThreshold) {
 // u = 6 U s (H - s)/H², and the flux U H must pass whole. dp 5e-4 m (20 layers), 0.6 s (1.5
 // flow-through times). Measured, CPU (and the GPU within 1e-3): u_rel_l2 0.016 at 0.3 s and
 // 0.038 at 0.6 s; flux over U H 1.004 and 0.969; max |v| / U 0.045 and 0.107 (the disordered
-// lattice near the walls). The flux's 3 % fall by 0.6 s is not understood yet (docs/ducts.md).
+// lattice near the walls). The flux swings between 0.97 and 1.03 U H in every section together,
+// a slow oscillation of the whole column (docs/ducts.md): 0.6 s falls in a trough.
 TEST(Validation, ChannelInletDevelopsTheLaminarProfile) {
   SKIP_IF_NO_DEVICE();
   const sph::RunSummary s = run_case_file("channel_inlet_2d.yaml", {});
