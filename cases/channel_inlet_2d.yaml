@@ -1,8 +1,9 @@
 # A 2D channel fed through an inlet and drained through an outlet (open_boundaries; docs/ducts.md):
-# plates H = 10 mm apart, 40 mm long, water-like fluid with ν = 1e-4 m²/s entering as a plug at
-# U = 0.1 m/s (Re = U H / ν = 10). Downstream of the entrance length (≈ 0.5 H here) the flow is
-# the developed laminar profile u = 6 U s (H - s) / H², compared over the last half of the duct.
-# The particles leaving the outlet come back through the inlet: the budget stays constant.
+# plates H = 10 mm apart, 40 mm long, water-like fluid with ν = 1e-4 m²/s entering with the
+# laminar profile of mean U = 0.1 m/s (Re = U H / ν = 10), which the duct must carry unchanged to
+# the outlet: u = 6 U s (H - s) / H², compared over the second half, with the flux U H. The
+# particles leaving the outlet come back through the inlet: the budget stays constant.
+# For the entrance flow of a plug: --set open_boundaries.inlet[0].profile=INLET_PROFILE_UNIFORM.
 name: channel_inlet_2d
 dimensions: 2
 particle_spacing: 5.0e-4
@@ -11,6 +12,7 @@ fluid:
   density: 1000
   sound_speed: 3                # m/s: 20 × the peak velocity (0.15 m/s)
   viscosity: { laminar: { kinematic_viscosity: 1.0e-4 } }
+density_diffusion: { kind: DENSITY_DIFFUSION_FOURTAKAS, delta: 0.1 }
 fluid_blocks:
   - box: { min: { x: 0, y: 0 }, max: { x: 0.04, y: 0.01 } }
     velocity: { x: 0.1 }
@@ -23,6 +25,6 @@ open_boundaries:
   inlet_x: 0
   outlet_x: 0.04
   inlet:
-    - { min: 0, max: 0.01, phase: 0, velocity: 0.1 }
+    - { min: 0, max: 0.01, phase: 0, velocity: 0.1, profile: INLET_PROFILE_LAMINAR }
 time: { end_time: 0.6, output_interval: 0.05, integrator: INTEGRATOR_SYMPLECTIC }
 reference: { developed_channel: { sample_times: [0.3, 0.6], x_min: 0.02, x_max: 0.036 } }

@@ -623,6 +623,7 @@ SimulationConfig to_config(const v1::CaseSpec& c) {
       }
       band.phase = b.phase();
       band.velocity = b.velocity();
+      band.laminar_profile = b.profile() == v1::INLET_PROFILE_LAMINAR;
       s.open_boundary.inlet.push_back(band);
     }
   }

@@ -225,22 +225,20 @@ TEST(Validation, DuctInterfaceAgainstTheKelvinHelmholtzThreshold) {
   EXPECT_NE(unstable.regime, "stratified_smooth") << unstable.regime_reason;
 }
 
-// A channel fed through an inlet as a plug at U = 0.1 m/s (Re = 10) and drained through an outlet
-// (open_boundaries): downstream of the entrance the profile must be the developed laminar one,
-// u = 6 U s (H - s)/H², and the flux U H must pass whole. dp 5e-4 m (20 layers), 0.6 s (1.5
-// flow-through times). Measured, CPU (and the GPU within 1e-3): u_rel_l2 0.016 at 0.3 s and
-// 0.038 at 0.6 s; flux over U H 1.004 and 0.969; max |v| / U 0.045 and 0.107 (the disordered
-// lattice near the walls). The flux swings between 0.97 and 1.03 U H in every section together,
-// a slow oscillation of the whole column (docs/ducts.md): 0.6 s falls in a trough.
-TEST(Validation, ChannelInletDevelopsTheLaminarProfile) {
+// A channel fed through an inlet with the laminar profile of mean U = 0.1 m/s (Re = 10) and
+// drained through an outlet (open_boundaries): the duct must carry the developed profile
+// u = 6 U s (H - s)/H² to the outlet and pass the flux U H whole. dp 5e-4 m (20 layers), 0.6 s
+// (1.5 flow-through times), Fourtakas δ. Measured (CPU): u_rel_l2 0.0082 at 0.3 s and 0.0089 at
+// 0.6 s; flux over U H 1.0038 and 1.0000; max |v| / U 0.031 and 0.047.
+TEST(Validation, ChannelInletCarriesTheLaminarProfile) {
   SKIP_IF_NO_DEVICE();
   const sph::RunSummary s = run_case_file("channel_inlet_2d.yaml", {});
   ASSERT_EQ(s.status, "completed");
-  EXPECT_LT(err(s, "u_rel_l2_t0.3"), 0.023);
-  EXPECT_LT(err(s, "u_rel_l2_t0.6"), 0.053);
-  EXPECT_NEAR(err(s, "mean_u_over_U_t0.3"), 1.0, 0.01);
-  EXPECT_NEAR(err(s, "mean_u_over_U_t0.6"), 1.0, 0.045);
-  EXPECT_LT(err(s, "v_max_over_U"), 0.16);
+  EXPECT_LT(err(s, "u_rel_l2_t0.3"), 0.012);
+  EXPECT_LT(err(s, "u_rel_l2_t0.6"), 0.013);
+  EXPECT_NEAR(err(s, "mean_u_over_U_t0.3"), 1.0, 0.008);
+  EXPECT_NEAR(err(s, "mean_u_over_U_t0.6"), 1.0, 0.008);
+  EXPECT_LT(err(s, "v_max_over_U"), 0.07);
 }
 
 // The seed's duct fed through inlets (cases/duct_inlet_2d.yaml, case 1: water 0.16, oil 0.085

@@ -118,6 +118,7 @@ Spares add_open_boundary_buffers(const SimulationConfig& cfg, double h, const st
   };
   const auto fluid_kind = std::uint8_t(ParticleKind::kFluid);
   std::vector<std::size_t> inlet_count(rho0.size(), 0), duct_count(rho0.size(), 0);
+  std::vector<std::vector<std::size_t>> band_points(ob.inlet.size());
   std::vector<Vec3d> inlet_spot(rho0.size());
   for (std::size_t i = 0; i < n_fluid; ++i) {
     const Vec3d p = out.pos[i];
@@ -130,12 +131,29 @@ Spares add_open_boundary_buffers(const SimulationConfig& cfg, double h, const st
                                     std::to_string(p[1]) + ", " + std::to_string(p[2]) + ") m, where the duct holds fluid");
       const double rho = b->phase == phase ? out.rho[i] : rho0[std::size_t(b->phase)];
       const Vec3d q{p[0] - pl.length, p[1], p[2]};
-      add(q, Vec3d{b->velocity, 0, 0}, rho, fluid_kind, 0, b->phase, Zone::kInlet);
+      // A laminar band's shape here; scaled to the band's mean below, once all its points are in.
+      double shape = 1;
+      if (b->laminar_profile) {
+        const int v = dims - 1;
+        const double lo = b->section.min[std::size_t(v)], hi = b->section.max[std::size_t(v)];
+        shape = 6 * (p[std::size_t(v)] - lo) * (hi - p[std::size_t(v)]) / ((hi - lo) * (hi - lo));
+      }
+      add(q, Vec3d{b->velocity * shape, 0, 0}, rho, fluid_kind, 0, b->phase, Zone::kInlet);
+      band_points[std::size_t(b - ob.inlet.data())].push_back(out.size() - 1);
       if (inlet_count[std::size_t(b->phase)]++ == 0) inlet_spot[std::size_t(b->phase)] = q;
     }
     if (p[0] >= pl.outlet_x - pl.length - eps) {
       add(Vec3d{p[0] + pl.length, p[1], p[2]}, out.vel[i], out.rho[i], fluid_kind, 0, phase, Zone::kOutlet);
     }
+  }
+  // A laminar band's velocities scaled so that their lattice mean is the band's velocity: the
+  // inlet then feeds exactly ρ·velocity·height.
+  for (std::size_t k = 0; k < ob.inlet.size(); ++k) {
+    if (!ob.inlet[k].laminar_profile || band_points[k].empty()) continue;
+    double sum = 0;
+    for (std::size_t j : band_points[k]) sum += out.vel[j][0];
+    const double scale = ob.inlet[k].velocity * double(band_points[k].size()) / sum;
+    for (std::size_t j : band_points[k]) out.vel[j][0] *= scale;
   }
   Spares sp{std::vector<std::size_t>(rho0.size()), inlet_spot};
   for (std::size_t k = 0; k < rho0.size(); ++k)

@@ -118,7 +118,10 @@ struct ShiftingConfig {
 struct InletBand {
   Box section;          // m: the band across the duct (y, and z in 3D); its x is ignored
   int phase = 0;        // index into SimulationConfig::phases (0 for one fluid)
-  double velocity = 0;  // m/s along +x, > 0
+  double velocity = 0;  // m/s along +x, > 0: the band's mean
+  // Laminar: u ∝ s (b − s) across the band (b its height, s from its lower edge), zero at both
+  // edges, for a band from wall to wall; its lattice mean is `velocity`. Else uniform.
+  bool laminar_profile = false;
 };
 
 // Inlet and outlet buffers of a duct along x (physics/open_boundary.hpp). Off unless enabled.
