@@ -93,6 +93,30 @@ TEST(OpenBoundary, SceneBuilderMakesBothBuffersAndTheSpares) {
   }
 }
 
+// A laminar band: u ∝ s (b − s) across it, its lattice mean exactly the band's velocity (so the
+// inlet feeds ρ U H), slowest at the walls, fastest mid-band.
+TEST(OpenBoundary, LaminarInletProfileKeepsTheBandsMean) {
+  sph::SimulationConfig c = sph::test::open_channel_config(false);
+  c.open_boundary.inlet[0].laminar_profile = true;
+  const auto scene = sph::build_scene(c, c.coefh * std::sqrt(2.0) * c.dp, sph::scene_sound_speeds(c));
+  double sum = 0, lo = 1e9, hi = 0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < scene.size(); ++i) {
+    if (scene.kind[i] != std::uint8_t(sph::ParticleKind::kFluid) || scene.zone[i] != std::uint8_t(Zone::kInlet)) continue;
+    sum += scene.vel[i][0];
+    lo = std::min(lo, scene.vel[i][0]);
+    hi = std::max(hi, scene.vel[i][0]);
+    ++n;
+    const double s = scene.pos[i][1] / 0.01;
+    // Over N = 10 mid-layer points the mean of 6 s (1 − s) is 1 + 1/(2N²): the scale takes it off.
+    EXPECT_NEAR(scene.vel[i][0] / (6 * s * (1 - s)), 0.1 / (1 + 1.0 / 200), 1e-9);
+  }
+  ASSERT_EQ(n, 40u);
+  EXPECT_NEAR(sum / double(n), 0.1, 1e-12);
+  EXPECT_LT(lo, 0.03);   // the rows next to the walls (s = dp/2: 0.028 m/s)
+  EXPECT_GT(hi, 0.145);  // the middle rows, near 1.5 U
+}
+
 TEST(OpenBoundary, SceneBuilderRefusesFluidOutsideTheDuctAndUncoveredInlets) {
   sph::SimulationConfig c = sph::test::open_channel_config(false);
   const double h = c.coefh * std::sqrt(2.0) * c.dp;
