@@ -7,6 +7,7 @@
 
 #include <google/protobuf/descriptor.h>
 
+#include "sph/scene/scene_builder.hpp"
 #include "sph/spec/case_file.hpp"
 
 namespace sph::spec {
@@ -377,7 +378,7 @@ std::vector<FieldError> validate(const v1::CaseSpec& c) {
     if (dom.has_box() && dp > 0 && ob.outlet_x() > ob.inlet_x()) {
       const double coefh = c.smoothing().coef_h() > 0 ? c.smoothing().coef_h() : 1.0;
       const double h = coefh * std::sqrt(double(ndim)) * dp;
-      const int layers = ob.layers() > 0 ? ob.layers() : int(std::ceil(2 * h / dp - 1e-9));
+      const int layers = ob.layers() > 0 ? ob.layers() : sph::default_wall_layers(h, dp);
       const double L = layers * dp;
       if (dom.box().min().x() > ob.inlet_x() - L)
         k.fail("domain.box.min.x", num(dom.box().min().x()),

@@ -35,8 +35,11 @@ TEST(OpenBoundary, ZoneRules) {
   // Mirror points lie inside the fluid.
   EXPECT_DOUBLE_EQ(sph::mirror_x(ob, std::uint8_t(Zone::kInlet), -0.03), 0.03);
   EXPECT_DOUBLE_EQ(sph::mirror_x(ob, std::uint8_t(Zone::kOutlet), 1.03), 0.97);
-  // Frame types round-trip through zones.
-  for (std::uint8_t z = 0; z < 4; ++z) EXPECT_EQ(sph::zone_of_type(sph::frame_type(true, z)), z);
+  // Frame types: each zone its own, boundary apart.
+  EXPECT_EQ(sph::frame_type(true, std::uint8_t(Zone::kFluid)), sph::kTypeFluid);
+  EXPECT_EQ(sph::frame_type(true, std::uint8_t(Zone::kInlet)), sph::kTypeInletBuffer);
+  EXPECT_EQ(sph::frame_type(true, std::uint8_t(Zone::kOutlet)), sph::kTypeOutletBuffer);
+  EXPECT_EQ(sph::frame_type(true, std::uint8_t(Zone::kParked)), sph::kTypeParked);
   EXPECT_EQ(sph::frame_type(false, 0), sph::kTypeBoundary);
 }
 

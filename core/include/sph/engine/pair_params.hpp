@@ -138,6 +138,28 @@ SPH_HD float fluid_mass(const PairParams<F>& p, int phase) {
   else return p.mass;
 }
 
+// One fluid neighbour b of a buffer particle's mirror point, r² from it, into the Shepard sums.
+template <class F>
+SPH_HD void add_mirror_neighbour(const PairParams<F>& p, const TaitEos& eos, float r2, float rho_b, int phase_b,
+                                 const Vec<F::dim>& v_b, MirrorSums<F::dim>& ms) {
+  ms.add(p.kernel.value(sqrtf(r2)), fluid_mass(p, phase_b) / rho_b, buffer_pressure(p, eos, rho_b, phase_b), v_b);
+}
+
+// A buffer particle's new state from its mirror sums (open_boundary.hpp): an inlet particle takes
+// the extrapolated pressure, an outlet particle the extrapolated velocity and the prescribed
+// pressure at its height y. `vel` is left as it is for an inlet particle.
+template <class F>
+SPH_HD void buffer_state(const PairParams<F>& p, const TaitEos& eos, const OutletPressure& outlet,
+                         const MirrorSums<F::dim>& ms, std::uint8_t zone, int phase, float y, Vec<F::dim>& vel,
+                         float& rho) {
+  if (zone == std::uint8_t(Zone::kInlet)) {
+    rho = buffer_density(p, eos, ms.p / ms.w, phase);
+  } else {
+    for (int d = 0; d < F::dim; ++d) vel[d] = ms.v[d] / ms.w;
+    rho = buffer_density(p, eos, outlet.at(y), phase);
+  }
+}
+
 // The outlet's prescribed pressure from the inlet bands (open_boundary.hpp).
 inline OutletPressure make_outlet_pressure(const SimulationConfig& cfg) {
   OutletPressure o;

@@ -20,6 +20,7 @@
 // - Buffer particles are moved by their velocity only; their density is set, not integrated.
 // - Fluid that drifts back upstream of x_in (under the inlet buffer) is parked too: it would
 //   overlap the inlet lattice.
+#include <cstddef>
 #include <cstdint>
 
 #include "sph/physics/qualifiers.hpp"
@@ -96,6 +97,21 @@ struct MirrorSums {
   SPH_HD bool enough() const { return w > 0.1f; }
 };
 
+// The inlet's new particle in slot j: a copy of inlet particle i, which has just entered the
+// domain, L upstream (the same row, velocity and density). `pos`, `vel`, ... are each backend's
+// arrays per axis (std::vector or device pointers), indexed [d][slot].
+template <int D, class Pos, class Vel, class Rho, class Zones>
+SPH_HD void spawn_inlet_particle(Pos& pos, Vel& vel, Vel& vel_old, Rho& rho, Rho& rho_old, Zones& zone, std::size_t i,
+                                 std::size_t j, double length) {
+  for (int d = 0; d < D; ++d) {
+    pos[d][j] = pos[d][i];
+    vel[d][j] = vel_old[d][j] = vel[d][i];
+  }
+  pos[0][j] -= length;
+  rho[j] = rho_old[j] = rho[i];
+  zone[j] = std::uint8_t(Zone::kInlet);
+}
+
 // The mirror point of a buffer particle at x (inlet: about x_in, outlet: about x_out).
 SPH_HD double mirror_x(const OpenBoundaryPlanes& ob, std::uint8_t zone, double x) {
   return zone == std::uint8_t(Zone::kInlet) ? 2 * ob.inlet_x - x : 2 * ob.outlet_x - x;
@@ -118,10 +134,6 @@ enum FrameType : std::int32_t {
 SPH_HD std::int32_t frame_type(bool fluid, std::uint8_t zone) {
   if (!fluid) return kTypeBoundary;
   return zone == std::uint8_t(Zone::kFluid) ? kTypeFluid : std::int32_t(kTypeFluid + zone);
-}
-// The zone of a fluid particle from its frame or checkpoint type.
-SPH_HD std::uint8_t zone_of_type(std::int32_t type) {
-  return type <= kTypeFluid ? std::uint8_t(Zone::kFluid) : std::uint8_t(type - kTypeFluid);
 }
 
 }  // namespace sph

@@ -447,7 +447,8 @@ class CpuSolver final : public Solver {
   // interactions' O(n · neighbours).
   std::optional<GuardFailure> open_boundary_pass() {
     const std::size_t n = s_.size(), active = cells_.active();
-    std::array<std::vector<std::uint32_t>, kMaxPhases> free;
+    auto& free = free_slots_;
+    for (auto& f : free) f.clear();
     for (std::size_t j = active; j < n; ++j) free[phase_of(j)].push_back(std::uint32_t(j));
     // Taken by slot, whatever the sort did: a run restored from a checkpoint recycles the same slots.
     for (auto& f : free) std::sort(f.begin(), f.end(), [&](std::uint32_t a, std::uint32_t b) { return s_.id[a] < s_.id[b]; });
@@ -463,14 +464,8 @@ class CpuSolver final : public Solver {
         if (!failure) failure = guard::particle_budget(ph, free[ph].size());
         continue;
       }
-      const std::uint32_t j = free[ph][used[ph]++];
-      for (int d = 0; d < D; ++d) {
-        s_.pos[d][j] = s_.pos[d][i];
-        s_.vel[d][j] = s_.vel_old[d][j] = s_.vel[d][i];
-      }
-      s_.pos[0][j] -= planes_.length;
-      s_.rho[j] = s_.rho_old[j] = s_.rho[i];
-      s_.zone[j] = std::uint8_t(Zone::kInlet);
+      spawn_inlet_particle<D>(s_.pos, s_.vel, s_.vel_old, s_.rho, s_.rho_old, s_.zone, i, free[ph][used[ph]++],
+                              planes_.length);
     }
     return failure;
   }
@@ -507,19 +502,14 @@ class CpuSolver final : public Solver {
           if (r2 >= support2) continue;
           Vec<D> v;
           for (int d = 0; d < D; ++d) v[d] = s_.vel[d][b];
-          const int pb = phase_of(b);
-          ms.add(pair_.kernel.value(std::sqrt(r2)), fluid_mass(pair_, pb) / s_.rho[b],
-                 buffer_pressure(pair_, eos_, s_.rho[b], pb), v);
+          add_mirror_neighbour(pair_, eos_, r2, s_.rho[b], phase_of(b), v, ms);
         }
       });
       if (!ms.enough()) continue;
-      const int ph = phase_of(std::size_t(i));
-      if (z == std::uint8_t(Zone::kInlet)) {
-        s_.rho[i] = buffer_density(pair_, eos_, ms.p / ms.w, ph);
-      } else {
-        for (int d = 0; d < D; ++d) s_.vel[d][i] = ms.v[d] / ms.w;
-        s_.rho[i] = buffer_density(pair_, eos_, outlet_.at(float(s_.pos[D - 1][i])), ph);
-      }
+      Vec<D> v;
+      for (int d = 0; d < D; ++d) v[d] = s_.vel[d][i];
+      buffer_state(pair_, eos_, outlet_, ms, z, phase_of(std::size_t(i)), float(s_.pos[D - 1][i]), v, s_.rho[i]);
+      for (int d = 0; d < D; ++d) s_.vel[d][i] = v[d];
     }
   }
 
@@ -541,6 +531,7 @@ class CpuSolver final : public Solver {
   StateLimits<D> limits_{};
   OpenBoundaryPlanes planes_{};
   OutletPressure outlet_{};
+  std::array<std::vector<std::uint32_t>, kMaxPhases> free_slots_;  // open_boundary_pass's scratch
   double nu_max_ = 0;
   double t_ = 0;
   long steps_ = 0;

@@ -462,7 +462,6 @@ class CudaSolver final : public Solver {
       v.pos[d] = pos_[d].data();
       v.vel[d] = vel_[d].data();
       v.vel_old[d] = vel_old_[d].data();
-      v.cell[d] = cell_[d].data();
     }
     v.rho = rho_.data();
     v.rho_old = rho_old_.data();

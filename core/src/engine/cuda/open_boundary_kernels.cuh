@@ -15,7 +15,6 @@ struct BufferView {
   float* rho;
   float* rho_old;
   std::uint8_t* zone;
-  const int* cell[D];
   const float4* near;   // offsets and pressure, as the pairs read them
   const float4* state;  // velocity and density
   const std::uint32_t* begin;
@@ -53,20 +52,15 @@ __global__ void extrapolate_buffers(DeviceGrid<F::dim> g, BufferView<F::dim> v, 
         const float r2 = separation<D>(oa, shift, v.near[b], r);
         if (r2 >= support2) continue;
         const float4 st = v.state[b];
-        const int pb = species - 1;
-        ms.add(prm.kernel.value(sqrtf(r2)), fluid_mass(prm, pb) / st.w, buffer_pressure(prm, eos, st.w, pb),
-               first_components<D>(st));
+        add_mirror_neighbour(prm, eos, r2, st.w, species - 1, first_components<D>(st), ms);
       }
     }
   });
   if (!ms.enough()) return;
-  const int ph = phase_of(i, v.phase1_begin);
-  if (z == std::uint8_t(Zone::kInlet)) {
-    v.rho[i] = buffer_density(prm, eos, ms.p / ms.w, ph);
-  } else {
-    for (int d = 0; d < D; ++d) v.vel[d][i] = ms.v[d] / ms.w;
-    v.rho[i] = buffer_density(prm, eos, outlet.at(float(v.pos[D - 1][i])), ph);
-  }
+  Vec<D> vel;
+  for (int d = 0; d < D; ++d) vel[d] = v.vel[d][i];
+  buffer_state(prm, eos, outlet, ms, z, phase_of(i, v.phase1_begin), float(v.pos[D - 1][i]), vel, v.rho[i]);
+  for (int d = 0; d < D; ++d) v.vel[d][i] = vel[d];
 }
 
 // After a step: each active fluid particle's zone change; for each inlet particle that entered
@@ -94,14 +88,8 @@ __global__ void open_boundary_pass(BufferView<F::dim> v, OpenBoundaryPlanes plan
     }
     return;
   }
-  const int j = int(parked0 + k);
-  for (int d = 0; d < D; ++d) {
-    v.pos[d][j] = v.pos[d][i];
-    v.vel[d][j] = v.vel_old[d][j] = v.vel[d][i];
-  }
-  v.pos[0][j] -= planes.length;
-  v.rho[j] = v.rho_old[j] = v.rho[i];
-  v.zone[j] = std::uint8_t(Zone::kInlet);
+  spawn_inlet_particle<D>(v.pos, v.vel, v.vel_old, v.rho, v.rho_old, v.zone, std::size_t(i), std::size_t(parked0 + k),
+                          planes.length);
 }
 
 }  // namespace sph::cuda
