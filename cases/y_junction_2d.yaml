@@ -1,13 +1,21 @@
 # The seed's duct fed through a 45° Y-junction (§4.3; SPEC §2.3): a horizontal main duct 3 m
 # long, D = 20 mm (its inlet at x = 0, y from -10 to 10 mm, closed at x = 3 m), fed by two pipes
-# of 10 mm at 45°: oil from above-left into its upper half, water from below-left into its lower
-# half. The pipes start full and are emptied by pistons at the seed's case-3 velocities (oil
-# 0.085, water 1.0 m/s) for 4 s, so the water pipe holds the 4 m the piston travels (the seed's
-# "reservoirs in the form of tubes"). The main duct starts empty.
-# Geometry: each pipe is drawn as the half of the duct it feeds, extended to the left of x = 0,
-# then turned by ±45° about the duct's corner on its side; a short splitter closes the wedge
-# between the pipes' inner walls.
-# dp = 5e-4 m: about 190,000 particles (the seed's resolution is not given; it had 197,367).
+# of 10 mm: oil from above-left into its upper half, water from below-left into its lower half.
+# As in the seed ("two horizontal tubes that serve as reservoirs"), each pipe is a horizontal
+# reservoir, emptied by a piston at the seed's case-3 velocities (oil 0.085, water 1.0 m/s) for
+# 4 s, that turns through a mitred bend into a 0.1 m leg at 45° meeting the duct. The water
+# reservoir holds the 4 m its piston travels. The main duct starts empty.
+# Geometry: each 45° leg is drawn as the half of the duct it feeds, extended to the left of
+# x = 0 and turned by ±45° about the duct's corner on its side; its centreline meets the
+# reservoir's at the bend's corner C = (-0.074246, ∓0.077175), where both legs are cut by the
+# plane bisecting the turn (normal at ±22.5°); a short splitter closes the wedge between the
+# legs' inner walls.
+# Why horizontal reservoirs: a reservoir pipe rising at 45° over the piston's 4 m would stand
+# 2.9 m of water on the piston, 29 kPa, a compression of 4.7 % at c0 = 25 m/s; the column,
+# starting at ρ0, falls onto the piston and the run stopped by its density limit at 0.155 s
+# (c0 25) or 0.093 s (c0 15). Laid flat the head is 7 cm (0.1 %).
+# dp = 5e-4 m: about 300,000 particles, 185,000 of them fluid (the seed's resolution is not
+# given; it had 197,367 in all).
 name: y_junction_2d
 dimensions: 2
 particle_spacing: 5.0e-4
@@ -15,46 +23,71 @@ smoothing: { kernel: KERNEL_WENDLAND_C2, coef_h: 1.2 }
 phases:
   - name: water
     density: 998
-    # m/s: the 1 m/s water jet strikes the duct's floor and compresses it by about v/c0 (15 m/s
-    # gave 6.7 %, past the 5 % limit, at t = 0.093 s on the GPU); 25 m/s keeps it near 4 %.
-    sound_speed: 25
+    # m/s: 15 times the fastest inlet (1 m/s), so the flow's own compression, about (v/c0)², stays
+    # under 1 % and the time step stays as long as that allows.
+    sound_speed: 15
     viscosity: { artificial: { alpha: 0.01 } }
   - name: oil
     density: 840
-    sound_speed: 25
+    sound_speed: 15
     viscosity: { artificial: { alpha: 0.045 } }
 density_diffusion: { kind: DENSITY_DIFFUSION_FOURTAKAS, delta: 0.1 }
 shifting: { mode: SHIFTING_FULL }
 gravity: { y: -9.81 }
 fluid_blocks:
-  # Oil pipe: turned -45° about the duct's upper corner (0, 0.01); flows down and right.
-  - box: { min: { x: -0.5, y: 0 }, max: { x: 0, y: 0.01 } }
+  # Oil: the reservoir (y from 72.2 to 82.2 mm), then the 45° leg turned -45° about the duct's
+  # upper corner (0, 0.01), flowing down and right. Each starts at the piston's velocity along
+  # its own leg: no water hammer at the start.
+  - box: { min: { x: -0.45, y: 0.072175 }, max: { x: -0.068, y: 0.082175 } }
     phase: 1
-    velocity: { x: 0.085 }      # the piston's, in the pipe's frame (turned with it): no water hammer at the start
+    velocity: { x: 0.085 }
+    cuts: [ { point: { x: -0.074246, y: 0.077175 }, normal: { x: -0.92388, y: 0.382683 } } ]
+  - box: { min: { x: -0.106, y: 0 }, max: { x: 0, y: 0.01 } }
+    phase: 1
+    velocity: { x: 0.085 }      # in the leg's frame (turned with it)
     rotation: { angle_deg: -45, pivot: { x: 0, y: 0.01 } }
-  # Water pipe: turned +45° about the lower corner (0, -0.01); flows up and right.
-  - box: { min: { x: -4.2, y: -0.01 }, max: { x: 0, y: 0 } }
+    cuts: [ { point: { x: -0.074246, y: 0.077175 }, normal: { x: 0.92388, y: -0.382683 } } ]
+  # Water: the reservoir (y from -82.2 to -72.2 mm), then the leg turned +45° about the lower
+  # corner (0, -0.01), flowing up and right.
+  - box: { min: { x: -4.1, y: -0.082175 }, max: { x: -0.068, y: -0.072175 } }
+    phase: 0
+    velocity: { x: 1.0 }
+    cuts: [ { point: { x: -0.074246, y: -0.077175 }, normal: { x: -0.92388, y: -0.382683 } } ]
+  - box: { min: { x: -0.106, y: -0.01 }, max: { x: 0, y: 0 } }
     phase: 0
     velocity: { x: 1.0 }
     rotation: { angle_deg: 45, pivot: { x: 0, y: -0.01 } }
+    cuts: [ { point: { x: -0.074246, y: -0.077175 }, normal: { x: 0.92388, y: 0.382683 } } ]
 walls:
-  # Oil pipe: outer wall, inner wall, piston (in the pipe's frame).
-  - box: { min: { x: -0.502, y: 0.01 }, max: { x: 0, y: 0.012 } }
-    rotation: { angle_deg: -45, pivot: { x: 0, y: 0.01 } }
-  - box: { min: { x: -0.502, y: -0.002 }, max: { x: 0, y: 0 } }
-    rotation: { angle_deg: -45, pivot: { x: 0, y: 0.01 } }
-  - box: { min: { x: -0.502, y: 0 }, max: { x: -0.5, y: 0.01 } }
-    rotation: { angle_deg: -45, pivot: { x: 0, y: 0.01 } }
+  # Oil reservoir: upper wall, lower wall (cut at the bend), piston.
+  - box: { min: { x: -0.452, y: 0.082175 }, max: { x: -0.068, y: 0.084175 } }
+    cuts: [ { point: { x: -0.074246, y: 0.077175 }, normal: { x: -0.92388, y: 0.382683 } } ]
+  - box: { min: { x: -0.452, y: 0.070175 }, max: { x: -0.068, y: 0.072175 } }
+    cuts: [ { point: { x: -0.074246, y: 0.077175 }, normal: { x: -0.92388, y: 0.382683 } } ]
+  - box: { min: { x: -0.452, y: 0.072175 }, max: { x: -0.45, y: 0.082175 } }
     motion: { velocity: { x: 0.085 } }
-  # Water pipe: outer wall, inner wall, piston.
-  - box: { min: { x: -4.202, y: -0.012 }, max: { x: 0, y: -0.01 } }
-    rotation: { angle_deg: 45, pivot: { x: 0, y: -0.01 } }
-  - box: { min: { x: -4.202, y: 0 }, max: { x: 0, y: 0.002 } }
-    rotation: { angle_deg: 45, pivot: { x: 0, y: -0.01 } }
-  - box: { min: { x: -4.202, y: -0.01 }, max: { x: -4.2, y: 0 } }
-    rotation: { angle_deg: 45, pivot: { x: 0, y: -0.01 } }
+  # Oil leg: outer wall, inner wall (in the leg's frame).
+  - box: { min: { x: -0.106, y: 0.01 }, max: { x: 0, y: 0.012 } }
+    rotation: { angle_deg: -45, pivot: { x: 0, y: 0.01 } }
+    cuts: [ { point: { x: -0.074246, y: 0.077175 }, normal: { x: 0.92388, y: -0.382683 } } ]
+  - box: { min: { x: -0.106, y: -0.002 }, max: { x: 0, y: 0 } }
+    rotation: { angle_deg: -45, pivot: { x: 0, y: 0.01 } }
+    cuts: [ { point: { x: -0.074246, y: 0.077175 }, normal: { x: 0.92388, y: -0.382683 } } ]
+  # Water reservoir: lower wall, upper wall, piston.
+  - box: { min: { x: -4.102, y: -0.084175 }, max: { x: -0.068, y: -0.082175 } }
+    cuts: [ { point: { x: -0.074246, y: -0.077175 }, normal: { x: -0.92388, y: -0.382683 } } ]
+  - box: { min: { x: -4.102, y: -0.072175 }, max: { x: -0.068, y: -0.070175 } }
+    cuts: [ { point: { x: -0.074246, y: -0.077175 }, normal: { x: -0.92388, y: -0.382683 } } ]
+  - box: { min: { x: -4.102, y: -0.082175 }, max: { x: -4.1, y: -0.072175 } }
     motion: { velocity: { x: 1.0 } }
-  # The splitter between the pipes' inner walls.
+  # Water leg: outer wall, inner wall.
+  - box: { min: { x: -0.106, y: -0.012 }, max: { x: 0, y: -0.01 } }
+    rotation: { angle_deg: 45, pivot: { x: 0, y: -0.01 } }
+    cuts: [ { point: { x: -0.074246, y: -0.077175 }, normal: { x: 0.92388, y: 0.382683 } } ]
+  - box: { min: { x: -0.106, y: 0 }, max: { x: 0, y: 0.002 } }
+    rotation: { angle_deg: 45, pivot: { x: 0, y: -0.01 } }
+    cuts: [ { point: { x: -0.074246, y: -0.077175 }, normal: { x: 0.92388, y: 0.382683 } } ]
+  # The splitter between the legs' inner walls.
   - box: { min: { x: -0.0105, y: -0.0014 }, max: { x: -0.0085, y: 0.0014 } }
   # Main duct: top and bottom walls, and the closed far end.
   - box: { min: { x: 0.0015, y: 0.01 }, max: { x: 3.0, y: 0.012 } }

@@ -47,6 +47,16 @@ class Checker {
     range(path + ".angle_deg", r.angle_deg(), -360, 360);
     vec(path + ".pivot", r.pivot(), dims);
   }
+  void cuts(const std::string& path, const google::protobuf::RepeatedPtrField<v1::Cut>& cs, int dims) {
+    for (int i = 0; i < cs.size(); ++i) {
+      const std::string p = path + "[" + std::to_string(i) + "]";
+      vec(p + ".point", cs[i].point(), dims);
+      vec(p + ".normal", cs[i].normal(), dims);
+      const auto& n = cs[i].normal();
+      if (!(n.x() * n.x() + n.y() * n.y() + n.z() * n.z() > 0))
+        fail(p + ".normal", "(0, 0, 0)", "must be non-zero: it says which side of the plane is kept");
+    }
+  }
   void box(const std::string& path, bool present, const v1::Box& b, int dims, double dp) {
     if (!present) return fail(path, "", "required");
     vec(path + ".min", b.min(), dims);
@@ -67,6 +77,12 @@ class Checker {
 
 Vec3d to_vec(const v1::Vec3& v) { return {v.x(), v.y(), v.z()}; }
 Box to_box(const v1::Box& b) { return {to_vec(b.min()), to_vec(b.max())}; }
+Cut to_cut(const v1::Cut& c) {
+  Vec3d n = to_vec(c.normal());
+  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  for (auto& x : n) x /= len;
+  return {to_vec(c.point()), n};
+}
 
 // Every number of the case, whatever it means, must be finite (NaN slips through comparisons
 // like `v > 0` and would reach the engine silently), and every enum one the proto names. Walked
@@ -224,6 +240,9 @@ std::vector<FieldError> validate(const v1::CaseSpec& c) {
       if (c.fluid_blocks(i).has_sphere() || c.fluid_blocks(i).has_wave())
         k.fail(p + ".rotation", "", "a turned block takes no sphere or wave (place those in an unturned block)");
     }
+    k.cuts(p + ".cuts", c.fluid_blocks(i).cuts(), ndim);
+    if (!c.fluid_blocks(i).cuts().empty() && (c.fluid_blocks(i).has_sphere() || c.fluid_blocks(i).has_wave()))
+      k.fail(p + ".cuts", "", "a cut block takes no sphere or wave (place those in an uncut block)");
     const int ph = c.fluid_blocks(i).phase();
     if (two ? (ph < 0 || ph >= c.phases_size()) : ph != 0)
       k.fail(p + ".phase", std::to_string(ph),
@@ -234,6 +253,7 @@ std::vector<FieldError> validate(const v1::CaseSpec& c) {
     const auto& w = c.walls(i);
     k.box(p + ".box", w.has_box(), w.box(), ndim, dpv);
     if (w.has_rotation()) k.rotation(p + ".rotation", w.rotation(), ndim);
+    k.cuts(p + ".cuts", w.cuts(), ndim);
     if (w.has_motion()) {
       k.vec(p + ".motion.velocity", w.motion().velocity(), ndim);
       if (w.motion().start_time() < 0) k.fail(p + ".motion.start_time", num(w.motion().start_time()), "must be ≥ 0");
@@ -269,12 +289,12 @@ std::vector<FieldError> validate(const v1::CaseSpec& c) {
     for (int j = 0; j < i; ++j)
       if (!c.fluid_blocks(i).has_sphere() && !c.fluid_blocks(j).has_sphere() && !c.fluid_blocks(i).has_wave() &&
           !c.fluid_blocks(j).has_wave() && !c.fluid_blocks(i).has_rotation() && !c.fluid_blocks(j).has_rotation() &&
-          overlap(fb, c.fluid_blocks(j).box()))
+          c.fluid_blocks(i).cuts().empty() && c.fluid_blocks(j).cuts().empty() && overlap(fb, c.fluid_blocks(j).box()))
         k.fail(p, "", "overlaps fluid_blocks[" + std::to_string(j) + "].box: particles would sit on each other");
-    // Turned blocks: the scene builder checks the particles themselves.
-    if (c.fluid_blocks(i).has_rotation()) continue;
+    // Turned or cut blocks: the scene builder checks the particles themselves.
+    if (c.fluid_blocks(i).has_rotation() || !c.fluid_blocks(i).cuts().empty()) continue;
     for (int j = 0; j < c.walls_size(); ++j)
-      if (!c.walls(j).has_rotation() && overlap(fb, c.walls(j).box()))
+      if (!c.walls(j).has_rotation() && c.walls(j).cuts().empty() && overlap(fb, c.walls(j).box()))
         k.fail(p, "", "overlaps walls[" + std::to_string(j) + "].box: fluid and wall particles would sit on each other");
     for (int j = 0; j < c.containers_size(); ++j) {
       const auto& in = c.containers(j).inner();
@@ -516,6 +536,8 @@ SimulationConfig to_config(const v1::CaseSpec& c) {
       fb.velocity = fb.rotation.apply_vector(fb.velocity);
       fb.hydrostatic = false;
     }
+    for (const auto& cut : b.cuts()) fb.cuts.push_back(to_cut(cut));
+    if (!fb.cuts.empty()) fb.hydrostatic = false;
     if (b.has_wave()) {
       fb.wave = {b.wave().level(), b.wave().amplitude(), b.wave().wavelength()};
       fb.above_wave = b.above_wave();
@@ -538,6 +560,7 @@ SimulationConfig to_config(const v1::CaseSpec& c) {
       wb.rotation = {w.rotation().angle_deg(), to_vec(w.rotation().pivot())};
       wb.motion.velocity = wb.rotation.apply_vector(wb.motion.velocity);
     }
+    for (const auto& cut : w.cuts()) wb.cuts.push_back(to_cut(cut));
     s.walls.push_back(wb);
   }
   for (const auto& t : c.containers()) {

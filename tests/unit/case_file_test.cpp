@@ -244,6 +244,39 @@ TEST(CaseFile, TurnedBlocksThatOverlapAreRefused) {
   }
 }
 
+// A mitred 45° bend: a horizontal leg and a turned leg, each cut by the bisecting plane from its
+// own side. Nothing doubled at the seam (no pair closer than 0.6·dp) and nothing lost (the count
+// within one seam row of the two legs' area over dp²).
+TEST(CaseFile, CutBlocksMeetAtAMitreWithoutOverlapOrHole) {
+  auto c = sph::spec::parse_case(kGood);
+  c.clear_containers();
+  c.set_particle_spacing(0.01);
+  // The horizontal leg (y in [0, 0.1]) ends at x = 1; the turned leg starts there and rises at
+  // 45°. The mitre plane passes through the centreline's corner (1, 0.05) with normal along
+  // the bisector of (1, 0) and (cos 45°, sin 45°), i.e. at 22.5°.
+  const double a = 22.5 * 3.14159265358979323846 / 180, nx = std::cos(a), ny = std::sin(a);
+  const std::string cut_up = "[{point: {x: 1, y: 0.05}, normal: {x: " + std::to_string(nx) + ", y: " + std::to_string(ny) + "}}]";
+  const std::string cut_back = "[{point: {x: 1, y: 0.05}, normal: {x: " + std::to_string(-nx) + ", y: " + std::to_string(-ny) + "}}]";
+  sph::spec::set_field(c, "fluid_blocks", "[{box: {min: {x: 0, y: 0}, max: {x: 1.1, y: 0.1}}, cuts: " + cut_back +
+                                              "}, {box: {min: {x: 0.9, y: 0}, max: {x: 2, y: 0.1}}, rotation: {angle_deg: 45, pivot: {x: 1, y: 0.05}}, cuts: " +
+                                              cut_up + "}]");
+  ASSERT_TRUE(sph::spec::validate(c).empty()) << sph::spec::validate(c)[0].to_string();
+  const auto cfg = sph::spec::to_config(c);
+  EXPECT_FALSE(cfg.fluid[0].hydrostatic) << "a cut block starts at ρ0";
+  const auto scene = sph::build_scene(cfg, 0.013, 30.0);  // throws on any pair closer than dp/2
+  double closest = 1e9;
+  for (std::size_t i = 0; i < scene.size(); ++i)
+    for (std::size_t j = i + 1; j < scene.size(); ++j)
+      closest = std::min(closest, std::hypot(scene.pos[i][0] - scene.pos[j][0], scene.pos[i][1] - scene.pos[j][1]));
+  EXPECT_GE(closest, 0.6 * 0.01 - 1e-12);
+  // Area of the two legs: 1 m + 1 m of centreline (the mitre adds and removes equal triangles)
+  // × 0.1 m; the seam loses at most one row (10 particles), the margins about 0.6 of one.
+  EXPECT_NEAR(double(scene.size()), 2000.0, 12.0);
+  EXPECT_TRUE(has_error(errors_with("fluid_blocks[0].cuts", "[{point: {x: 0.5}, normal: {}}]"), "fluid_blocks[0].cuts[0].normal"));
+  EXPECT_TRUE(has_error(errors_with("walls", "[{box: {min: {x: 0, y: -0.04}, max: {x: 1, y: 0}}, cuts: [{normal: {z: 1}}]}]"),
+                        "walls[0].cuts[0].normal.z"));
+}
+
 TEST(CaseFile, InclinationTurnsGravity) {
   auto c = sph::spec::parse_case(kGood);
   c.set_inclination_deg(90);

@@ -168,6 +168,15 @@ Vec3d Rotation::apply_vector(const Vec3d& v) const {
   return {c * v[0] - s * v[1], s * v[0] + c * v[1], v[2]};
 }
 
+bool kept_by_cuts(const std::vector<Cut>& cuts, const Vec3d& p, double dp) {
+  for (const auto& c : cuts) {
+    double s = 0;
+    for (int d = 0; d < 3; ++d) s += (p[d] - c.point[d]) * c.normal[d];
+    if (s < kCutMargin * dp) return false;
+  }
+  return true;
+}
+
 Vec3d Rotation::apply(const Vec3d& p) const {
   const Vec3d r = apply_vector({p[0] - pivot[0], p[1] - pivot[1], 0});
   return {pivot[0] + r[0], pivot[1] + r[1], p[2]};
@@ -258,13 +267,15 @@ InitialParticles build_scene(const SimulationConfig& cfg, double h, const std::v
 
   bool turned = false;
   for (const auto& f : cfg.fluid) {
-    turned = turned || f.rotation.active();
+    turned = turned || f.rotation.active() || !f.cuts.empty();
     for_each_lattice_point(f.box, dims, dp, [&](const Vec3d& local) {
       if (f.rotation.active()) {
-        add(f.rotation.apply(local), f.velocity, rho0[std::size_t(f.phase)], fluid_kind, 0, f.phase);
+        const Vec3d p = f.rotation.apply(local);
+        if (kept_by_cuts(f.cuts, p, dp)) add(p, f.velocity, rho0[std::size_t(f.phase)], fluid_kind, 0, f.phase);
         return;
       }
       const Vec3d& p = local;
+      if (!kept_by_cuts(f.cuts, p, dp)) return;
       if (f.sphere.radius > 0) {
         double r2 = 0;
         for (int d = 0; d < dims; ++d) r2 += (p[d] - f.sphere.center[d]) * (p[d] - f.sphere.center[d]);
@@ -287,9 +298,10 @@ InitialParticles build_scene(const SimulationConfig& cfg, double h, const std::v
       body = std::uint16_t(out.motions.size());
     }
     const Vec3d v0 = (w.moving && w.motion.start_time <= 0) ? w.motion.velocity : Vec3d{0, 0, 0};
-    turned = turned || w.rotation.active();
+    turned = turned || w.rotation.active() || !w.cuts.empty();
     for_each_lattice_point(w.box, dims, dp, [&](const Vec3d& local) {
       const Vec3d p = w.rotation.active() ? w.rotation.apply(local) : local;
+      if (!kept_by_cuts(w.cuts, p, dp)) return;
       add(p, v0, wall_density(p), wall_kind, body, wall_phase);
     });
   }

@@ -51,6 +51,17 @@ struct Rotation {
   Vec3d apply_vector(const Vec3d& v) const;  // a direction (velocity)
 };
 
+// A plane that trims a block: only its particles on the side `normal` points to (world frame,
+// after the rotation) are kept, and only those at least kCutMargin·dp from the plane, so two
+// blocks cut by one plane from either side (a mitred pipe bend) meet with no pair closer than
+// 2·kCutMargin·dp and no gap wider than (1 + 2·kCutMargin)·dp.
+struct Cut {
+  Vec3d point{0, 0, 0};
+  Vec3d normal{1, 0, 0};  // unit length
+};
+inline constexpr double kCutMargin = 0.3;
+bool kept_by_cuts(const std::vector<Cut>& cuts, const Vec3d& p, double dp);
+
 // Where the flow-regime measures look (analysis/flow_regime.hpp); off unless enabled.
 struct FlowRegimeConfig {
   bool enabled = false;
@@ -68,6 +79,7 @@ struct FluidBlock {
   bool hydrostatic = true;  // initial density from the hydrostatic pressure of the fluid column above
   int phase = 0;            // index into SimulationConfig::phases (two-phase scenes)
   Rotation rotation;        // velocity above is already turned
+  std::vector<Cut> cuts;
 };
 
 // A box of boundary particles on the dp lattice (a wall, plate or piston).
@@ -76,6 +88,7 @@ struct WallBlock {
   bool moving = false;
   Motion motion;            // its velocity already turned by `rotation`
   Rotation rotation;
+  std::vector<Cut> cuts;
 };
 
 // A rectangular tank: walls `layers` deep outside the inner box on the listed sides.
