@@ -3,6 +3,8 @@
 // no gRPC). Prints one line: case, particles, steps, simulated time, wall, particle-steps/s, device,
 // status, and the flow regime when the case measures it. A run stopped by the stability guard
 // also prints where: the offending particle and the five largest density errors of the last frame.
+// Then the run's largest density error and mass drift, and, for a case with flow_regime, the last
+// frame's measures and the label of every output frame.
 //   sph_bench_case CASE.yaml [--set PATH=VALUE ...] [--device cpu|cuda|auto] [--out DIR]
 #include <algorithm>
 #include <cmath>
@@ -49,6 +51,20 @@ int main(int argc, char** argv) {
     std::printf("%-22s %10zu %9ld %9.4g %9.4g %12.4g %s / %s / %s\n", cfg.name.c_str(), s.particles, s.steps, s.t_end,
                 s.wall_s, s.wall_s > 0 ? double(s.particles) * double(s.steps) / s.wall_s : 0.0, s.device.c_str(),
                 s.status.c_str(), s.regime.empty() ? "-" : s.regime.c_str());
+    std::printf("  max |rho/rho0 - 1| %.4f, mass %+.3f %%, governing dt limit %s\n", s.max_density_error,
+                s.initial_mass > 0 ? 100 * (s.final_mass / s.initial_mass - 1) : 0.0, s.governing_dt_limit.c_str());
+    if (s.regime_measures) {
+      const sph::RegimeMeasures& m = *s.regime_measures;
+      std::printf("  regime %s (%s): holdup %.3f, interface mean %.3g m std %.3g m slope %.3g wavelength %.3g m, "
+                  "regions %d/%d, largest %.3f/%.3f, drops %zu/%zu, bridged %.3f, annular %.3f\n",
+                  s.regime.c_str(), s.regime_reason.c_str(), m.holdup_heavy, m.interface_mean, m.interface_std,
+                  m.interface_slope, m.interface_wavelength, m.regions[0], m.regions[1], m.largest_share[0],
+                  m.largest_share[1], m.drop_diameters[0].size(), m.drop_diameters[1].size(), m.bridged_share,
+                  m.annular_share);
+      std::printf("  labels:");
+      for (const auto& [t, label] : s.regime_history) std::printf(" %.2g:%s", t, label.c_str());
+      std::printf("\n");
+    }
     if (s.failure) {
       std::printf("  stopped by %s: %s\n", s.failure->limit.c_str(), s.failure->message.c_str());
       const sph::Frame& f = last.f;

@@ -647,7 +647,9 @@ SimulationConfig to_config(const v1::CaseSpec& c) {
       }
       band.phase = b.phase();
       band.velocity = b.velocity();
-      band.laminar_profile = b.profile() == v1::INLET_PROFILE_LAMINAR;
+      band.profile = b.profile() == v1::INLET_PROFILE_LAMINAR      ? InletProfile::kLaminar
+                     : b.profile() == v1::INLET_PROFILE_WALL_LAYER ? InletProfile::kWallLayer
+                                                                   : InletProfile::kUniform;
       s.open_boundary.inlet.push_back(band);
     }
   }

@@ -100,7 +100,7 @@ TEST(OpenBoundary, SceneBuilderMakesBothBuffersAndTheSpares) {
 // inlet feeds ρ U H), slowest at the walls, fastest mid-band.
 TEST(OpenBoundary, LaminarInletProfileKeepsTheBandsMean) {
   sph::SimulationConfig c = sph::test::open_channel_config(false);
-  c.open_boundary.inlet[0].laminar_profile = true;
+  c.open_boundary.inlet[0].profile = sph::InletProfile::kLaminar;
   const auto scene = sph::build_scene(c, c.coefh * std::sqrt(2.0) * c.dp, sph::scene_sound_speeds(c));
   double sum = 0, lo = 1e9, hi = 0;
   std::size_t n = 0;
@@ -118,6 +118,49 @@ TEST(OpenBoundary, LaminarInletProfileKeepsTheBandsMean) {
   EXPECT_NEAR(sum / double(n), 0.1, 1e-12);
   EXPECT_LT(lo, 0.03);   // the rows next to the walls (s = dp/2: 0.028 m/s)
   EXPECT_GT(hi, 0.145);  // the middle rows, near 1.5 U
+}
+
+// Two wall-layer bands stacked (a stratified inlet): each is zero at its wall and flat at the
+// shared edge, u ∝ 1 − (1 − s)² with s from the wall, and keeps its own mean; the one band from
+// wall to wall of the channel gets the laminar shape.
+TEST(OpenBoundary, WallLayerBandsMeetTheirWallsAndNotEachOther) {
+  sph::SimulationConfig c = sph::test::open_channel_config(false);
+  sph::InletBand lower = c.open_boundary.inlet[0], upper = lower;
+  lower.section.max[1] = upper.section.min[1] = 0.005;
+  lower.velocity = 0.1;
+  upper.velocity = 0.05;
+  lower.profile = upper.profile = sph::InletProfile::kWallLayer;
+  c.open_boundary.inlet = {lower, upper};
+  const auto scene = sph::build_scene(c, c.coefh * std::sqrt(2.0) * c.dp, sph::scene_sound_speeds(c));
+  double sum[2] = {0, 0};
+  std::size_t n[2] = {0, 0};
+  std::vector<std::pair<double, double>> shape[2];  // (s from the wall, u)
+  for (std::size_t i = 0; i < scene.size(); ++i) {
+    if (scene.kind[i] != std::uint8_t(sph::ParticleKind::kFluid) || scene.zone[i] != std::uint8_t(Zone::kInlet)) continue;
+    const double y = scene.pos[i][1];
+    const int k = y < 0.005 ? 0 : 1;
+    sum[k] += scene.vel[i][0];
+    ++n[k];
+    shape[k].push_back({k == 0 ? y / 0.005 : (0.01 - y) / 0.005, scene.vel[i][0]});
+  }
+  ASSERT_EQ(n[0], 20u);
+  ASSERT_EQ(n[1], 20u);
+  EXPECT_NEAR(sum[0] / 20, 0.1, 1e-12);
+  EXPECT_NEAR(sum[1] / 20, 0.05, 1e-12);
+  for (int k = 0; k < 2; ++k) {
+    // u / (1 − (1 − s)²) is one constant over the band: its mean over the lattice's 5 rows.
+    const double ratio = shape[k][0].second / (1 - (1 - shape[k][0].first) * (1 - shape[k][0].first));
+    for (const auto& [s, u] : shape[k]) EXPECT_NEAR(u / (1 - (1 - s) * (1 - s)), ratio, 1e-9) << "band " << k << " s " << s;
+  }
+  // One band from wall to wall: the laminar shape (zero at both walls, fastest mid-channel).
+  c.open_boundary.inlet = {sph::test::open_channel_config(false).open_boundary.inlet[0]};
+  c.open_boundary.inlet[0].profile = sph::InletProfile::kWallLayer;
+  const auto one = sph::build_scene(c, c.coefh * std::sqrt(2.0) * c.dp, sph::scene_sound_speeds(c));
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    if (one.kind[i] != std::uint8_t(sph::ParticleKind::kFluid) || one.zone[i] != std::uint8_t(Zone::kInlet)) continue;
+    const double s = one.pos[i][1] / 0.01;
+    EXPECT_NEAR(one.vel[i][0] / (6 * s * (1 - s)), 0.1 / (1 + 1.0 / 200), 1e-9);
+  }
 }
 
 TEST(OpenBoundary, SceneBuilderRefusesFluidOutsideTheDuctAndUncoveredInlets) {

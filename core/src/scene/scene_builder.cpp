@@ -108,6 +108,24 @@ Spares add_open_boundary_buffers(const SimulationConfig& cfg, double h, const st
                                   std::to_string(pl.inlet_x) + ") and outlet_x (" + std::to_string(pl.outlet_x) +
                                   "): the buffers beyond the planes are made by the solver");
   }
+  // Across the band (along the vertical axis v): the shape of its profile at height y, before
+  // scaling. A wall-layer band's edge meets a wall unless another band shares it.
+  const std::size_t v = std::size_t(dims - 1);
+  auto shared_edge = [&](const InletBand& b, double y) {
+    for (const auto& o : ob.inlet)
+      if (&o != &b && (std::abs(o.section.min[v] - y) < eps || std::abs(o.section.max[v] - y) < eps)) return true;
+    return false;
+  };
+  auto profile_shape = [&](const InletBand& b, double y) {
+    const double lo = b.section.min[v], hi = b.section.max[v], s = (y - lo) / (hi - lo);
+    if (b.profile == InletProfile::kUniform) return 1.0;
+    const bool wall_lo = b.profile == InletProfile::kLaminar || !shared_edge(b, lo);
+    const bool wall_hi = b.profile == InletProfile::kLaminar || !shared_edge(b, hi);
+    if (wall_lo && wall_hi) return s * (1 - s);
+    if (wall_lo) return 1 - (1 - s) * (1 - s);
+    if (wall_hi) return 1 - s * s;
+    return 1.0;
+  };
   auto band_of = [&](const Vec3d& p) -> const InletBand* {
     for (const auto& b : ob.inlet) {
       bool in = true;
@@ -131,13 +149,8 @@ Spares add_open_boundary_buffers(const SimulationConfig& cfg, double h, const st
                                     std::to_string(p[1]) + ", " + std::to_string(p[2]) + ") m, where the duct holds fluid");
       const double rho = b->phase == phase ? out.rho[i] : rho0[std::size_t(b->phase)];
       const Vec3d q{p[0] - pl.length, p[1], p[2]};
-      // A laminar band's shape here; scaled to the band's mean below, once all its points are in.
-      double shape = 1;
-      if (b->laminar_profile) {
-        const int v = dims - 1;
-        const double lo = b->section.min[std::size_t(v)], hi = b->section.max[std::size_t(v)];
-        shape = 6 * (p[std::size_t(v)] - lo) * (hi - p[std::size_t(v)]) / ((hi - lo) * (hi - lo));
-      }
+      // The band's shape here; scaled to the band's mean below, once all its points are in.
+      const double shape = profile_shape(*b, p[std::size_t(dims - 1)]);
       add(q, Vec3d{b->velocity * shape, 0, 0}, rho, fluid_kind, 0, b->phase, Zone::kInlet);
       band_points[std::size_t(b - ob.inlet.data())].push_back(out.size() - 1);
       if (inlet_count[std::size_t(b->phase)]++ == 0) inlet_spot[std::size_t(b->phase)] = q;
@@ -146,10 +159,10 @@ Spares add_open_boundary_buffers(const SimulationConfig& cfg, double h, const st
       add(Vec3d{p[0] + pl.length, p[1], p[2]}, out.vel[i], out.rho[i], fluid_kind, 0, phase, Zone::kOutlet);
     }
   }
-  // A laminar band's velocities scaled so that their lattice mean is the band's velocity: the
+  // A shaped band's velocities scaled so that their lattice mean is the band's velocity: the
   // inlet then feeds exactly ρ·velocity·height.
   for (std::size_t k = 0; k < ob.inlet.size(); ++k) {
-    if (!ob.inlet[k].laminar_profile || band_points[k].empty()) continue;
+    if (ob.inlet[k].profile == InletProfile::kUniform || band_points[k].empty()) continue;
     double sum = 0;
     for (std::size_t j : band_points[k]) sum += out.vel[j][0];
     const double scale = ob.inlet[k].velocity * double(band_points[k].size()) / sum;

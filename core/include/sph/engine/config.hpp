@@ -127,14 +127,20 @@ struct ShiftingConfig {
   double free_surface_threshold = 0;  // ∇·r under which a particle is not shifted; 0: d - 0.5
 };
 
+// How a band's inlet velocity varies across it; every profile is scaled so that its lattice mean
+// is the band's velocity.
+enum class InletProfile {
+  kUniform,    // a plug
+  kLaminar,    // u ∝ s (b − s), b the band's height, s from its lower edge: zero at both edges
+  kWallLayer,  // zero at each edge that meets a wall, flat (no shear) at an edge another band shares
+};
+
 // One band of the inlet section, fed by one phase at one velocity (open_boundary.hpp).
 struct InletBand {
   Box section;          // m: the band across the duct (y, and z in 3D); its x is ignored
   int phase = 0;        // index into SimulationConfig::phases (0 for one fluid)
   double velocity = 0;  // m/s along +x, > 0: the band's mean
-  // Laminar: u ∝ s (b − s) across the band (b its height, s from its lower edge), zero at both
-  // edges, for a band from wall to wall; its lattice mean is `velocity`. Else uniform.
-  bool laminar_profile = false;
+  InletProfile profile = InletProfile::kUniform;
 };
 
 // Inlet and outlet buffers of a duct along x (physics/open_boundary.hpp). Off unless enabled.
