@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "sph/engine/run.hpp"
 #include "sph/scene/scene_builder.hpp"
 #include "sph/spec/case_file.hpp"
 
@@ -209,6 +210,24 @@ TEST(CaseFile, EveryShippedCaseIsValid) {
     ++n;
   }
   EXPECT_GE(n, 15);
+}
+
+// Turned or cut blocks are checked on their particles only when the scene is built: every
+// shipped case with such blocks builds, at its own resolution, with no pair closer than dp/2.
+TEST(CaseFile, EveryShippedCaseWithTurnedOrCutBlocksBuilds) {
+  int n = 0;
+  for (const auto& f : std::filesystem::directory_iterator(SPH_CASES_DIR)) {
+    if (f.path().extension() != ".yaml") continue;
+    const auto cfg = sph::spec::to_config(sph::spec::load_case_file(f.path().string()));
+    bool checked = false;
+    for (const auto& b : cfg.fluid) checked = checked || b.rotation.active() || !b.cuts.empty();
+    for (const auto& w : cfg.walls) checked = checked || w.rotation.active() || !w.cuts.empty();
+    if (!checked) continue;
+    EXPECT_NO_THROW(sph::build_scene(cfg, sph::smoothing_length(cfg.dims, cfg.dp, cfg.coefh), sph::scene_sound_speeds(cfg)))
+        << f.path();
+    ++n;
+  }
+  EXPECT_GE(n, 1);  // the Y-junction
 }
 
 // A block turned by 90° about its corner: the same lattice, each point turned; its velocity too.
