@@ -93,6 +93,7 @@ walls:
   - box: { min: { x: 0.0015, y: 0.01 }, max: { x: 3.0, y: 0.012 } }
   - box: { min: { x: 0.0015, y: -0.012 }, max: { x: 3.0, y: -0.01 } }
   - box: { min: { x: 3.0, y: -0.012 }, max: { x: 3.002, y: 0.012 } }
-time: { end_time: 4.0, output_interval: 0.1, integrator: INTEGRATOR_SYMPLECTIC }
+# Verlet (one force evaluation a step, half the Symplectic cost), as the inlet duct.
+time: { end_time: 4.0, output_interval: 0.1, integrator: INTEGRATOR_VERLET }
 stability: { max_density_error: 0.05 }
 flow_regime: { duct_bottom: -0.01, duct_top: 0.01, x_min: 0.05, x_max: 3.0 }
