@@ -8,13 +8,23 @@
 case: ../duct_inlet_2d.yaml
 label: seed duct regimes, fed through inlets
 points:
-  - { open_boundaries.inlet[1].velocity: 0.085, open_boundaries.inlet[0].velocity: 0.16,
-      fluid_blocks[1].velocity.x: 0.085, fluid_blocks[0].velocity.x: 0.16 }                  # case 1
-  - { open_boundaries.inlet[1].velocity: 0.25, open_boundaries.inlet[0].velocity: 0.20,
-      fluid_blocks[1].velocity.x: 0.25, fluid_blocks[0].velocity.x: 0.20 }                   # case 2
-  - { open_boundaries.inlet[1].velocity: 0.085, open_boundaries.inlet[0].velocity: 1.00,
-      fluid_blocks[1].velocity.x: 0.085, fluid_blocks[0].velocity.x: 1.00,
-      phases[0].sound_speed: 12, phases[1].sound_speed: 12 }                                 # case 3
-  - { open_boundaries.inlet[1].velocity: 0.65, open_boundaries.inlet[0].velocity: 0.16,
-      fluid_blocks[1].velocity.x: 0.65, fluid_blocks[0].velocity.x: 0.16,
-      phases[0].sound_speed: 7, phases[1].sound_speed: 7 }                                   # case 4
+  - open_boundaries.inlet[1].velocity: 0.085    # case 1
+    open_boundaries.inlet[0].velocity: 0.16
+    fluid_blocks[1].velocity.x: 0.085
+    fluid_blocks[0].velocity.x: 0.16
+  - open_boundaries.inlet[1].velocity: 0.25    # case 2
+    open_boundaries.inlet[0].velocity: 0.20
+    fluid_blocks[1].velocity.x: 0.25
+    fluid_blocks[0].velocity.x: 0.20
+  - open_boundaries.inlet[1].velocity: 0.085    # case 3
+    open_boundaries.inlet[0].velocity: 1.00
+    fluid_blocks[1].velocity.x: 0.085
+    fluid_blocks[0].velocity.x: 1.00
+    phases[0].sound_speed: 12
+    phases[1].sound_speed: 12
+  - open_boundaries.inlet[1].velocity: 0.65    # case 4
+    open_boundaries.inlet[0].velocity: 0.16
+    fluid_blocks[1].velocity.x: 0.65
+    fluid_blocks[0].velocity.x: 0.16
+    phases[0].sound_speed: 7
+    phases[1].sound_speed: 7

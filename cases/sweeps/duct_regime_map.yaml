@@ -4,7 +4,11 @@
 case: ../duct_periodic_2d.yaml
 label: seed duct regimes
 points:
-  - { fluid_blocks[1].velocity.x: 0.085, fluid_blocks[0].velocity.x: 0.16 }   # case 1
-  - { fluid_blocks[1].velocity.x: 0.25,  fluid_blocks[0].velocity.x: 0.20 }   # case 2
-  - { fluid_blocks[1].velocity.x: 0.085, fluid_blocks[0].velocity.x: 1.00 }   # case 3
-  - { fluid_blocks[1].velocity.x: 0.65,  fluid_blocks[0].velocity.x: 0.16 }   # case 4
+  - fluid_blocks[1].velocity.x: 0.085    # case 1
+    fluid_blocks[0].velocity.x: 0.16
+  - fluid_blocks[1].velocity.x: 0.25    # case 2
+    fluid_blocks[0].velocity.x: 0.20
+  - fluid_blocks[1].velocity.x: 0.085    # case 3
+    fluid_blocks[0].velocity.x: 1.00
+  - fluid_blocks[1].velocity.x: 0.65    # case 4
+    fluid_blocks[0].velocity.x: 0.16

@@ -119,6 +119,16 @@ head -1 "$work/map/regime_map.csv" | grep -q "^fluid_blocks\[1\].velocity.x,flui
 [ "$(grep -c "<circle cx" "$work/map/regime_map.svg")" -eq 5 ] || fail "map svg: 4 points and one legend entry"
 stop_daemon
 
+# 10b. Every shipped sweep file reads, and its first point sets real fields: a daemon that takes
+# at most one particle refuses it for its size alone (a bad file or field is refused before).
+start_daemon --max-particles 1
+for f in "$cases"/sweeps/*.yaml; do
+  set +e; out=$("$sphctl" sweep "$f" 2>&1); rc=$?; set -e
+  [ $rc -ne 0 ] || fail "sweep $f queued by a daemon of one particle"
+  echo "$out" | grep -q "points\[0\]: .*accepts at most 1" || fail "shipped sweep $f: $out"
+done
+stop_daemon
+
 # 10. A daemon with a token refuses a client without it (exit 5) and serves one with it.
 echo "tok-$$" > "$work/token"
 start_daemon --token-file "$work/token"
