@@ -41,9 +41,18 @@ int main(int argc, char** argv) {
       }
     }
     const sph::SimulationConfig cfg = sph::spec::to_config(spec);
+    // A progress line every 30 wall seconds (stderr), so a run cut short by a time limit still
+    // says how far it got and how fast.
     struct LastFrame : sph::RunObserver {
       sph::Frame f;
+      double next_report_s = 30;
       void on_frame(const sph::Frame& x) override { f = x; }
+      void on_progress(const sph::Progress& p) override {
+        if (p.wall_s < next_report_s) return;
+        next_report_s += 30;
+        std::fprintf(stderr, "  at %.0f s wall: t = %.4g s of %.4g, step %ld, %.4g particle-steps/s, max |rho/rho0 - 1| %.4f\n",
+                     p.wall_s, p.time, p.end_time, p.step, p.particle_steps_per_s, p.max_density_error);
+      }
     } last;
     const sph::RunSummary s = sph::run_case(cfg, opt, &last);
     std::printf("%-22s %10s %9s %9s %9s %12s %s\n", "case", "particles", "steps", "t_end_s", "wall_s",
