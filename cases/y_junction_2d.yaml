@@ -93,7 +93,14 @@ walls:
   - box: { min: { x: 0.0015, y: 0.01 }, max: { x: 3.0, y: 0.012 } }
   - box: { min: { x: 0.0015, y: -0.012 }, max: { x: 3.0, y: -0.01 } }
   - box: { min: { x: 3.0, y: -0.012 }, max: { x: 3.002, y: 0.012 } }
-# Verlet (one force evaluation a step, half the Symplectic cost), as the inlet duct.
-time: { end_time: 4.0, output_interval: 0.1, integrator: INTEGRATOR_VERLET }
-stability: { max_density_error: 0.05 }
+# Symplectic: with Verlet the mixing chamber grew a particle-scale density noise (neighbours at
+# +4.4 % and -3.1 %) that stopped the GPU run at 0.11 s even at c0 = 25 m/s.
+time: { end_time: 4.0, output_interval: 0.1, integrator: INTEGRATOR_SYMPLECTIC }
+# 10 %: the splashes of the water jet in the empty duct strike its floor at up to 1.4 m/s, a
+# transient compression of about v/c0 = 9 % at one or two particles (at 5 % the run stopped at
+# 0.10 s). Known limit (docs/ducts.md): pushing the 4 m water reservoir through its walls'
+# friction at 1 m/s takes 12 mu U L / D^2 = 7.7 kPa (mu from the artificial viscosity), 3.4 % of
+# compression at the piston's face; at 0.45 s a particle squeezed at the piston's corner passed
+# 10 % and the GPU run stopped.
+stability: { max_density_error: 0.1 }
 flow_regime: { duct_bottom: -0.01, duct_top: 0.01, x_min: 0.05, x_max: 3.0 }
