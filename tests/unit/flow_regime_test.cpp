@@ -119,6 +119,19 @@ TEST(FlowRegime, SlugWhereTheHeavyPhaseFillsTheDiameter) {
   EXPECT_EQ(v.regime, FlowRegime::kSlug) << v.reason;
 }
 
+// Bubbly flow (the seed's case 3 fed through inlets): the heavy phase fills the duct and carries
+// the light phase as 20 small bubbles, so it also fills the diameter in most slices. Dispersed,
+// not slug: the light pockets between slugs are longer than D, bubbles are under D/2.
+TEST(FlowRegime, BubblesInAFullDuctAreDispersedNotSlugs) {
+  const double R = 4 * kDp;  // 2 mm bubbles in a 10 mm duct
+  const Frame f = draw([&](double x, double y) { return in_drop(x, y, R, 20, 0.5 * kD) ? 1 : 0; });
+  const auto m = measure_regime(f, duct());
+  EXPECT_GT(m.bridged_share, 0.5) << "the heavy phase fills the diameter between the bubbles";
+  EXPECT_EQ(m.regions[1], 20);
+  const auto v = classify_regime(m, duct());
+  EXPECT_EQ(v.regime, FlowRegime::kDispersed) << v.reason;
+}
+
 TEST(FlowRegime, AnnularCoreWrappedByTheHeavyPhase) {
   const Frame f = draw([](double, double y) { return y < 0.2 * kD || y > 0.8 * kD ? 0 : 1; });
   const auto m = measure_regime(f, duct());

@@ -191,9 +191,25 @@ RegimeVerdict classify_regime(const RegimeMeasures& m, const DuctGeometry& duct,
     v.reason = "no fluid in the analysed length yet";
     return v;
   }
+  // The light phase's share in drops smaller than D/2 (each drop's particles from its
+  // equivalent diameter). Between such drops the heavy phase fills the diameter in many slices,
+  // so this is tested before bridging: light phase broken into bubbles is dispersed flow, while
+  // the light pockets between slugs are longer than D.
+  double light_particles = (1 - m.holdup_heavy) * double(m.fluid_particles), small_light = 0;
+  for (const double d : m.drop_diameters[std::size_t(light)]) {
+    if (d >= 0.5 * D) continue;
+    const double r = d / duct.dp;
+    small_light += duct.dims == 3 ? 3.14159265358979323846 * r * r * r / 6 : 3.14159265358979323846 * r * r / 4;
+  }
+  const double small_light_share = light_particles > 0 ? small_light / light_particles : 0;
   if (m.annular_share >= t.annular_share) {
     why << "the heavy phase wets both walls around a light core in " << 100 * m.annular_share << "% of the slices";
     v.regime = FlowRegime::kAnnular;
+  } else if (small_light_share > t.dispersed_share) {
+    why << 100 * small_light_share << "% of the light phase is in drops smaller than D/2 (" << m.drop_diameters[std::size_t(light)].size()
+        << " drops, largest " << (m.drop_diameters[std::size_t(light)].empty() ? 0 : m.drop_diameters[std::size_t(light)][0])
+        << " m; the heavy phase fills the diameter between them in " << 100 * m.bridged_share << "% of the slices)";
+    v.regime = FlowRegime::kDispersed;
   } else if (m.bridged_share >= t.bridged_share) {
     why << "the heavy phase fills the diameter in " << 100 * m.bridged_share << "% of the slices";
     v.regime = FlowRegime::kSlug;
