@@ -283,18 +283,19 @@ std::vector<FieldError> validate(const v1::CaseSpec& c) {
       if (!(alo[d] < bhi[d] - tol && blo[d] < ahi[d] - tol)) return false;
     return true;
   };
+  // Turned or cut blocks are not their boxes: the scene builder checks their particles instead.
+  auto not_its_box = [](const auto& block) { return block.has_rotation() || !block.cuts().empty(); };
   for (int i = 0; i < c.fluid_blocks_size(); ++i) {
     const auto& fb = c.fluid_blocks(i).box();
     const std::string p = "fluid_blocks[" + std::to_string(i) + "].box";
     for (int j = 0; j < i; ++j)
       if (!c.fluid_blocks(i).has_sphere() && !c.fluid_blocks(j).has_sphere() && !c.fluid_blocks(i).has_wave() &&
-          !c.fluid_blocks(j).has_wave() && !c.fluid_blocks(i).has_rotation() && !c.fluid_blocks(j).has_rotation() &&
-          c.fluid_blocks(i).cuts().empty() && c.fluid_blocks(j).cuts().empty() && overlap(fb, c.fluid_blocks(j).box()))
+          !c.fluid_blocks(j).has_wave() && !not_its_box(c.fluid_blocks(i)) && !not_its_box(c.fluid_blocks(j)) &&
+          overlap(fb, c.fluid_blocks(j).box()))
         k.fail(p, "", "overlaps fluid_blocks[" + std::to_string(j) + "].box: particles would sit on each other");
-    // Turned or cut blocks: the scene builder checks the particles themselves.
-    if (c.fluid_blocks(i).has_rotation() || !c.fluid_blocks(i).cuts().empty()) continue;
+    if (not_its_box(c.fluid_blocks(i))) continue;
     for (int j = 0; j < c.walls_size(); ++j)
-      if (!c.walls(j).has_rotation() && c.walls(j).cuts().empty() && overlap(fb, c.walls(j).box()))
+      if (!not_its_box(c.walls(j)) && overlap(fb, c.walls(j).box()))
         k.fail(p, "", "overlaps walls[" + std::to_string(j) + "].box: fluid and wall particles would sit on each other");
     for (int j = 0; j < c.containers_size(); ++j) {
       const auto& in = c.containers(j).inner();

@@ -31,6 +31,15 @@ class UnionFind {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// A drop of n particles of volume dp^D: its equivalent diameter, and back.
+double drop_diameter(double n, double dp, int dims) {
+  return dims == 3 ? std::cbrt(6 * n * dp * dp * dp / kPi) : std::sqrt(4 * n * dp * dp / kPi);
+}
+double drop_particles(double d, double dp, int dims) {
+  const double r = d / dp;
+  return dims == 3 ? kPi * r * r * r / 6 : kPi * r * r / 4;
+}
+
 }  // namespace
 
 std::string to_string(FlowRegime r) {
@@ -171,9 +180,7 @@ RegimeMeasures measure_regime(const Frame& f, const DuctGeometry& duct) {
         skipped_largest = true;
         continue;
       }
-      const double d = duct.dims == 3 ? std::cbrt(6 * double(n) * dp * dp * dp / kPi)
-                                      : std::sqrt(4 * double(n) * dp * dp / kPi);
-      m.drop_diameters[std::size_t(p)].push_back(d);
+      m.drop_diameters[std::size_t(p)].push_back(drop_diameter(double(n), dp, duct.dims));
     }
     std::sort(m.drop_diameters[std::size_t(p)].rbegin(), m.drop_diameters[std::size_t(p)].rend());
   }
@@ -191,16 +198,13 @@ RegimeVerdict classify_regime(const RegimeMeasures& m, const DuctGeometry& duct,
     v.reason = "no fluid in the analysed length yet";
     return v;
   }
-  // The light phase's share in drops smaller than D/2 (each drop's particles from its
-  // equivalent diameter). Between such drops the heavy phase fills the diameter in many slices,
-  // so this is tested before bridging: light phase broken into bubbles is dispersed flow, while
-  // the light pockets between slugs are longer than D.
-  double light_particles = (1 - m.holdup_heavy) * double(m.fluid_particles), small_light = 0;
-  for (const double d : m.drop_diameters[std::size_t(light)]) {
-    if (d >= 0.5 * D) continue;
-    const double r = d / duct.dp;
-    small_light += duct.dims == 3 ? 3.14159265358979323846 * r * r * r / 6 : 3.14159265358979323846 * r * r / 4;
-  }
+  // The light phase's share in drops smaller than D/2. Between such drops the heavy phase fills
+  // the diameter in many slices, so this is tested before bridging: a light phase broken into
+  // bubbles is dispersed flow, while the light pockets between slugs are longer than D.
+  const double light_particles = (1 - m.holdup_heavy) * double(m.fluid_particles);
+  double small_light = 0;
+  for (const double d : m.drop_diameters[std::size_t(light)])
+    if (d < 0.5 * D) small_light += drop_particles(d, duct.dp, duct.dims);
   const double small_light_share = light_particles > 0 ? small_light / light_particles : 0;
   if (m.annular_share >= t.annular_share) {
     why << "the heavy phase wets both walls around a light core in " << 100 * m.annular_share << "% of the slices";

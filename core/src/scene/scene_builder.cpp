@@ -282,13 +282,12 @@ InitialParticles build_scene(const SimulationConfig& cfg, double h, const std::v
   for (const auto& f : cfg.fluid) {
     turned = turned || f.rotation.active() || !f.cuts.empty();
     for_each_lattice_point(f.box, dims, dp, [&](const Vec3d& local) {
+      const Vec3d p = f.rotation.active() ? f.rotation.apply(local) : local;
+      if (!kept_by_cuts(f.cuts, p, dp)) return;
       if (f.rotation.active()) {
-        const Vec3d p = f.rotation.apply(local);
-        if (kept_by_cuts(f.cuts, p, dp)) add(p, f.velocity, rho0[std::size_t(f.phase)], fluid_kind, 0, f.phase);
+        add(p, f.velocity, rho0[std::size_t(f.phase)], fluid_kind, 0, f.phase);
         return;
       }
-      const Vec3d& p = local;
-      if (!kept_by_cuts(f.cuts, p, dp)) return;
       if (f.sphere.radius > 0) {
         double r2 = 0;
         for (int d = 0; d < dims; ++d) r2 += (p[d] - f.sphere.center[d]) * (p[d] - f.sphere.center[d]);
