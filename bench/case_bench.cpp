@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
     std::printf("%-22s %10zu %9ld %9.4g %9.4g %12.4g %s / %s / %s\n", cfg.name.c_str(), s.particles, s.steps, s.t_end,
                 s.wall_s, s.wall_s > 0 ? double(s.particles) * double(s.steps) / s.wall_s : 0.0, s.device.c_str(),
                 s.status.c_str(), s.regime.empty() ? "-" : s.regime.c_str());
+    std::printf("  neighbours: %s\n", s.neighbour_search.c_str());
     std::printf("  max |rho/rho0 - 1| %.4f, mass %+.3f %%, governing dt limit %s\n", s.max_density_error,
                 s.initial_mass > 0 ? 100 * (s.final_mass / s.initial_mass - 1) : 0.0, s.governing_dt_limit.c_str());
     if (s.regime_measures) {

@@ -2,9 +2,11 @@
 # long, D = 20 mm (its inlet at x = 0, y from -10 to 10 mm, closed at x = 3 m), fed by two pipes
 # of 10 mm: oil from above-left into its upper half, water from below-left into its lower half.
 # As in the seed ("two horizontal tubes that serve as reservoirs"), each pipe is a horizontal
-# reservoir, emptied by a piston at the seed's case-3 velocities (oil 0.085, water 1.0 m/s) for
-# 4 s, that turns through a mitred bend into a 0.1 m leg at 45° meeting the duct. The water
-# reservoir holds the 4 m its piston travels. The main duct starts empty.
+# reservoir, emptied by a piston for 4 s, that turns through a mitred bend into a 0.1 m leg at
+# 45° meeting the duct, at the seed's case-3 velocities in the pipes (oil 0.085, water 1.0 m/s).
+# The oil reservoir is the 10 mm pipe itself; the water reservoir is 40 mm wide and 1.05 m long,
+# its piston at 0.25 m/s, and ends in a plate with the 10 mm pipe's opening (a sudden
+# contraction) 0.13 m before the bend. The main duct starts empty.
 # Geometry: each 45° leg is drawn as the half of the duct it feeds, extended to the left of
 # x = 0 and turned by ±45° about the duct's corner on its side; its centreline meets the
 # reservoir's at the bend's corner C = (-0.074246, ∓0.077175), where both legs are cut by the
@@ -14,6 +16,11 @@
 # 2.9 m of water on the piston, 29 kPa, a compression of 4.7 % at c0 = 25 m/s; the column,
 # starting at ρ0, falls onto the piston and the run stopped by its density limit at 0.155 s
 # (c0 25) or 0.093 s (c0 15). Laid flat the head is 7 cm (0.1 %).
+# Why the wide water reservoir: a 10 mm reservoir would be 4 m long, and pushing 4 m of water at
+# 1 m/s through its walls' friction takes 12 mu U L / D^2 = 7.7 kPa (mu from the artificial
+# viscosity), 3.4 % of compression at the piston's face: the GPU run stopped at 0.45 s, a particle
+# squeezed past 10 % at the piston's corner. 40 mm at 0.25 m/s over 1 m has 1/256 of that loss;
+# the contraction costs about half a dynamic head, 250 Pa (0.1 %).
 # dp = 5e-4 m: about 300,000 particles, 185,000 of them fluid (the seed's resolution is not
 # given; it had 197,367 in all).
 name: y_junction_2d
@@ -47,9 +54,13 @@ fluid_blocks:
     velocity: { x: 0.085 }      # in the leg's frame (turned with it)
     rotation: { angle_deg: -45, pivot: { x: 0, y: 0.01 } }
     cuts: [ { point: { x: -0.074246, y: 0.077175 }, normal: { x: 0.92388, y: -0.382683 } } ]
-  # Water: the reservoir (y from -82.2 to -72.2 mm), then the leg turned +45° about the lower
-  # corner (0, -0.01), flowing up and right.
-  - box: { min: { x: -4.1, y: -0.082175 }, max: { x: -0.068, y: -0.072175 } }
+  # Water: the 40 mm reservoir (y from -97.2 to -57.2 mm) at the piston's 0.25 m/s, the 10 mm
+  # pipe from the contraction (y from -82.2 to -72.2 mm, the same flux at 1 m/s), then the leg
+  # turned +45° about the lower corner (0, -0.01), flowing up and right.
+  - box: { min: { x: -1.25, y: -0.097175 }, max: { x: -0.2, y: -0.057175 } }
+    phase: 0
+    velocity: { x: 0.25 }
+  - box: { min: { x: -0.2, y: -0.082175 }, max: { x: -0.068, y: -0.072175 } }
     phase: 0
     velocity: { x: 1.0 }
     cuts: [ { point: { x: -0.074246, y: -0.077175 }, normal: { x: -0.92388, y: -0.382683 } } ]
@@ -73,13 +84,18 @@ walls:
   - box: { min: { x: -0.106, y: -0.002 }, max: { x: 0, y: 0 } }
     rotation: { angle_deg: -45, pivot: { x: 0, y: 0.01 } }
     cuts: [ { point: { x: -0.074246, y: 0.077175 }, normal: { x: 0.92388, y: -0.382683 } } ]
-  # Water reservoir: lower wall, upper wall, piston.
-  - box: { min: { x: -4.102, y: -0.084175 }, max: { x: -0.068, y: -0.082175 } }
+  # Water reservoir: piston, lower wall, upper wall, and the end plate above and below the
+  # pipe's opening; then the pipe's lower and upper walls (cut at the bend).
+  - box: { min: { x: -1.252, y: -0.097175 }, max: { x: -1.25, y: -0.057175 } }
+    motion: { velocity: { x: 0.25 } }
+  - box: { min: { x: -1.252, y: -0.099175 }, max: { x: -0.2, y: -0.097175 } }
+  - box: { min: { x: -1.252, y: -0.057175 }, max: { x: -0.2, y: -0.055175 } }
+  - box: { min: { x: -0.2, y: -0.099175 }, max: { x: -0.198, y: -0.082175 } }
+  - box: { min: { x: -0.2, y: -0.072175 }, max: { x: -0.198, y: -0.055175 } }
+  - box: { min: { x: -0.198, y: -0.084175 }, max: { x: -0.068, y: -0.082175 } }
     cuts: [ { point: { x: -0.074246, y: -0.077175 }, normal: { x: -0.92388, y: -0.382683 } } ]
-  - box: { min: { x: -4.102, y: -0.072175 }, max: { x: -0.068, y: -0.070175 } }
+  - box: { min: { x: -0.198, y: -0.072175 }, max: { x: -0.068, y: -0.070175 } }
     cuts: [ { point: { x: -0.074246, y: -0.077175 }, normal: { x: -0.92388, y: -0.382683 } } ]
-  - box: { min: { x: -4.102, y: -0.082175 }, max: { x: -4.1, y: -0.072175 } }
-    motion: { velocity: { x: 1.0 } }
   # Water leg: outer wall, inner wall.
   - box: { min: { x: -0.106, y: -0.012 }, max: { x: 0, y: -0.01 } }
     rotation: { angle_deg: 45, pivot: { x: 0, y: -0.01 } }
@@ -98,9 +114,6 @@ walls:
 time: { end_time: 4.0, output_interval: 0.1, integrator: INTEGRATOR_SYMPLECTIC }
 # 10 %: the splashes of the water jet in the empty duct strike its floor at up to 1.4 m/s, a
 # transient compression of about v/c0 = 9 % at one or two particles (at 5 % the run stopped at
-# 0.10 s). Known limit (docs/ducts.md): pushing the 4 m water reservoir through its walls'
-# friction at 1 m/s takes 12 mu U L / D^2 = 7.7 kPa (mu from the artificial viscosity), 3.4 % of
-# compression at the piston's face; at 0.45 s a particle squeezed at the piston's corner passed
-# 10 % and the GPU run stopped.
+# 0.10 s).
 stability: { max_density_error: 0.1 }
 flow_regime: { duct_bottom: -0.01, duct_top: 0.01, x_min: 0.05, x_max: 3.0 }

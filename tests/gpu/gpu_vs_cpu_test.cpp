@@ -7,6 +7,8 @@
 #include <map>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 
 #include "../common/test_scenes.hpp"
 #include "sph/engine/run.hpp"
@@ -251,3 +253,72 @@ TEST(GpuVsCpu, OpenBoundaryStepsAgree) {
 }
 
 }  // namespace
+
+// The neighbour lists (neighbour_lists.cuh) against the cell walk they replace, on a collapsing
+// water column with a piston pushing into it: the same run, within round-off, while the lists
+// are reused between builds (several steps a build) — for each integrator, since Symplectic
+// bounds its half step from the particles' speeds.
+TEST(GpuNeighbourLists, ListsRunAsCellsDo) {
+  SKIP_WITHOUT_GPU();
+  for (auto integ : {sph::IntegratorType::kVerlet, sph::IntegratorType::kSymplectic}) {
+    sph::SimulationConfig c;
+    c.dims = 2;
+    c.dp = 0.02;
+    c.c0 = 40;
+    c.alpha = 0.02;
+    c.diffusion = sph::DensityDiffusionType::kFourtakas;
+    c.integrator = integ;
+    sph::FluidBlock f;
+    f.box.max = {0.5, 1.0, 0};
+    c.fluid.push_back(f);
+    sph::Container t;
+    t.inner.max = {2.0, 1.5, 0};
+    t.sides = {true, true, true, false, false, false};
+    t.layers = 2;
+    c.containers.push_back(t);
+    sph::WallBlock piston;  // a plate moving into the column from the right at 1 m/s
+    piston.box.min = {1.2, 0.04, 0};
+    piston.box.max = {1.24, 0.6, 0};
+    piston.moving = true;
+    piston.motion.velocity = {-1.0, 0, 0};
+    c.walls.push_back(piston);
+    c.domain.min = {-0.1, -0.1, 0};
+    c.domain.max = {2.1, 2.0, 0};
+    c.end_time = 1;
+    c.max_density_error = 0.2;
+    const double h = sph::smoothing_length(c.dims, c.dp, c.coefh);
+    const sph::InitialParticles scene = sph::build_scene(c, h, sph::scene_sound_speeds(c));
+    const sph::ResolvedParams prm = sph::resolve_params(c, scene);
+    setenv("SPH_CUDA_NEIGHBOUR_SKIN", "0", 1);
+    auto cells = sph::make_cuda_solver(c, prm, scene);
+    unsetenv("SPH_CUDA_NEIGHBOUR_SKIN");
+    auto lists = sph::make_cuda_solver(c, prm, scene);
+    const int steps = 600;
+    for (int k = 0; k < steps; ++k) {
+      const auto ra = cells->step(1e9), rb = lists->step(1e9);
+      ASSERT_FALSE(ra.failure || rb.failure) << "step " << k;
+    }
+    const sph::Frame a = lists->frame(), b = cells->frame();
+    double dx = 0, dv = 0, travel = 0;
+    for (std::size_t i = 0; i < 3 * a.n; ++i) {
+      dx = std::max(dx, std::abs(a.pos[i] - b.pos[i]));
+      dv = std::max(dv, double(std::abs(a.vel[i] - b.vel[i])));
+    }
+    for (std::size_t i = 0; i < a.n; ++i)
+      travel = std::max(travel, std::abs(a.pos[3 * i] - scene.pos[i][0]));
+    long builds = -1, done = -1;
+    const std::string how = lists->neighbour_search();
+    std::sscanf(how.c_str(), "lists, skin %*f h, %ld builds (sorts) in %ld steps", &builds, &done);
+    std::printf("[gpu] lists vs cells, %d steps (%s, t = %.3f s, farthest travel %.3f m): max |dx| %.2e m, "
+                "max |dv| %.2e m/s; %s\n",
+                steps, integ == sph::IntegratorType::kVerlet ? "Verlet" : "Symplectic", lists->time(), travel, dx, dv,
+                how.c_str());
+    EXPECT_EQ(cells->neighbour_search(), "cells, sorted every evaluation");
+    EXPECT_EQ(done, steps) << how;
+    EXPECT_GT(builds, 1) << how;           // the lists were rebuilt as the column fell ...
+    EXPECT_LT(builds, steps / 4) << how;   // ... and reused for several steps each time
+    EXPECT_GT(travel, 2 * c.dp);           // far enough that stale lists would show
+    EXPECT_LT(dx, 1e-6);
+    EXPECT_LT(dv, 1e-3);
+  }
+}

@@ -317,6 +317,7 @@ RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObser
   const Diagnostics dg = solver->diagnostics();
   max_rho_err = std::max(max_rho_err, dg.max_density_error);
   s.steps = solver->steps();
+  s.neighbour_search = solver->neighbour_search();
   s.t_end = solver->time();
   s.wall_s = wall();
   // Throughput of this process's share of the run (a resumed run counts its own steps only).

@@ -29,6 +29,7 @@ struct RunSummary {
   std::string name;
   std::string status;  // "completed", "failed", "cancelled"
   std::string device;
+  std::string neighbour_search;  // Solver::neighbour_search() at the end of the run
   int dims = 0;
   std::size_t particles = 0, fluid_particles = 0, boundary_particles = 0;
   long steps = 0;

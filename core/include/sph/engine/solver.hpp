@@ -98,6 +98,9 @@ class Solver {
   virtual void restore(const Checkpoint& c) = 0;
   // "cpu", or "cuda:N (card name)".
   virtual std::string device() const = 0;
+  // How the passes find neighbours, and how often the particles were sorted: what a benchmark
+  // reports beside its speed.
+  virtual std::string neighbour_search() const { return "cells, sorted every evaluation"; }
 };
 
 // The CPU (OpenMP) backend, instantiated for the case's features.

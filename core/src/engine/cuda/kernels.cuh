@@ -1,58 +1,11 @@
 #pragma once
 // The CUDA backend's kernels. Like the OpenMP loops, they own iteration and memory only: every
-// formula comes from core/include/sph/physics/. Particles are sorted species-major
-// (key = species·stride + cell; species 0 = boundary, 1 + phase = fluid of that phase), so boundary
-// particles are [0, nb), phase 0 [nb, phase1_begin) and phase 1 [phase1_begin, n): a warp mostly
-// holds one species, each neighbour cell is one range per species, and a particle's phase is
-// known from its index without being stored.
-#include <cuda_runtime.h>
-
-#include <cstdint>
-
-#include "sph/physics/fluid_interaction.hpp"
-#include "sph/physics/integration.hpp"
-#include "sph/physics/open_boundary.hpp"
+// formula comes from core/include/sph/physics/. The grid, the state view and the species-major
+// order are in cells.cuh; the neighbour lists the passes walk in neighbour_lists.cuh.
+#include "cells.cuh"
+#include "neighbour_lists.cuh"
 
 namespace sph::cuda {
-
-template <int D>
-struct DeviceGrid {
-  double origin[D];
-  double cell_size[D];
-  int n[D];
-  bool periodic[D];
-  int cells;
-  // Keys per species: cells, or cells + 1 in an open-boundary run, whose parked particles take
-  // each species' last key (species·stride + cells), past its cells: no neighbour loop sees them.
-  int stride;
-
-  SPH_HD int coord(int d, double x) const {
-    int c = int(floor((x - origin[d]) / cell_size[d]));
-    return c < 0 ? 0 : (c >= n[d] ? n[d] - 1 : c);
-  }
-  SPH_HD int linear(const int* c) const {
-    int idx = c[D - 1];
-    for (int d = D - 2; d >= 0; --d) idx = idx * n[d] + c[d];
-    return idx;
-  }
-};
-
-// Raw pointers of the particle state a kernel reads (STYLE.md #5: one view, not dozens of
-// positional arguments).
-// `near` and `state` pack what a pair needs of a neighbour into two 16-byte loads:
-// near = (offset x, y, z, pressure), state = (velocity x, y, z, density); z is 0 in 2D.
-template <int D>
-struct StateView {
-  const double* pos[D];
-  const float* vel[D];
-  const float* rho;
-  const int* cell[D];
-  const float4* near;
-  const float4* state;
-  const std::uint32_t* begin;  // species·stride + 1
-  int phase1_begin;            // first index of phase 1 (n with one phase)
-  const std::uint8_t* zone;    // open boundaries: parked particles skip the passes; else null
-};
 
 template <int D>
 struct DerivView {
@@ -67,14 +20,6 @@ struct DerivView {
   SymTensor<D>* tau;      // SPS only: τ of each particle
 };
 
-// Species in the sort keys: boundary, then one per fluid phase.
-template <class F>
-constexpr int kSpecies = F::multiphase ? 1 + kMaxPhases : 2;
-
-__device__ __forceinline__ int phase_of(int i, int phase1_begin) { return i >= phase1_begin ? 1 : 0; }
-
-constexpr int kBlock = 256;
-inline int blocks_for(long n) { return int((n + kBlock - 1) / kBlock); }
 
 // `zone`: null unless the run has open boundaries.
 template <int D>
@@ -122,19 +67,31 @@ struct OffsetView {
 };
 
 // Cell-relative offsets (see cell_list.hpp) and pressure from the EOS of the particle's phase,
-// packed as the pairs read them.
+// packed as the pairs read them. `assign_cells`: each particle takes the cell it is in (after a
+// sort); otherwise it keeps the cell of the last sort, which its neighbour list refers to, and
+// its offset may run up to skin/2 past that cell (on a periodic axis, the nearest image of it).
 template <class F>
 __global__ void offsets_and_pressure(DeviceGrid<F::dim> g, OffsetView<F::dim> v, TaitEos eos, PairParams<F> prm,
-                                     int nb, int phase1_begin, int n) {
+                                     int nb, int phase1_begin, int n, bool assign_cells) {
   constexpr int D = F::dim;
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
   float o[3] = {0.f, 0.f, 0.f}, u[3] = {0.f, 0.f, 0.f};
   for (int d = 0; d < D; ++d) {
     const double x = v.pos[d][i];
-    const int c = g.coord(d, x);
-    v.cell[d][i] = c;
-    o[d] = float(x - (g.origin[d] + c * g.cell_size[d]));
+    int c;
+    if (assign_cells) {
+      c = g.coord(d, x);
+      v.cell[d][i] = c;
+    } else {
+      c = v.cell[d][i];
+    }
+    double off = x - (g.origin[d] + c * g.cell_size[d]);
+    if (!assign_cells && g.periodic[d]) {
+      const double period = g.n[d] * g.cell_size[d];
+      off -= period * rint(off / period);
+    }
+    o[d] = float(off);
     u[d] = v.vel[d][i];
   }
   const float rho = v.rho[i];
@@ -148,58 +105,11 @@ __global__ void offsets_and_pressure(DeviceGrid<F::dim> g, OffsetView<F::dim> v,
   v.state[i] = make_float4(u[0], u[1], u[2], rho);
 }
 
-// Visits the neighbour cells of cell `c`: visit(lin, shift) with shift[d] = -δ_d·cell_size_d.
-template <int D, class Visit>
-__device__ __forceinline__ void for_each_neighbour_cell(const DeviceGrid<D>& g, const int* c, Visit&& visit) {
-  int nb[D];
-  float shift[D];
-  // Sets axis d to the neighbour at offset delta; false when it lies past a closed edge.
-  auto axis = [&](int d, int delta) {
-    int cc = c[d] + delta;
-    if (cc < 0 || cc >= g.n[d]) {
-      if (!g.periodic[d]) return false;
-      cc = cc < 0 ? cc + g.n[d] : cc - g.n[d];
-    }
-    nb[d] = cc;
-    shift[d] = -float(delta * g.cell_size[d]);
-    return true;
-  };
-  const int dz_lo = D == 3 ? -1 : 0, dz_hi = D == 3 ? 1 : 0;
-  for (int dz = dz_lo; dz <= dz_hi; ++dz) {
-    if (D == 3 && !axis(D - 1, dz)) continue;
-    for (int dy = -1; dy <= 1; ++dy) {
-      if (!axis(1, dy)) continue;
-      for (int dx = -1; dx <= 1; ++dx)
-        if (axis(0, dx)) visit(g.linear(nb), static_cast<const float*>(shift));
-    }
-  }
-}
-
-// The first D components of a packed float4 (offset or velocity).
-template <int D>
-__device__ __forceinline__ Vec<D> first_components(const float4 v) {
-  const float c[3] = {v.x, v.y, v.z};
-  Vec<D> r;
-  for (int d = 0; d < D; ++d) r[d] = c[d];
-  return r;
-}
-
-// r_ab from the offsets of a and of a neighbour in a cell shifted by `shift`; returns r².
-template <int D>
-__device__ __forceinline__ float separation(const Vec<D>& oa, const float* shift, const float4 near_b, Vec<D>& r) {
-  const Vec<D> ob = first_components<D>(near_b);
-  float r2 = 0.f;
-  for (int d = 0; d < D; ++d) {
-    r[d] = oa[d] + shift[d] - ob[d];
-    r2 += r[d] * r[d];
-  }
-  return r2;
-}
 
 // Boundary particles [0, nb): continuity from fluid neighbours and (laminar) no-slip velocity.
 template <class F>
-__global__ void boundary_pass(DeviceGrid<F::dim> g, StateView<F::dim> s, PairParams<F> prm, int nb, float support2,
-                              DerivView<F::dim> out) {
+__global__ void boundary_pass(DeviceGrid<F::dim> g, StateView<F::dim> s, NeighbourListView list, PairParams<F> prm,
+                              int nb, float support2, DerivView<F::dim> out) {
   constexpr int D = F::dim;
   const int a = blockIdx.x * blockDim.x + threadIdx.x;
   if (a >= nb) return;
@@ -213,20 +123,14 @@ __global__ void boundary_pass(DeviceGrid<F::dim> g, StateView<F::dim> s, PairPar
   const float rho_a = s.rho[a];
   float drho = 0.f;
   NoSlipAccumulator<D> ns;
-  for_each_neighbour_cell<D>(g, c, [&](int lin, const float* shift) {
-    for (int species = 1; species < kSpecies<F>; ++species) {
-      const std::uint32_t key = std::uint32_t(species) * std::uint32_t(g.stride) + std::uint32_t(lin);
-      const std::uint32_t b0 = s.begin[key], b1 = s.begin[key + 1];
-      for (std::uint32_t b = b0; b < b1; ++b) {
-        Vec<D> r;
-        const float r2 = separation<D>(oa, shift, __ldg(&s.near[b]), r);
-        if (r2 >= support2) continue;
-        const float4 st = __ldg(&s.state[b]);
-        const Vec<D> vb = first_components<D>(st);
-        drho += gather_boundary_pair<F>(prm, r, r2, va - vb, rho_a, st.w, species - 1);
-        if constexpr (F::laminar) no_slip_pair<F>(prm, r2, vb, ns);
-      }
-    }
+  for_each_candidate<F>(g, s, list, a, c, nb, 1, [&](int b, const float* shift, int species) {
+    Vec<D> r;
+    const float r2 = separation<D>(oa, shift, __ldg(&s.near[b]), r);
+    if (r2 >= support2) return;
+    const float4 st = __ldg(&s.state[b]);
+    const Vec<D> vb = first_components<D>(st);
+    drho += gather_boundary_pair<F>(prm, r, r2, va - vb, rho_a, st.w, species - 1);
+    if constexpr (F::laminar) no_slip_pair<F>(prm, r2, vb, ns);
   });
   for (int d = 0; d < D; ++d) out.acc[d][a] = 0.f;
   out.drho[a] = drho;
@@ -293,8 +197,8 @@ __global__ void prepass(DeviceGrid<F::dim> g, StateView<F::dim> s, PairParams<F>
 // Fluid particles [nb, n): momentum and continuity from every neighbour (and the terms the
 // scene's features add).
 template <class F>
-__global__ void fluid_pass(DeviceGrid<F::dim> g, StateView<F::dim> s, PairParams<F> prm, Vec<F::dim> gravity, int nb,
-                           int n, float support2, DerivView<F::dim> out) {
+__global__ void fluid_pass(DeviceGrid<F::dim> g, StateView<F::dim> s, NeighbourListView list, PairParams<F> prm,
+                           Vec<F::dim> gravity, int nb, int n, float support2, DerivView<F::dim> out) {
   constexpr int D = F::dim;
   const int a = nb + blockIdx.x * blockDim.x + threadIdx.x;
   if (a >= n) return;
@@ -312,35 +216,29 @@ __global__ void fluid_pass(DeviceGrid<F::dim> g, StateView<F::dim> s, PairParams
   if constexpr (F::multiphase) sa.phase = phase_of(a, s.phase1_begin);
   const PrepassResult<D> pre_a = prepass_of<F>(out, a);
   FluidGather<F> acc;
-  for_each_neighbour_cell<D>(g, c, [&](int lin, const float* shift) {
-    for (int species = 0; species < kSpecies<F>; ++species) {
-      const std::uint32_t key = std::uint32_t(species) * std::uint32_t(g.stride) + std::uint32_t(lin);
-      const std::uint32_t b0 = s.begin[key], b1 = s.begin[key + 1];
-      const bool b_fluid = species > 0;
-      for (std::uint32_t b = b0; b < b1; ++b) {
-        const float4 nb4 = __ldg(&s.near[b]);
-        Neighbour<D> nbr;
-        nbr.r2 = separation<D>(oa, shift, nb4, nbr.r);
-        if (nbr.r2 >= support2 || int(b) == a) continue;
-        const float4 st = __ldg(&s.state[b]);
-        nbr.s.vel = first_components<D>(st);
-        nbr.s.rho = st.w;
-        nbr.s.pressure = nb4.w;
-        nbr.s.phase = b_fluid ? species - 1 : 0;
-        nbr.fluid = b_fluid;
-        // Laminar scenes: a wall neighbour shows the viscous term its no-slip velocity.
-        Vec<D> vw;
-        if constexpr (F::laminar) {
-          if (!b_fluid) {
-            for (int d = 0; d < D; ++d) vw[d] = out.wall_vel[d][b];
-            nbr.visc_vel = &vw;
-          }
-        }
-        gather_fluid_pair<F>(prm, sa, nbr, acc);
-        if constexpr (F::prepass) {
-          if (b_fluid) gather_prepass_terms<F>(prm, sa, nbr, pre_a, prepass_of<F>(out, int(b)), acc);
-        }
+  for_each_candidate<F>(g, s, list, a, c, nb, 0, [&](int b, const float* shift, int species) {
+    const float4 nb4 = __ldg(&s.near[b]);
+    Neighbour<D> nbr;
+    nbr.r2 = separation<D>(oa, shift, nb4, nbr.r);
+    if (nbr.r2 >= support2 || b == a) return;
+    const bool b_fluid = species > 0;
+    const float4 st = __ldg(&s.state[b]);
+    nbr.s.vel = first_components<D>(st);
+    nbr.s.rho = st.w;
+    nbr.s.pressure = nb4.w;
+    nbr.s.phase = b_fluid ? species - 1 : 0;
+    nbr.fluid = b_fluid;
+    // Laminar scenes: a wall neighbour shows the viscous term its no-slip velocity.
+    Vec<D> vw;
+    if constexpr (F::laminar) {
+      if (!b_fluid) {
+        for (int d = 0; d < D; ++d) vw[d] = out.wall_vel[d][b];
+        nbr.visc_vel = &vw;
       }
+    }
+    gather_fluid_pair<F>(prm, sa, nbr, acc);
+    if constexpr (F::prepass) {
+      if (b_fluid) gather_prepass_terms<F>(prm, sa, nbr, pre_a, prepass_of<F>(out, b), acc);
     }
   });
   for (int d = 0; d < D; ++d) out.acc[d][a] = acc.base.acc[d] + gravity[d];
@@ -356,24 +254,37 @@ __global__ void fluid_pass(DeviceGrid<F::dim> g, StateView<F::dim> s, PairParams
   }
 }
 
-// Reductions for Δt and the guard: max |f|², max visc over fluid; any non-finite derivative.
+// Reductions for Δt and the guard: max |f|², max visc over fluid; any non-finite derivative;
+// and max |v|² over every particle, which bounds how far the Symplectic predictor moves them
+// (the neighbour lists' skin).
 struct StepReduction {
   unsigned int max_f2_bits;    // float bits; non-negative floats order as unsigned ints
   unsigned int max_visc_bits;
+  unsigned int max_v2_bits;
   int non_finite;              // sorted index + 1 of a particle with a non-finite derivative, 0 if none
+};
+
+template <int D>
+struct SpeedView {
+  const float* vel[D];
 };
 
 // `zone` (open boundaries, else null): only particles the forces move set Δt; parked ones are
 // not checked.
 template <int D>
-__global__ void reduce_step(DerivView<D> der, const std::uint8_t* zone, int nb, int n, StepReduction* out) {
-  float f2max = 0.f, vmax = 0.f;
+__global__ void reduce_step(DerivView<D> der, SpeedView<D> sv, const std::uint8_t* zone, int nb, int n,
+                            StepReduction* out) {
+  float f2max = 0.f, vmax = 0.f, v2max = 0.f;
   for (int i = blockIdx.x * blockDim.x + threadIdx.x; i < n; i += gridDim.x * blockDim.x) {
     const std::uint8_t z = zone && i >= nb ? zone[i] : std::uint8_t(Zone::kFluid);
     if (is_parked(z)) continue;
-    float f2 = 0.f;
-    for (int d = 0; d < D; ++d) f2 += der.acc[d][i] * der.acc[d][i];
+    float f2 = 0.f, v2 = 0.f;
+    for (int d = 0; d < D; ++d) {
+      f2 += der.acc[d][i] * der.acc[d][i];
+      v2 += sv.vel[d][i] * sv.vel[d][i];
+    }
     if (!isfinite(f2) || !isfinite(der.drho[i])) atomicMax(&out->non_finite, i + 1);
+    v2max = fmaxf(v2max, v2);
     if (i >= nb && integrates_forces(z)) {
       f2max = fmaxf(f2max, f2);
       vmax = fmaxf(vmax, der.visc_max[i]);
@@ -382,10 +293,13 @@ __global__ void reduce_step(DerivView<D> der, const std::uint8_t* zone, int nb, 
   for (int o = 16; o > 0; o >>= 1) {
     f2max = fmaxf(f2max, __shfl_xor_sync(0xffffffffu, f2max, o));
     vmax = fmaxf(vmax, __shfl_xor_sync(0xffffffffu, vmax, o));
+    v2max = fmaxf(v2max, __shfl_xor_sync(0xffffffffu, v2max, o));
   }
   if ((threadIdx.x & 31) == 0) {
     if (isfinite(f2max)) atomicMax(&out->max_f2_bits, __float_as_uint(f2max));
     if (isfinite(vmax)) atomicMax(&out->max_visc_bits, __float_as_uint(vmax));
+    // A non-finite speed makes the bound infinite: the lists are rebuilt, and the guard stops the run.
+    atomicMax(&out->max_v2_bits, isfinite(v2max) ? __float_as_uint(v2max) : 0x7f800000u);
   }
 }
 
@@ -395,6 +309,7 @@ struct GuardRecord {
   int code;
   int particle;
   double value;
+  unsigned int max_move2_bits;  // float bits of the step's largest |Δx|² over every particle (the lists' skin)
 };
 
 template <int D>
@@ -449,13 +364,14 @@ __device__ __forceinline__ void shift_state(const IntegratorView<D>& v, int i, d
   apply_shift<D>(dt, dr, dv, v.shift_drho[i], p, u, rho);
 }
 
-// The Verlet step of physics/integration.hpp: the new state goes to *_new.
+// The Verlet step of physics/integration.hpp: the new state goes to *_new. Every lane reaches
+// the end (no early return), where the step's largest move is reduced a warp at a time.
 template <int D>
 __global__ void verlet_update(IntegratorView<D> v, StateLimits<D> lim, const PrescribedMotion* motions, int nb, int n,
                               double t, VerletStep st, GuardRecord* rec) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i >= n) return;
-  if (i >= nb) {
+  float move2 = 0.f;
+  if (i < n && i >= nb) {
     double p[D];
     float u[D];
     // Open boundaries: a buffer particle moves at its own velocity, a parked one not at all.
@@ -469,20 +385,24 @@ __global__ void verlet_update(IntegratorView<D> v, StateLimits<D> lim, const Pre
     float r = forced ? st.density(v.rho[i], v.rho_old[i], v.drho[i]) : v.rho[i];
     if (forced) shift_state<D>(v, i, st.dt, p, u, r);
     for (int d = 0; d < D; ++d) {
+      move2 += float((p[d] - v.pos[d][i]) * (p[d] - v.pos[d][i]));
       p[d] = lim.wrap(d, p[d]);
       v.pos_new[d][i] = p[d];
       v.vel_new[d][i] = u[d];
     }
     v.rho_new[i] = r;
     if (!parked) guard_check<D>(lim, i, p, u, r, phase_of(i, v.phase1_begin), rec);
-  } else {
+  } else if (i < n) {
     v.rho_new[i] = boundary_density(st.density(v.rho[i], v.rho_old[i], v.drho[i]), float(lim.rho0));
     const std::uint16_t b = v.body[i];
     for (int d = 0; d < D; ++d) {
-      v.pos_new[d][i] = lim.wrap(d, v.pos[d][i] + body_displacement(motions, b, t, st.dt, d));
+      const double dx = body_displacement(motions, b, t, st.dt, d);
+      move2 += float(dx * dx);
+      v.pos_new[d][i] = lim.wrap(d, v.pos[d][i] + dx);
       v.vel_new[d][i] = float(body_velocity(motions, b, t + st.dt, d));
     }
   }
+  warp_max_to(&rec->max_move2_bits, move2);
 }
 
 // Symplectic predictor: *_old ← state n; state ← n + ½.
@@ -515,13 +435,14 @@ __global__ void symplectic_predict(IntegratorView<D> v, StateLimits<D> lim, cons
   }
 }
 
-// Symplectic corrector: the new state from *_old and the half-step derivatives, into *_new.
+// Symplectic corrector: the new state from *_old and the half-step derivatives, into *_new; the
+// step's largest move (from state n) reduced as in verlet_update.
 template <int D>
 __global__ void symplectic_correct(IntegratorView<D> v, StateLimits<D> lim, const PrescribedMotion* motions, int nb,
                                    int n, double t, SymplecticStep st, GuardRecord* rec) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i >= n) return;
-  if (i >= nb) {
+  float move2 = 0.f;
+  if (i < n && i >= nb) {
     double p[D];
     float u[D];
     const std::uint8_t z = zone_at(v, i);
@@ -533,20 +454,24 @@ __global__ void symplectic_correct(IntegratorView<D> v, StateLimits<D> lim, cons
     float r = forced ? st.correct(v.rho_old[i], v.drho[i]) : v.rho_old[i];
     if (forced) shift_state<D>(v, i, st.dt, p, u, r);
     for (int d = 0; d < D; ++d) {
+      move2 += float((p[d] - v.pos_old[d][i]) * (p[d] - v.pos_old[d][i]));
       p[d] = lim.wrap(d, p[d]);
       v.pos_new[d][i] = p[d];
       v.vel_new[d][i] = u[d];
     }
     v.rho_new[i] = r;
     if (!parked) guard_check<D>(lim, i, p, u, r, phase_of(i, v.phase1_begin), rec);
-  } else {
+  } else if (i < n) {
     v.rho_new[i] = boundary_density(st.correct(v.rho_old[i], v.drho[i]), float(lim.rho0));
     const std::uint16_t b = v.body[i];
     for (int d = 0; d < D; ++d) {
-      v.pos_new[d][i] = lim.wrap(d, v.pos_old[d][i] + body_displacement(motions, b, t, st.dt, d));
+      const double dx = body_displacement(motions, b, t, st.dt, d);
+      move2 += float(dx * dx);
+      v.pos_new[d][i] = lim.wrap(d, v.pos_old[d][i] + dx);
       v.vel_new[d][i] = float(body_velocity(motions, b, t + st.dt, d));
     }
   }
+  warp_max_to(&rec->max_move2_bits, move2);
 }
 
 // Diagnostics over fluid particles, accumulated in double.
