@@ -291,8 +291,9 @@ TEST(GpuNeighbourLists, ListsRunAsCellsDo) {
     const sph::ResolvedParams prm = sph::resolve_params(c, scene);
     setenv("SPH_CUDA_NEIGHBOUR_SKIN", "0", 1);
     auto cells = sph::make_cuda_solver(c, prm, scene);
-    unsetenv("SPH_CUDA_NEIGHBOUR_SKIN");
+    setenv("SPH_CUDA_NEIGHBOUR_SKIN", "0.3", 1);
     auto lists = sph::make_cuda_solver(c, prm, scene);
+    unsetenv("SPH_CUDA_NEIGHBOUR_SKIN");
     const int steps = 600;
     for (int k = 0; k < steps; ++k) {
       const auto ra = cells->step(1e9), rb = lists->step(1e9);

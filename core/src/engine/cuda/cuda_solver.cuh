@@ -375,12 +375,14 @@ class CudaSolver final : public Solver {
 
   // The skin of the neighbour lists (neighbour_lists.cuh), m; 0: the passes walk cells every step.
   // Open-boundary runs walk cells: particles enter, park and are recycled nearly every step, each
-  // of which would need the lists rebuilt. The default, 0.3 h, balances the longer lists
-  // ((1 + skin/2h)^D more entries) against sorting and building more often; SPH_CUDA_NEIGHBOUR_SKIN
-  // (in units of h, 0 for cells) sets another for benchmarking (docs/performance.md).
+  // of which would need the lists rebuilt. SPH_CUDA_NEIGHBOUR_SKIN (in units of h; 0: cells)
+  // turns them on; 0.3 h balances the longer lists ((1 + skin/2h)^D more entries) against
+  // sorting and building more often. The default stays the cell walk until the lists have run on
+  // a GPU (no GPU could be started the session they were written: docs/performance.md).
+  static constexpr double kDefaultSkin = 0.0;
   double choose_skin() const {
     if (open() || long(n_) > kListMaxParticles) return 0.0;
-    double skin = 0.3;
+    double skin = kDefaultSkin;
     if (const char* e = std::getenv("SPH_CUDA_NEIGHBOUR_SKIN"); e && *e) {
       char* end = nullptr;
       const double v = std::strtod(e, &end);
