@@ -5,8 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <optional>
 #include <string>
@@ -92,8 +90,8 @@ class CudaSolver final : public Solver {
     motions_.upload(hm);
 
     limits_ = make_state_limits<D>(cfg, prm);
-    skin_ = choose_skin();
-    const CellGrid<D> cg = CellGrid<D>::make(limits_, 2.0 * prm.h + skin_);  // 2h: the CPU's cells
+    const double skin = neighbour_skin<D>(open(), limits_, prm.h, n_);
+    const CellGrid<D> cg = CellGrid<D>::make(limits_, 2.0 * prm.h + skin);  // 2h: the CPU's cells
     for (int d = 0; d < D; ++d) {
       grid_.origin[d] = cg.origin[d];
       grid_.cell_size[d] = cg.cell_size[d];
@@ -138,14 +136,7 @@ class CudaSolver final : public Solver {
                                           sort_bits_),
           "sort size");
     sort_temp_.resize(std::max<std::size_t>(temp, 1));
-    if (lists()) {
-      // Room for the neighbours a lattice has within 2h + skin, with a margin; grown on overflow.
-      const double reach = (2.0 * prm.h + skin_) / cfg.dp;
-      const double lattice = D == 2 ? M_PI * reach * reach : 4.0 / 3.0 * M_PI * reach * reach * reach;
-      list_count_.resize(n_);
-      list_max_.resize(1);
-      resize_lists(int(1.3 * lattice) + 8);
-    }
+    lists_.init(skin, 2.0 * prm.h, cfg.dp, n_);
     red_.resize(1);
     rec_.resize(1);
     diag_.resize(1);
@@ -157,11 +148,7 @@ class CudaSolver final : public Solver {
 
   double time() const override { return t_; }
   std::string neighbour_search() const override {
-    if (!lists()) return Solver::neighbour_search();
-    char b[160];
-    std::snprintf(b, sizeof b, "lists, skin %.2f h, %ld builds (sorts) in %ld steps, up to %d entries a particle",
-                  skin_ / prm_.h, rebuilds_, steps_, list_cap_);
-    return b;
+    return lists_.on() ? lists_.describe(prm_.h, steps_) : Solver::neighbour_search();
   }
   long steps() const override { return steps_; }
   std::string device() const override { return device_name_; }
@@ -282,7 +269,7 @@ class CudaSolver final : public Solver {
   }
 
   void restore(const Checkpoint& c) override {
-    lists_valid_ = false;
+    lists_.invalidate();
     if (c.n != std::size_t(n_))
       throw std::invalid_argument("the checkpoint holds " + std::to_string(c.n) + " particles, the case " +
                                   std::to_string(n_));
@@ -323,7 +310,7 @@ class CudaSolver final : public Solver {
   }
 
   ForceSnapshot forces() override {
-    lists_valid_ = false;  // built afresh, so a forces check sees the lists (or cells) of this state
+    lists_.invalidate();  // built afresh, so a forces check sees the lists (or cells) of this state
     sort_and_evaluate();
     ForceSnapshot f;
     f.n = std::size_t(n_);
@@ -373,67 +360,15 @@ class CudaSolver final : public Solver {
     a.swap(buf);
   }
 
-  // The skin of the neighbour lists (neighbour_lists.cuh), m; 0: the passes walk cells every step.
-  // Open-boundary runs walk cells: particles enter, park and are recycled nearly every step, each
-  // of which would need the lists rebuilt. SPH_CUDA_NEIGHBOUR_SKIN (in units of h; 0: cells)
-  // turns them on; 0.3 h balances the longer lists ((1 + skin/2h)^D more entries) against
-  // sorting and building more often. The default stays the cell walk until the lists have run on
-  // a GPU (no GPU could be started the session they were written: docs/performance.md).
-  static constexpr double kDefaultSkin = 0.0;
-  double choose_skin() const {
-    if (open() || long(n_) > kListMaxParticles) return 0.0;
-    double skin = kDefaultSkin;
-    if (const char* e = std::getenv("SPH_CUDA_NEIGHBOUR_SKIN"); e && *e) {
-      char* end = nullptr;
-      const double v = std::strtod(e, &end);
-      if (end == e || *end || !(v >= 0.0) || v > 2.0)
-        throw std::invalid_argument(std::string("SPH_CUDA_NEIGHBOUR_SKIN = '") + e +
-                                    "': a skin in units of h, from 0 (cells, no lists) to 2");
-      skin = v;
-    }
-    skin *= prm_.h;
-    // A periodic axis needs three cells of side 2h + skin: a short one takes a thinner skin.
-    for (int d = 0; d < D; ++d)
-      if (limits_.periodic[d]) skin = std::min(skin, (limits_.hi[d] - limits_.lo[d]) / 3.0 - 2.0 * prm_.h);
-    return skin > 0.05 * prm_.h ? skin : 0.0;
-  }
-  bool lists() const { return skin_ > 0; }
-
-  void resize_lists(int cap) {
-    list_cap_ = cap;
-    list_entry_.resize(std::size_t(cap) * std::size_t(n_));
-  }
-  NeighbourListView list_view() const {
-    NeighbourListView l;
-    if (lists()) {
-      l.entry = list_entry_.data();
-      l.count = list_count_.data();
-      l.n = n_;
-    }
-    return l;
-  }
-  void build_lists() {
-    const float radius2 = float((2.0 * prm_.h + skin_) * (2.0 * prm_.h + skin_));
-    for (;;) {
-      check(cudaMemsetAsync(list_max_.data(), 0, sizeof(unsigned int)), "list reset");
-      build_neighbour_lists<F><<<blocks_for(n_), kBlock>>>(grid_, state_view(), nb_, n_, radius2, list_cap_,
-                                                           list_entry_.data(), list_count_.data(), list_max_.data());
-      unsigned int longest = 0;
-      check(cudaMemcpy(&longest, list_max_.data(), sizeof longest, cudaMemcpyDeviceToHost), "neighbour lists");
-      if (int(longest) <= list_cap_) return;
-      resize_lists(int(longest) + int(longest) / 4 + 8);
-    }
-  }
-
   // `history`: also carry the integrator's *_old arrays along (not needed where the step is
   // about to overwrite them: the Symplectic predictor). `ahead`: how far, at most, any particle
-  // has moved since the state moved_ refers to (the Symplectic predictor's half step). With
+  // has moved since the state the lists' bound refers to (the Symplectic predictor's half step). With
   // lists, the particles are sorted and the lists built only when some particle may have moved
   // skin/2 since the last build (two particles then approach by at most the skin, so every pair
   // inside 2h is still listed); otherwise the passes walk the lists of the last build, from the
   // cells of that build. Returns whether it sorted.
   bool sort_and_evaluate(bool history = true, double ahead = 0) {
-    const bool rebuild = !lists() || !lists_valid_ || moved_ + ahead > 0.5 * skin_;
+    const bool rebuild = !lists_.on() || lists_.stale(ahead);
     StateView<D> sv = state_view();
     if (rebuild) {
       compute_keys<D><<<blocks_for(n_), kBlock>>>(grid_, sv, kind_.data(), open() ? zone_.data() : nullptr, n_,
@@ -469,13 +404,8 @@ class CudaSolver final : public Solver {
     ov.state = state_.data();
     offsets_and_pressure<F><<<blocks_for(n_), kBlock>>>(grid_, ov, eos_, pair_, nb_, phase1_begin_, n_, rebuild);
     sv = state_view();
-    if (rebuild && lists()) {
-      build_lists();
-      lists_valid_ = true;
-      moved_ = 0;
-      ++rebuilds_;
-    }
-    const NeighbourListView lv = list_view();
+    if (rebuild && lists_.on()) lists_.build(grid_, sv, nb_);
+    const NeighbourListView lv = lists_.view();
     const DerivView<D> dv = deriv_view();
     const float support2 = float(4.0 * prm_.h * prm_.h);
     if (nb_ > 0) boundary_pass<F><<<blocks_for(nb_), kBlock>>>(grid_, sv, lv, pair_, nb_, support2, dv);
@@ -589,8 +519,10 @@ class CudaSolver final : public Solver {
 
   StepResult choose_step(double dt_cap) {
     check(cudaMemsetAsync(red_.data(), 0, sizeof(StepReduction)), "reduction reset");  // all-zero bits: 0.f, no failure
-    SpeedView<D> speed;
-    for (int d = 0; d < D; ++d) speed.vel[d] = vel_[d].data();
+    // Max |v| bounds the Symplectic predictor's move, which only the lists need.
+    SpeedView<D> speed{};
+    if (lists_.on() && cfg_.integrator == IntegratorType::kSymplectic)
+      for (int d = 0; d < D; ++d) speed.vel[d] = vel_[d].data();
     reduce_step<D><<<264, kBlock>>>(deriv_view(), speed, open() ? zone_.data() : nullptr, nb_, n_, red_.data());
     StepReduction r{};
     check(cudaMemcpy(&r, red_.data(), sizeof r, cudaMemcpyDeviceToHost), "reduction");
@@ -616,15 +548,15 @@ class CudaSolver final : public Solver {
   void reset_guard() {
     check(cudaMemsetAsync(rec_.data(), 0, sizeof(GuardRecord)), "guard reset");
   }
-  // Also takes the step's largest move, for the lists' skin.
-  std::optional<GuardFailure> read_guard() {
+  // Also gives the step's largest move, for the lists' skin.
+  std::optional<GuardFailure> read_guard(double& step_move) {
     GuardRecord g{};
     check(cudaMemcpy(&g, rec_.data(), sizeof g, cudaMemcpyDeviceToHost), "guard");
     float move2;
     std::memcpy(&move2, &g.max_move2_bits, sizeof move2);
-    step_move_ = std::sqrt(double(move2));
+    step_move = std::sqrt(double(move2));
     if (g.code == 0) return std::nullopt;
-    lists_valid_ = false;
+    lists_.invalidate();
     const long pid = long(particle_id(g.particle));
     if (g.code == kGuardNonFinite) return guard::non_finite_state(pid);
     if (g.code == kGuardDensity) return guard::density_error(pid, g.value, cfg_.max_density_error);
@@ -640,11 +572,12 @@ class CudaSolver final : public Solver {
     reset_guard();
     verlet_update<D><<<blocks_for(n_), kBlock>>>(integrator_view(), limits_, motions_.data(), nb_, n_, t_,
                                                   VerletStep::make(r.dt, euler), rec_.data());
-    if (auto f = read_guard()) {
+    double step_move = 0;
+    if (auto f = read_guard(step_move)) {
       r.failure = f;
       return r;
     }
-    moved_ += step_move_;
+    lists_.add_move(step_move);
     for (int d = 0; d < D; ++d) {
       pos_[d].swap(pos_new_[d]);
       vel_old_[d].swap(vel_[d]);
@@ -671,7 +604,8 @@ class CudaSolver final : public Solver {
     reset_guard();
     symplectic_correct<D><<<blocks_for(n_), kBlock>>>(integrator_view(), limits_, motions_.data(), nb_, n_, t_, st,
                                                        rec_.data());
-    if (auto f = read_guard()) {
+    double step_move = 0;
+    if (auto f = read_guard(step_move)) {
       for (int d = 0; d < D; ++d) {
         pos_[d].swap(pos_old_[d]);
         vel_[d].swap(vel_old_[d]);
@@ -680,8 +614,9 @@ class CudaSolver final : public Solver {
       r.failure = f;
       return r;
     }
-    // step_move_ runs from state n; lists built at n + ½ are at most half_move from it.
-    moved_ = sorted_mid_step && lists() ? half_move + step_move_ : moved_ + step_move_;
+    // step_move runs from state n; lists built at n + ½ are at most half_move from it.
+    if (sorted_mid_step) lists_.set_move(half_move + step_move);
+    else lists_.add_move(step_move);
     for (int d = 0; d < D; ++d) {
       pos_[d].swap(pos_new_[d]);
       vel_[d].swap(vel_new_[d]);
@@ -712,16 +647,11 @@ class CudaSolver final : public Solver {
   double nu_max_ = 0;
   double t_ = 0;
   long steps_ = 0;
-  // Neighbour lists: the skin (m, 0 without lists), a bound on any particle's move since the
-  // last build (the sum of each step's largest move), and the speeds that bound a half step.
-  double skin_ = 0;
-  double moved_ = 0;
-  double step_move_ = 0;
-  double speed_max_ = 0;       // max |v| of the last reduced state, bodies' speeds included
-  double body_speed_max_ = 0;  // the fastest prescribed motion
-  bool lists_valid_ = false;
-  long rebuilds_ = 0;
-  int list_cap_ = 0;
+  NeighbourLists<F> lists_;
+  // What bounds the Symplectic predictor's move for the lists: max |v| of the last reduced state
+  // (Symplectic with lists only), bodies' speeds included, and the fastest prescribed motion.
+  double speed_max_ = 0;
+  double body_speed_max_ = 0;
 
   std::array<DeviceArray<double>, D> pos_, pos_old_, pos_new_;
   std::array<DeviceArray<float>, D> vel_, vel_old_, vel_new_, acc_, wall_vel_, shift_dr_, shift_dv_;
@@ -734,8 +664,6 @@ class CudaSolver final : public Solver {
   DeviceArray<unsigned int> claimed_;
   DeviceArray<std::uint16_t> body_, u16buf_;
   DeviceArray<std::uint32_t> id_, u32buf_, keys_, keys_sorted_, idx_, perm_, begin_;
-  DeviceArray<std::uint32_t> list_entry_, list_count_;
-  DeviceArray<unsigned int> list_max_;
   DeviceArray<double> dbuf_;
   DeviceArray<float> fbuf_;
   DeviceArray<unsigned char> sort_temp_;

@@ -256,7 +256,7 @@ __global__ void fluid_pass(DeviceGrid<F::dim> g, StateView<F::dim> s, NeighbourL
 
 // Reductions for Δt and the guard: max |f|², max visc over fluid; any non-finite derivative;
 // and max |v|² over every particle, which bounds how far the Symplectic predictor moves them
-// (the neighbour lists' skin).
+// (the neighbour lists' skin; only where SpeedView's pointers are set).
 struct StepReduction {
   unsigned int max_f2_bits;    // float bits; non-negative floats order as unsigned ints
   unsigned int max_visc_bits;
@@ -266,7 +266,7 @@ struct StepReduction {
 
 template <int D>
 struct SpeedView {
-  const float* vel[D];
+  const float* vel[D];  // null: no speed reduced
 };
 
 // `zone` (open boundaries, else null): only particles the forces move set Δt; parked ones are
@@ -279,10 +279,9 @@ __global__ void reduce_step(DerivView<D> der, SpeedView<D> sv, const std::uint8_
     const std::uint8_t z = zone && i >= nb ? zone[i] : std::uint8_t(Zone::kFluid);
     if (is_parked(z)) continue;
     float f2 = 0.f, v2 = 0.f;
-    for (int d = 0; d < D; ++d) {
-      f2 += der.acc[d][i] * der.acc[d][i];
-      v2 += sv.vel[d][i] * sv.vel[d][i];
-    }
+    for (int d = 0; d < D; ++d) f2 += der.acc[d][i] * der.acc[d][i];
+    if (sv.vel[0])
+      for (int d = 0; d < D; ++d) v2 += sv.vel[d][i] * sv.vel[d][i];
     if (!isfinite(f2) || !isfinite(der.drho[i])) atomicMax(&out->non_finite, i + 1);
     v2max = fmaxf(v2max, v2);
     if (i >= nb && integrates_forces(z)) {

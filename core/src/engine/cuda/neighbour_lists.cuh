@@ -16,9 +16,16 @@
 // included.
 #include <cuda_runtime.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
 
 #include "cells.cuh"
+#include "device_array.cuh"
 
 namespace sph::cuda {
 
@@ -93,7 +100,7 @@ __device__ __forceinline__ void warp_max_to(unsigned int* bits, float v) {
 // Each particle's neighbours within `radius2` (= (2h + skin)²) from the cells, which must have a
 // side of at least 2h + skin: boundary particles list fluid neighbours only (the boundary pass
 // reads no other), fluid particles every one. Lists longer than `cap` are cut there; the longest
-// count goes to *max_count so the solver can grow the lists and build again.
+// count goes to *max_count so the store can grow the lists and build again.
 template <class F>
 __global__ void build_neighbour_lists(DeviceGrid<F::dim> g, StateView<F::dim> s, int nb, int n, float radius2, int cap,
                                       std::uint32_t* entry, std::uint32_t* count, unsigned int* max_count) {
@@ -104,18 +111,12 @@ __global__ void build_neighbour_lists(DeviceGrid<F::dim> g, StateView<F::dim> s,
     int c[D];
     for (int d = 0; d < D; ++d) c[d] = s.cell[d][a];
     const Vec<D> oa = first_components<D>(s.near[a]);
-    for_each_neighbour_cell<D>(g, c, [&](int lin, const float* shift) {
-      for (int species = a < nb ? 1 : 0; species < kSpecies<F>; ++species) {
-        const std::uint32_t key = std::uint32_t(species) * std::uint32_t(g.stride) + std::uint32_t(lin);
-        const std::uint32_t b0 = s.begin[key], b1 = s.begin[key + 1];
-        for (std::uint32_t b = b0; b < b1; ++b) {
-          Vec<D> r;
-          const float r2 = separation<D>(oa, shift, __ldg(&s.near[b]), r);
-          if (r2 < radius2 && int(b) != a) {
-            if (k < cap) entry[std::size_t(k) * std::size_t(n) + std::size_t(a)] = list_entry<D>(int(b), shift);
-            ++k;
-          }
-        }
+    for_each_candidate<F>(g, s, NeighbourListView{}, a, c, nb, a < nb ? 1 : 0, [&](int b, const float* shift, int) {
+      Vec<D> r;
+      const float r2 = separation<D>(oa, shift, __ldg(&s.near[b]), r);
+      if (r2 < radius2 && b != a) {
+        if (k < cap) entry[std::size_t(k) * std::size_t(n) + std::size_t(a)] = list_entry<D>(b, shift);
+        ++k;
       }
     });
     count[a] = std::uint32_t(k < cap ? k : cap);
@@ -123,5 +124,112 @@ __global__ void build_neighbour_lists(DeviceGrid<F::dim> g, StateView<F::dim> s,
   const unsigned int longest = __reduce_max_sync(0xffffffffu, unsigned(k));
   if ((threadIdx.x & 31) == 0) atomicMax(max_count, longest);
 }
+
+// The skin a run's lists take, m; 0: the passes walk cells every step. Open-boundary runs walk
+// cells: particles enter, park and are recycled nearly every step, each of which would need the
+// lists rebuilt. SPH_CUDA_NEIGHBOUR_SKIN (in units of h; 0: cells) turns them on; 0.3 h balances
+// the longer lists ((1 + skin/2h)^D more entries) against sorting and building more often. The
+// default stays the cell walk until the lists have run on a GPU (no GPU could be started the
+// session they were written: docs/performance.md).
+constexpr double kDefaultSkin = 0.0;
+
+template <int D>
+double neighbour_skin(bool open_boundaries, const StateLimits<D>& lim, double h, long n) {
+  if (open_boundaries || n > kListMaxParticles) return 0.0;
+  double skin = kDefaultSkin;
+  if (const char* e = std::getenv("SPH_CUDA_NEIGHBOUR_SKIN"); e && *e) {
+    char* end = nullptr;
+    const double v = std::strtod(e, &end);
+    if (end == e || *end || !(v >= 0.0) || v > 2.0)
+      throw std::invalid_argument(std::string("SPH_CUDA_NEIGHBOUR_SKIN = '") + e +
+                                  "': a skin in units of h, from 0 (cells, no lists) to 2");
+    skin = v;
+  }
+  skin *= h;
+  // A periodic axis needs three cells of side 2h + skin: a short one takes a thinner skin.
+  for (int d = 0; d < D; ++d)
+    if (lim.periodic[d]) skin = std::min(skin, (lim.hi[d] - lim.lo[d]) / 3.0 - 2.0 * h);
+  return skin > 0.05 * h ? skin : 0.0;
+}
+
+// One solver's lists: their storage, when they must be built again, and the build. They are
+// built from a sorted state; `moved` bounds how far any particle has gone since (the sum of each
+// step's largest move, which the integrator kernels reduce), and once some particle may have
+// moved skin/2, two particles may have closed up by the whole skin and the lists are stale.
+template <class F>
+class NeighbourLists {
+  static constexpr int D = F::dim;
+
+ public:
+  // `skin` from neighbour_skin (0: off), `support` = 2h.
+  void init(double skin, double support, double dp, int n) {
+    skin_ = skin;
+    radius_ = support + skin;
+    n_ = n;
+    if (!on()) return;
+    // Room for the neighbours a lattice has within 2h + skin, with a margin; grown on overflow.
+    const double reach = radius_ / dp;
+    const double lattice = D == 2 ? M_PI * reach * reach : 4.0 / 3.0 * M_PI * reach * reach * reach;
+    count_.resize(n);
+    longest_.resize(1);
+    reserve(int(1.3 * lattice) + 8);
+  }
+  bool on() const { return skin_ > 0; }
+
+  // Whether the last build may miss a pair once every particle has moved up to `ahead` further.
+  bool stale(double ahead = 0) const { return !valid_ || moved_ + ahead > 0.5 * skin_; }
+  void invalidate() { valid_ = false; }
+  void add_move(double d) { moved_ += d; }
+  void set_move(double d) { moved_ = d; }
+
+  // From the sorted state, its cells (of side ≥ 2h + skin) and their offsets.
+  void build(const DeviceGrid<D>& g, const StateView<D>& s, int nb) {
+    const float radius2 = float(radius_ * radius_);
+    for (;;) {
+      check(cudaMemsetAsync(longest_.data(), 0, sizeof(unsigned int)), "list reset");
+      build_neighbour_lists<F><<<blocks_for(n_), kBlock>>>(g, s, nb, n_, radius2, cap_, entry_.data(), count_.data(),
+                                                           longest_.data());
+      unsigned int longest = 0;
+      check(cudaMemcpy(&longest, longest_.data(), sizeof longest, cudaMemcpyDeviceToHost), "neighbour lists");
+      if (int(longest) <= cap_) break;
+      reserve(int(longest) + int(longest) / 4 + 8);
+    }
+    valid_ = true;
+    moved_ = 0;
+    ++builds_;
+  }
+
+  // What the passes walk: null entries (cells) when off.
+  NeighbourListView view() const {
+    NeighbourListView l;
+    if (on()) {
+      l.entry = entry_.data();
+      l.count = count_.data();
+      l.n = n_;
+    }
+    return l;
+  }
+
+  std::string describe(double h, long steps) const {
+    char b[160];
+    std::snprintf(b, sizeof b, "lists, skin %.2f h, %ld builds (sorts) in %ld steps, up to %d entries a particle",
+                  skin_ / h, builds_, steps, cap_);
+    return b;
+  }
+
+ private:
+  void reserve(int cap) {
+    cap_ = cap;
+    entry_.resize(std::size_t(cap) * std::size_t(n_));
+  }
+
+  double skin_ = 0, radius_ = 0;  // m
+  double moved_ = 0;              // m: bound on any particle's move since the last build
+  bool valid_ = false;
+  long builds_ = 0;
+  int cap_ = 0, n_ = 0;
+  DeviceArray<std::uint32_t> entry_, count_;
+  DeviceArray<unsigned int> longest_;
+};
 
 }  // namespace sph::cuda
