@@ -6,6 +6,11 @@
 #                                              breaks on the lists and on the cells (same card)
 #   bash bench/gpu_lists_session.sh anchors    every resolution of ANCHORS.md on the lists
 #   bash bench/gpu_lists_session.sh yjunction  cases/y_junction_2d.yaml's 4 s on the lists
+#   bash bench/gpu_lists_session.sh short      for a call with little device time left: the lists'
+#                                              own GPU test; the 2D and 3D pair on the lists; the
+#                                              Y-junction on the lists (on the cells if the test
+#                                              failed) until END_S seconds into the call; then the
+#                                              other GPU tests and the pair on the cells, if time is left
 # Several parts may follow each other. SKIN (units of h, default 0.3) sets the lists' skin.
 set -uo pipefail
 out="${OUT:-gpu-out}"; mkdir -p "$out"
@@ -21,9 +26,30 @@ for part in "${@:-check}"; do
       SPH_CUDA_NEIGHBOUR_SKIN=0 SPH_BENCH_TIMEOUT=100 bash bench/gpu_carried_run.sh bench/gpu_lists_pair.args ;;
     anchors)
       SPH_CUDA_NEIGHBOUR_SKIN="$skin" SPH_BENCH_TIMEOUT=150 bash bench/gpu_carried_run.sh bench/gpu_lists.args ;;
+    short)
+      end="${END_S:-560}"
+      bins=/tmp/sph_bins
+      if [ ! -x "$bins/sph_gpu_tests" ]; then mkdir -p "$bins" && tar xJf build/gpu_bins.tar.xz -C "$bins"; fi
+      nvidia-smi --query-gpu=name,memory.total --format=csv | tee "$out/machine.txt"
+      SPH_CUDA_NEIGHBOUR_SKIN="$skin" LD_LIBRARY_PATH="$bins/lib" timeout 90 "$bins/sph_gpu_tests" \
+        --gtest_filter='GpuNeighbourLists.*' > "$out/lists-test.log" 2>&1
+      rc=$?; echo "lists test exit $rc"; grep -E "OK \]|FAILED|Failure|Expected|Which is|builds" "$out/lists-test.log" | tail -20
+      yj_skin="$skin"; [ "$rc" = 0 ] || yj_skin=0
+      echo "--- pair on lists"
+      SPH_CUDA_NEIGHBOUR_SKIN="$yj_skin" SPH_BENCH_TIMEOUT=60 bash bench/gpu_carried_run.sh bench/gpu_lists_pair.args
+      echo "--- y-junction, skin $yj_skin h, until ${end} s"
+      SPH_CUDA_NEIGHBOUR_SKIN="$yj_skin" SPH_BENCH_TIMEOUT=$((end - SECONDS)) \
+        bash bench/gpu_carried_run.sh bench/gpu_yjunction.args
+      if [ $((end - SECONDS)) -gt 60 ]; then
+        echo "--- pair on cells"
+        SPH_CUDA_NEIGHBOUR_SKIN=0 SPH_BENCH_TIMEOUT=60 bash bench/gpu_carried_run.sh bench/gpu_lists_pair.args
+      fi
+      if [ $((end - SECONDS)) -gt 60 ]; then
+        SPH_TEST_TIMEOUT=$((end - SECONDS)) bash bench/gpu_carried_run.sh tests
+      fi ;;
     yjunction)
       SPH_CUDA_NEIGHBOUR_SKIN="$skin" SPH_BENCH_TIMEOUT="${SPH_YJ_TIMEOUT:-560}" \
         bash bench/gpu_carried_run.sh bench/gpu_yjunction.args ;;
-    *) echo "unknown part '$part': check, anchors or yjunction" >&2; exit 2 ;;
+    *) echo "unknown part '$part': check, anchors, yjunction or short" >&2; exit 2 ;;
   esac
 done
