@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # On the GPU machine, with build/gpu_bins.tar.xz carried (bench/pack_gpu_binaries.sh):
-#   bench/gpu_carried_run.sh tests          the `gpu` tests (CPU against GPU)
+#   bench/gpu_carried_run.sh tests          the `gpu` tests (CPU against GPU); SPH_TEST_FILTER, a
+#                                           gtest filter, runs some of them
 #   bench/gpu_carried_run.sh validation     the validation cases on the GPU (coarse, as in CI)
 #   bench/gpu_carried_run.sh ARGS_FILE      the benchmark lines of ARGS_FILE, as gpu_session.sh
 #                                           reads them ("case CASE --set ..." lines: sph_bench_case)
@@ -15,7 +16,8 @@ cat "$out/machine.txt"
 for what in "${@:-bench/gpu_short.args}"; do
   case "$what" in
     tests)
-      timeout "${SPH_TEST_TIMEOUT:-240}" "$bins/sph_gpu_tests" > "$out/gpu-tests.log" 2>&1
+      timeout "${SPH_TEST_TIMEOUT:-240}" "$bins/sph_gpu_tests" ${SPH_TEST_FILTER:+--gtest_filter="$SPH_TEST_FILTER"} \
+        > "$out/gpu-tests.log" 2>&1
       echo "gpu tests exit $?"
       grep -E "OK \]|FAILED|Failure|PASSED|\[gpu\]|Expected|Which is" "$out/gpu-tests.log" | tail -40 ;;
     validation)

@@ -28,25 +28,21 @@ for part in "${@:-check}"; do
       SPH_CUDA_NEIGHBOUR_SKIN="$skin" SPH_BENCH_TIMEOUT=150 bash bench/gpu_carried_run.sh bench/gpu_lists.args ;;
     short)
       end="${END_S:-560}"
-      bins=/tmp/sph_bins
-      if [ ! -x "$bins/sph_gpu_tests" ]; then mkdir -p "$bins" && tar xJf build/gpu_bins.tar.xz -C "$bins"; fi
-      nvidia-smi --query-gpu=name,memory.total --format=csv | tee "$out/machine.txt"
-      SPH_CUDA_NEIGHBOUR_SKIN="$skin" LD_LIBRARY_PATH="$bins/lib" timeout 90 "$bins/sph_gpu_tests" \
-        --gtest_filter='GpuNeighbourLists.*' > "$out/lists-test.log" 2>&1
-      rc=$?; echo "lists test exit $rc"; grep -E "OK \]|FAILED|Failure|Expected|Which is|builds" "$out/lists-test.log" | tail -20
-      yj_skin="$skin"; [ "$rc" = 0 ] || yj_skin=0
-      echo "--- pair on lists"
+      left() { echo $((end - SECONDS)); }
+      SPH_TEST_FILTER='GpuNeighbourLists.*' SPH_TEST_TIMEOUT=90 bash bench/gpu_carried_run.sh tests | tee "$out/lists-test.txt"
+      yj_skin="$skin"; grep -q "gpu tests exit 0" "$out/lists-test.txt" || yj_skin=0
+      echo "--- pair, skin $yj_skin h"
       SPH_CUDA_NEIGHBOUR_SKIN="$yj_skin" SPH_BENCH_TIMEOUT=60 bash bench/gpu_carried_run.sh bench/gpu_lists_pair.args
-      echo "--- y-junction, skin $yj_skin h, until ${end} s"
-      SPH_CUDA_NEIGHBOUR_SKIN="$yj_skin" SPH_BENCH_TIMEOUT=$((end - SECONDS)) \
-        bash bench/gpu_carried_run.sh bench/gpu_yjunction.args
-      if [ $((end - SECONDS)) -gt 60 ]; then
+      # timeout 0 would mean no limit: each run below needs a minute left at least.
+      if [ "$(left)" -gt 60 ]; then
+        echo "--- y-junction, skin $yj_skin h, until ${end} s"
+        SPH_CUDA_NEIGHBOUR_SKIN="$yj_skin" SPH_BENCH_TIMEOUT="$(left)" bash bench/gpu_carried_run.sh bench/gpu_yjunction.args
+      fi
+      if [ "$(left)" -gt 60 ]; then
         echo "--- pair on cells"
         SPH_CUDA_NEIGHBOUR_SKIN=0 SPH_BENCH_TIMEOUT=60 bash bench/gpu_carried_run.sh bench/gpu_lists_pair.args
       fi
-      if [ $((end - SECONDS)) -gt 60 ]; then
-        SPH_TEST_TIMEOUT=$((end - SECONDS)) bash bench/gpu_carried_run.sh tests
-      fi ;;
+      if [ "$(left)" -gt 60 ]; then SPH_TEST_TIMEOUT="$(left)" bash bench/gpu_carried_run.sh tests; fi ;;
     yjunction)
       SPH_CUDA_NEIGHBOUR_SKIN="$skin" SPH_BENCH_TIMEOUT="${SPH_YJ_TIMEOUT:-560}" \
         bash bench/gpu_carried_run.sh bench/gpu_yjunction.args ;;
