@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_device.hpp"
 #include "sph/engine/run.hpp"
 #include "sph/spec/case_file.hpp"
 
@@ -32,8 +33,7 @@ int main(int argc, char** argv) {
         if (eq == std::string::npos) throw std::invalid_argument("--set wants PATH=VALUE, got " + kv);
         sph::spec::set_field(spec, kv.substr(0, eq), kv.substr(eq + 1));
       } else if (a == "--device" && i + 1 < argc) {
-        const std::string d = argv[++i];
-        opt.device = d == "cpu" ? sph::DeviceChoice::kCpu : d == "cuda" ? sph::DeviceChoice::kCuda : sph::DeviceChoice::kAuto;
+        opt.device = sph::bench::parse_device(argv[++i]);
       } else if (a == "--out" && i + 1 < argc) {
         opt.out_dir = argv[++i];
       } else {

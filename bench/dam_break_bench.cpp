@@ -11,13 +11,15 @@
 
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <cstdlib>
 #include <string>
 
+#include "bench_device.hpp"
 #include "sph/engine/run.hpp"
 #include "dam_break_cases.hpp"
 
-int main(int argc, char** argv) {
+static int run_bench(int argc, char** argv) {
   std::string which = "all";
   double dp = 0, t = 0;
   long max_steps = 0;
@@ -31,8 +33,7 @@ int main(int argc, char** argv) {
     else if (a == "--steps" && i + 1 < argc) max_steps = std::atol(argv[++i]);
     else if (a == "--layers" && i + 1 < argc) layers = std::atoi(argv[++i]);
     else if (a == "--device" && i + 1 < argc) {
-      const std::string d = argv[++i];
-      device = d == "cuda" ? sph::DeviceChoice::kCuda : d == "auto" ? sph::DeviceChoice::kAuto : sph::DeviceChoice::kCpu;
+      device = sph::bench::parse_device(argv[++i]);
     }
     else if (a == "2d" || a == "3d" || a == "all") which = a;
     else {
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
   }
   std::printf("%-22s %10s %10s %8s %10s %10s %14s %s\n", "case", "dp_m", "particles", "steps",
               "t_end_s", "wall_s", "part_steps/s", "status");
+  std::fflush(stdout);  // the header before any error on stderr, in a pipe too
   auto run = [&](const char* name, sph::SimulationConfig c) {
     c.max_steps = max_steps;
     if (layers > 0)
@@ -63,4 +65,14 @@ int main(int argc, char** argv) {
   if (which == "2d" || which == "all") run("dam_break_2d", sph::bench::dam_break_2d(dp > 0 ? dp : 0.01, t > 0 ? t : 0.75));
   if (which == "3d" || which == "all") run("dam_break_3d_column", sph::bench::dam_break_3d(dp > 0 ? dp : 0.0085, t > 0 ? t : 0.03));
   return 0;
+}
+
+// A bad argument or a run that cannot start (no GPU for --device cuda) is a message and exit 2.
+int main(int argc, char** argv) {
+  try {
+    return run_bench(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sph_bench_dam_break: %s\n", e.what());
+    return 2;
+  }
 }

@@ -31,7 +31,7 @@ for what in "${@:-bench/gpu_short.args}"; do
         bin=sph_bench_dam_break
         case "$line" in case\ *) bin=sph_bench_case; line="${line#case }" ;; esac
         case "$line" in two_phase*) bin=sph_bench_two_phase; line="${line#two_phase}" ;; esac
-        timeout "${SPH_BENCH_TIMEOUT:-120}" "$bins/$bin" $line --device cuda 2>&1 | tail -n +2 | tee -a "$out/bench.log"
+        timeout "${SPH_BENCH_TIMEOUT:-120}" "$bins/$bin" $line --device cuda 2>&1 | tee -a "$out/bench.log"
       done < "$what" ;;
   esac
 done

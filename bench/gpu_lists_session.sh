@@ -6,6 +6,9 @@
 #                                              breaks on the lists and on the cells (same card)
 #   bash bench/gpu_lists_session.sh anchors    every resolution of ANCHORS.md on the lists
 #   bash bench/gpu_lists_session.sh yjunction  cases/y_junction_2d.yaml's 4 s on the lists
+#   bash bench/gpu_lists_session.sh lists      the lists' own GPU test, then the 2D and 3D pair on
+#                                              the lists and on the cells: the least that decides
+#                                              the default (about 3 minutes)
 #   bash bench/gpu_lists_session.sh short      for a call with little device time left: the lists'
 #                                              own GPU test; the 2D and 3D pair on the lists; the
 #                                              Y-junction on the lists (on the cells if the test
@@ -24,6 +27,12 @@ for part in "${@:-check}"; do
       SPH_CUDA_NEIGHBOUR_SKIN="$skin" SPH_BENCH_TIMEOUT=100 bash bench/gpu_carried_run.sh bench/gpu_lists_pair.args
       echo "--- cells"
       SPH_CUDA_NEIGHBOUR_SKIN=0 SPH_BENCH_TIMEOUT=100 bash bench/gpu_carried_run.sh bench/gpu_lists_pair.args ;;
+    lists)
+      SPH_TEST_FILTER='GpuNeighbourLists.*' SPH_TEST_TIMEOUT=90 bash bench/gpu_carried_run.sh tests
+      echo "--- lists"
+      SPH_CUDA_NEIGHBOUR_SKIN="$skin" SPH_BENCH_TIMEOUT=60 bash bench/gpu_carried_run.sh bench/gpu_lists_pair.args
+      echo "--- cells"
+      SPH_CUDA_NEIGHBOUR_SKIN=0 SPH_BENCH_TIMEOUT=60 bash bench/gpu_carried_run.sh bench/gpu_lists_pair.args ;;
     anchors)
       SPH_CUDA_NEIGHBOUR_SKIN="$skin" SPH_BENCH_TIMEOUT=150 bash bench/gpu_carried_run.sh bench/gpu_lists.args ;;
     short)
@@ -46,6 +55,6 @@ for part in "${@:-check}"; do
     yjunction)
       SPH_CUDA_NEIGHBOUR_SKIN="$skin" SPH_BENCH_TIMEOUT="${SPH_YJ_TIMEOUT:-560}" \
         bash bench/gpu_carried_run.sh bench/gpu_yjunction.args ;;
-    *) echo "unknown part '$part': check, anchors, yjunction or short" >&2; exit 2 ;;
+    *) echo "unknown part '$part': check, lists, anchors, yjunction or short" >&2; exit 2 ;;
   esac
 done

@@ -9,9 +9,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <cstdlib>
 #include <string>
 
+#include "bench_device.hpp"
 #include "sph/engine/run.hpp"
 
 namespace {
@@ -62,7 +64,7 @@ sph::SimulationConfig duct(double dp, double length, double end_time, bool terms
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_bench(int argc, char** argv) {
   double dp = 1e-4, length = 0.1, t = 0.02;
   long max_steps = 0;
   std::string terms = "both";
@@ -79,8 +81,7 @@ int main(int argc, char** argv) {
       integ = std::string(argv[++i]) == "verlet" ? sph::IntegratorType::kVerlet : sph::IntegratorType::kSymplectic;
     else if (a == "--threads" && i + 1 < argc) omp_set_num_threads(std::atoi(argv[++i]));
     else if (a == "--device" && i + 1 < argc) {
-      const std::string d = argv[++i];
-      device = d == "cuda" ? sph::DeviceChoice::kCuda : d == "auto" ? sph::DeviceChoice::kAuto : sph::DeviceChoice::kCpu;
+      device = sph::bench::parse_device(argv[++i]);
     } else {
       std::fprintf(stderr,
                    "usage: %s [--dp M] [--length M] [--time S] [--steps N] [--terms on|off|both] "
@@ -91,6 +92,7 @@ int main(int argc, char** argv) {
   }
   std::printf("%-26s %10s %10s %8s %10s %10s %14s %s\n", "case", "dp_m", "particles", "steps", "t_end_s", "wall_s",
               "part_steps/s", "status");
+  std::fflush(stdout);  // the header before any error on stderr, in a pipe too
   for (bool on : {true, false}) {
     if ((on && terms == "off") || (!on && terms == "on")) continue;
     sph::SimulationConfig c = duct(dp, length, t, on, integ);
@@ -107,4 +109,14 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   }
   return 0;
+}
+
+// A bad argument or a run that cannot start (no GPU for --device cuda) is a message and exit 2.
+int main(int argc, char** argv) {
+  try {
+    return run_bench(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sph_bench_two_phase: %s\n", e.what());
+    return 2;
+  }
 }
