@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "bench_device.hpp"
+#include "bench_cli.hpp"
 #include "sph/engine/run.hpp"
 #include "sph/spec/case_file.hpp"
 

@@ -9,11 +9,10 @@
 
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <cstdlib>
 #include <string>
 
-#include "bench_device.hpp"
+#include "bench_cli.hpp"
 #include "sph/engine/run.hpp"
 
 namespace {
@@ -111,12 +110,4 @@ static int run_bench(int argc, char** argv) {
   return 0;
 }
 
-// A bad argument or a run that cannot start (no GPU for --device cuda) is a message and exit 2.
-int main(int argc, char** argv) {
-  try {
-    return run_bench(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "sph_bench_two_phase: %s\n", e.what());
-    return 2;
-  }
-}
+int main(int argc, char** argv) { return sph::bench::guarded_main(run_bench, argc, argv); }
