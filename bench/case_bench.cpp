@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "bench_cli.hpp"
+#include "sph/engine/device_name.hpp"
 #include "sph/engine/run.hpp"
 #include "sph/spec/case_file.hpp"
 
@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
         if (eq == std::string::npos) throw std::invalid_argument("--set wants PATH=VALUE, got " + kv);
         sph::spec::set_field(spec, kv.substr(0, eq), kv.substr(eq + 1));
       } else if (a == "--device" && i + 1 < argc) {
-        opt.device = sph::bench::parse_device(argv[++i]);
+        opt.device = sph::device_choice_from_name(argv[++i]);
       } else if (a == "--out" && i + 1 < argc) {
         opt.out_dir = argv[++i];
       } else {

@@ -32,7 +32,7 @@ static int run_bench(int argc, char** argv) {
     else if (a == "--steps" && i + 1 < argc) max_steps = std::atol(argv[++i]);
     else if (a == "--layers" && i + 1 < argc) layers = std::atoi(argv[++i]);
     else if (a == "--device" && i + 1 < argc) {
-      device = sph::bench::parse_device(argv[++i]);
+      device = sph::device_choice_from_name(argv[++i]);
     }
     else if (a == "2d" || a == "3d" || a == "all") which = a;
     else {

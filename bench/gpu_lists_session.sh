@@ -18,39 +18,34 @@
 set -uo pipefail
 out="${OUT:-gpu-out}"; mkdir -p "$out"
 skin="${SKIN:-0.3}"
+# The lists' own GPU test; the 2D and 3D dam-break pair at skin $1 (0: the cells), $2 s a run.
+lists_test() { SPH_TEST_FILTER='GpuNeighbourLists.*' SPH_TEST_TIMEOUT=90 bash bench/gpu_carried_run.sh tests; }
+pair() {
+  echo "--- pair, skin $1 h$([ "$1" = 0 ] && echo ' (cells)')"
+  SPH_CUDA_NEIGHBOUR_SKIN="$1" SPH_BENCH_TIMEOUT="$2" bash bench/gpu_carried_run.sh bench/gpu_lists_pair.args
+}
 for part in "${@:-check}"; do
   echo "=== $part (skin $skin h)"
   case "$part" in
     check)
       SPH_TEST_TIMEOUT="${SPH_TEST_TIMEOUT:-120}" bash bench/gpu_carried_run.sh tests
-      echo "--- lists"
-      SPH_CUDA_NEIGHBOUR_SKIN="$skin" SPH_BENCH_TIMEOUT=100 bash bench/gpu_carried_run.sh bench/gpu_lists_pair.args
-      echo "--- cells"
-      SPH_CUDA_NEIGHBOUR_SKIN=0 SPH_BENCH_TIMEOUT=100 bash bench/gpu_carried_run.sh bench/gpu_lists_pair.args ;;
+      pair "$skin" 100; pair 0 100 ;;
     lists)
-      SPH_TEST_FILTER='GpuNeighbourLists.*' SPH_TEST_TIMEOUT=90 bash bench/gpu_carried_run.sh tests
-      echo "--- lists"
-      SPH_CUDA_NEIGHBOUR_SKIN="$skin" SPH_BENCH_TIMEOUT=60 bash bench/gpu_carried_run.sh bench/gpu_lists_pair.args
-      echo "--- cells"
-      SPH_CUDA_NEIGHBOUR_SKIN=0 SPH_BENCH_TIMEOUT=60 bash bench/gpu_carried_run.sh bench/gpu_lists_pair.args ;;
+      lists_test; pair "$skin" 60; pair 0 60 ;;
     anchors)
       SPH_CUDA_NEIGHBOUR_SKIN="$skin" SPH_BENCH_TIMEOUT=150 bash bench/gpu_carried_run.sh bench/gpu_lists.args ;;
     short)
       end="${END_S:-560}"
       left() { echo $((end - SECONDS)); }
-      SPH_TEST_FILTER='GpuNeighbourLists.*' SPH_TEST_TIMEOUT=90 bash bench/gpu_carried_run.sh tests | tee "$out/lists-test.txt"
+      lists_test | tee "$out/lists-test.txt"
       yj_skin="$skin"; grep -q "gpu tests exit 0" "$out/lists-test.txt" || yj_skin=0
-      echo "--- pair, skin $yj_skin h"
-      SPH_CUDA_NEIGHBOUR_SKIN="$yj_skin" SPH_BENCH_TIMEOUT=60 bash bench/gpu_carried_run.sh bench/gpu_lists_pair.args
+      pair "$yj_skin" 60
       # timeout 0 would mean no limit: each run below needs a minute left at least.
       if [ "$(left)" -gt 60 ]; then
         echo "--- y-junction, skin $yj_skin h, until ${end} s"
         SPH_CUDA_NEIGHBOUR_SKIN="$yj_skin" SPH_BENCH_TIMEOUT="$(left)" bash bench/gpu_carried_run.sh bench/gpu_yjunction.args
       fi
-      if [ "$(left)" -gt 60 ]; then
-        echo "--- pair on cells"
-        SPH_CUDA_NEIGHBOUR_SKIN=0 SPH_BENCH_TIMEOUT=60 bash bench/gpu_carried_run.sh bench/gpu_lists_pair.args
-      fi
+      if [ "$(left)" -gt 60 ]; then pair 0 60; fi
       if [ "$(left)" -gt 60 ]; then SPH_TEST_TIMEOUT="$(left)" bash bench/gpu_carried_run.sh tests; fi ;;
     yjunction)
       SPH_CUDA_NEIGHBOUR_SKIN="$skin" SPH_BENCH_TIMEOUT="${SPH_YJ_TIMEOUT:-560}" \

@@ -80,7 +80,7 @@ static int run_bench(int argc, char** argv) {
       integ = std::string(argv[++i]) == "verlet" ? sph::IntegratorType::kVerlet : sph::IntegratorType::kSymplectic;
     else if (a == "--threads" && i + 1 < argc) omp_set_num_threads(std::atoi(argv[++i]));
     else if (a == "--device" && i + 1 < argc) {
-      device = sph::bench::parse_device(argv[++i]);
+      device = sph::device_choice_from_name(argv[++i]);
     } else {
       std::fprintf(stderr,
                    "usage: %s [--dp M] [--length M] [--time S] [--steps N] [--terms on|off|both] "

@@ -25,6 +25,7 @@
 #ifdef SPH_HAVE_GRPC_CLIENT
 #include "remote_commands.hpp"
 #endif
+#include "sph/engine/device_name.hpp"
 #include "sph/engine/run.hpp"
 #include "sph/io/summary_json.hpp"
 #include "sph/spec/case_file.hpp"
@@ -257,9 +258,7 @@ int main(int argc, char** argv) {
                        cfg.dims, cfg.dp, cfg.end_time);
       return 0;
     }
-    const auto device_choice = device == "cpu"    ? sph::DeviceChoice::kCpu
-                               : device == "cuda" ? sph::DeviceChoice::kCuda
-                                                  : sph::DeviceChoice::kAuto;
+    const auto device_choice = sph::device_choice_from_name(device);
     if (*study) return run_study_command(case_path, sets, vary, error_name, out_dir, device_choice, threads, json, plain);
     const bool remote_command = *submit || *sweep || *watch_cmd || *list || *show || *cancel || *fetch || *regime_map ||
                                 (*run && !local);
