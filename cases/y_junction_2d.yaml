@@ -1,5 +1,5 @@
 # The seed's duct fed through a 45° Y-junction (§4.3; SPEC §2.3): a horizontal main duct 3 m
-# long, D = 20 mm (its inlet at x = 0, y from -10 to 10 mm, closed at x = 3 m), fed by two pipes
+# long, D = 20 mm (its inlet at x = 0, y from -10 to 10 mm, an outlet at x = 3 m), fed by two pipes
 # of 10 mm: oil from above-left into its upper half, water from below-left into its lower half.
 # As in the seed ("two horizontal tubes that serve as reservoirs"), each pipe is a horizontal
 # reservoir, emptied by a piston for 4 s, that turns through a mitred bend into a 0.1 m leg at
@@ -105,10 +105,16 @@ walls:
     cuts: [ { point: { x: -0.074246, y: -0.077175 }, normal: { x: 0.92388, y: 0.382683 } } ]
   # The splitter between the legs' inner walls.
   - box: { min: { x: -0.0105, y: -0.0014 }, max: { x: -0.0085, y: 0.0014 } }
-  # Main duct: top and bottom walls, and the closed far end.
-  - box: { min: { x: 0.0015, y: 0.01 }, max: { x: 3.0, y: 0.012 } }
-  - box: { min: { x: 0.0015, y: -0.012 }, max: { x: 3.0, y: -0.01 } }
-  - box: { min: { x: 3.0, y: -0.012 }, max: { x: 3.002, y: 0.012 } }
+  # Main duct: top and bottom walls, 1 cm past the outlet plane (its buffer is 1.5 mm deep).
+  - box: { min: { x: 0.0015, y: 0.01 }, max: { x: 3.01, y: 0.012 } }
+  - box: { min: { x: 0.0015, y: -0.012 }, max: { x: 3.01, y: -0.01 } }
+# An outlet alone at x = 3 m (no inlet bands: the pistons feed the duct). With the far end closed,
+# the GPU run stopped at 2.06 s: the water front reached it at 2.3 m/s and struck it, a water
+# hammer of v/c0 = 15 %. The seed's duct is 3 m long with nothing said of its end; DualSPHysics
+# drops particles that leave the domain, which an open end is. Fluid leaving is parked (frames
+# leave it out); inlet_x, upstream of all the fluid (the water piston is at -1.25 m), only parks
+# fluid that might drift back past it.
+open_boundaries: { inlet_x: -1.3, outlet_x: 3.0 }
 # Symplectic: with Verlet the mixing chamber grew a particle-scale density noise (neighbours at
 # +4.4 % and -3.1 %) that stopped the GPU run at 0.11 s even at c0 = 25 m/s.
 time: { end_time: 4.0, output_interval: 0.1, integrator: INTEGRATOR_SYMPLECTIC }

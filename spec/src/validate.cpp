@@ -381,7 +381,7 @@ std::vector<FieldError> validate(const v1::CaseSpec& c) {
     if (!(ob.outlet_x() > ob.inlet_x())) k.fail(p + ".outlet_x", num(ob.outlet_x()), "must exceed inlet_x = " + num(ob.inlet_x()));
     if (ob.layers() < 0 || ob.layers() > 20) k.range(p + ".layers", ob.layers(), 0, 20);
     if (ob.spares() != 0) k.range(p + ".spares", ob.spares(), 0, 1, true);
-    if (ob.inlet_size() == 0) k.fail(p + ".inlet", "", "list at least one band {min, max, phase, velocity}");
+    // No bands: an outlet only (fluid reaches it from elsewhere: a junction, reservoirs).
     for (int i = 0; i < ob.inlet_size(); ++i) {
       const auto& b = ob.inlet(i);
       const std::string q = p + ".inlet[" + std::to_string(i) + "]";
@@ -401,7 +401,7 @@ std::vector<FieldError> validate(const v1::CaseSpec& c) {
       const double h = coefh * std::sqrt(double(ndim)) * dp;
       const int layers = ob.layers() > 0 ? ob.layers() : sph::default_wall_layers(h, dp);
       const double L = layers * dp;
-      if (dom.box().min().x() > ob.inlet_x() - L)
+      if (ob.inlet_size() > 0 && dom.box().min().x() > ob.inlet_x() - L)
         k.fail("domain.box.min.x", num(dom.box().min().x()),
                "must leave room for the inlet buffer: at most inlet_x - " + num(L) + " = " + num(ob.inlet_x() - L) + " m");
       if (dom.box().max().x() < ob.outlet_x() + L)
@@ -447,7 +447,8 @@ std::vector<FieldError> validate(const v1::CaseSpec& c) {
       const auto& d = r.developed_channel();
       times("reference.developed_channel.sample_times", d.sample_times(), false);
       if (!laminar) k.fail("reference.developed_channel", "", "needs laminar viscosity");
-      if (!c.has_open_boundaries()) k.fail("reference.developed_channel", "", "needs open_boundaries (an inlet)");
+      if (!c.has_open_boundaries() || c.open_boundaries().inlet_size() == 0)
+        k.fail("reference.developed_channel", "", "needs open_boundaries with an inlet (at least one band)");
       if (dims != 2) k.fail("reference.developed_channel", "", "is a 2D check");
       if ((d.x_min() != 0 || d.x_max() != 0) && !(d.x_max() > d.x_min()))
         k.fail("reference.developed_channel.x_max", num(d.x_max()), "must exceed x_min = " + num(d.x_min()));

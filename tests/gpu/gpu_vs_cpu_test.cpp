@@ -257,9 +257,21 @@ TEST(GpuVsCpu, OpenBoundaryStepsAgree) {
 // The neighbour lists (neighbour_lists.cuh) against the cell walk they replace, on a collapsing
 // water column with a piston pushing into it: the same run, within round-off, while the lists
 // are reused between builds (several steps a build) — for each integrator, since Symplectic
-// bounds its half step from the particles' speeds.
+// bounds its half step from the particles' speeds. Then the same column topped with oil, with
+// shifting (whose displacement the lists' bound must include; the Y-junction's terms), and
+// with surface tension as well (its pre-pass walks the cells of the last sort between builds).
+// A pair missed by a stale list shows at once at 1e-4 m and more; round-off stays near 1e-7 m.
+namespace {
+struct ListsScene {
+  const char* name;
+  bool two_phase, shifting, tension;
+};
+}  // namespace
+
 TEST(GpuNeighbourLists, ListsRunAsCellsDo) {
   SKIP_WITHOUT_GPU();
+  for (const ListsScene sc : {ListsScene{"one fluid", false, false, false}, ListsScene{"water and oil, shifting", true, true, false},
+                              ListsScene{"water and oil, shifting, tension", true, true, true}})
   for (auto integ : {sph::IntegratorType::kVerlet, sph::IntegratorType::kSymplectic}) {
     sph::SimulationConfig c;
     c.dims = 2;
@@ -270,6 +282,18 @@ TEST(GpuNeighbourLists, ListsRunAsCellsDo) {
     c.integrator = integ;
     sph::FluidBlock f;
     f.box.max = {0.5, 1.0, 0};
+    if (sc.two_phase) {
+      c.phases = {{"water", 1000, 40, 7, 0.02, 1e-6}, {"oil", 800, 40, 7, 0.04, 1e-5}};
+      c.multiphase.background_pressure = 100;
+      if (sc.tension) c.multiphase.surface_tension = 0.07;
+      f.box.max[1] = 0.7;
+      sph::FluidBlock oil;
+      oil.box.min = {0, 0.7, 0};
+      oil.box.max = {0.5, 1.0, 0};
+      oil.phase = 1;
+      c.fluid.push_back(oil);
+    }
+    if (sc.shifting) c.shifting.mode = sph::ShiftingMode::kFull;
     c.fluid.push_back(f);
     sph::Container t;
     t.inner.max = {2.0, 1.5, 0};
@@ -297,7 +321,7 @@ TEST(GpuNeighbourLists, ListsRunAsCellsDo) {
     const int steps = 600;
     for (int k = 0; k < steps; ++k) {
       const auto ra = cells->step(1e9), rb = lists->step(1e9);
-      ASSERT_FALSE(ra.failure || rb.failure) << "step " << k;
+      ASSERT_FALSE(ra.failure || rb.failure) << sc.name << ", step " << k;
     }
     const sph::Frame a = lists->frame(), b = cells->frame();
     double dx = 0, dv = 0, travel = 0;
@@ -310,16 +334,16 @@ TEST(GpuNeighbourLists, ListsRunAsCellsDo) {
     long builds = -1, done = -1;
     const std::string how = lists->neighbour_search();
     std::sscanf(how.c_str(), "lists, skin %*f h, %ld builds (sorts) in %ld steps", &builds, &done);
-    std::printf("[gpu] lists vs cells, %d steps (%s, t = %.3f s, farthest travel %.3f m): max |dx| %.2e m, "
+    std::printf("[gpu] lists vs cells, %s, %d steps (%s, t = %.3f s, farthest travel %.3f m): max |dx| %.2e m, "
                 "max |dv| %.2e m/s; %s\n",
-                steps, integ == sph::IntegratorType::kVerlet ? "Verlet" : "Symplectic", lists->time(), travel, dx, dv,
-                how.c_str());
+                sc.name, steps, integ == sph::IntegratorType::kVerlet ? "Verlet" : "Symplectic", lists->time(), travel,
+                dx, dv, how.c_str());
     EXPECT_EQ(cells->neighbour_search(), "cells, sorted every evaluation");
     EXPECT_EQ(done, steps) << how;
     EXPECT_GT(builds, 1) << how;           // the lists were rebuilt as the column fell ...
     EXPECT_LT(builds, steps / 4) << how;   // ... and reused for several steps each time
     EXPECT_GT(travel, 2 * c.dp);           // far enough that stale lists would show
-    EXPECT_LT(dx, 1e-6);
-    EXPECT_LT(dv, 1e-3);
+    EXPECT_LT(dx, 1e-6) << sc.name;
+    EXPECT_LT(dv, 1e-3) << sc.name;
   }
 }

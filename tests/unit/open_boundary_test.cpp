@@ -220,6 +220,50 @@ TEST(OpenBoundary, RecyclingKeepsTheBudget) {
   }
 }
 
+// An outlet alone (no inlet bands): fluid that reaches the duct from elsewhere leaves through it.
+// Here the channel's fluid, driven along x by a body force, drains out: the scene holds no inlet
+// buffer and no spares, nothing is ever fed, every slot stays accounted for (fluid, outlet or
+// parked), and the mass between the planes falls by what has left.
+TEST(OpenBoundary, OutletAloneDrainsTheDuct) {
+  sph::SimulationConfig c = sph::test::open_channel_config(false);
+  c.open_boundary.inlet.clear();
+  c.open_boundary.inlet_x = -0.001;  // upstream of all the fluid: it only parks what drifts back
+  c.gravity = {2.0, 0, 0};
+  c.end_time = 0.1;
+  c.output_interval = 0.1;
+  const double h = c.coefh * std::sqrt(2.0) * c.dp;
+  const sph::InitialParticles scene = sph::build_scene(c, h, sph::scene_sound_speeds(c));
+  std::map<int, std::size_t> start;
+  for (std::size_t i = 0; i < scene.size(); ++i)
+    if (scene.kind[i] == std::uint8_t(sph::ParticleKind::kFluid)) ++start[scene.zone[i]];
+  EXPECT_EQ(start[int(Zone::kInlet)], 0u);
+  EXPECT_EQ(start[int(Zone::kParked)], 0u);  // no spares: nothing will claim them
+  EXPECT_EQ(start[int(Zone::kFluid)], 200u);
+  EXPECT_EQ(start[int(Zone::kOutlet)], 40u);
+  sph::RunOptions opt;
+  opt.device = sph::DeviceChoice::kCpu;
+  struct Frames : sph::RunObserver {
+    std::vector<sph::Frame> frames;
+    void on_frame(const sph::Frame& f) override { frames.push_back(f); }
+  } obs;
+  const sph::RunSummary s = sph::run_case(c, opt, &obs);
+  ASSERT_EQ(s.status, "completed") << (s.failure ? s.failure->message : "");
+  ASSERT_FALSE(obs.frames.empty());
+  const sph::Frame& last = obs.frames.back();
+  std::map<int, std::size_t> types;
+  for (std::size_t i = 0; i < last.n; ++i) ++types[last.kind[i]];
+  EXPECT_EQ(types[sph::kTypeInletBuffer], 0u);
+  // At u = 0.1 + 2 t m/s the fluid moves 0.02 m in 0.1 s: the front half of it has gone through
+  // the outlet (parked slots are left out of frames).
+  const std::size_t active = types[sph::kTypeFluid] + types[sph::kTypeOutletBuffer];
+  EXPECT_LT(active, 240u - 60u) << "too little left through the outlet";
+  EXPECT_GT(types[sph::kTypeFluid], 20u);
+  EXPECT_LT(s.final_mass, 0.8 * s.initial_mass);
+  EXPECT_GT(s.final_mass, 0.05 * s.initial_mass);
+  std::printf("[open] outlet alone: %ld steps, fluid %zu, outlet %zu of 240 slots, mass %.4g -> %.4g\n", s.steps,
+              types[sph::kTypeFluid], types[sph::kTypeOutletBuffer], s.initial_mass, s.final_mass);
+}
+
 // With its spares taken away (one parked particle left) and an inlet that feeds three times what
 // the duct lets out, the run must stop with particle_budget, not lose or invent particles.
 TEST(OpenBoundary, RunStopsWhenTheOutletCannotRefillTheInlet) {

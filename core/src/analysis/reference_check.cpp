@@ -398,7 +398,8 @@ class RayleighTaylorCheck final : public ReferenceCheck {
 class DevelopedChannelCheck final : public ReferenceCheck {
  public:
   DevelopedChannelCheck(const SimulationConfig& c) {
-    if (!c.open_boundary.enabled) throw std::invalid_argument("reference.developed_channel needs open_boundaries");
+    if (!c.open_boundary.enabled || c.open_boundary.inlet.empty())
+      throw std::invalid_argument("reference.developed_channel needs open_boundaries with an inlet");
     if (!has_laminar_term(c.viscosity)) throw std::invalid_argument("reference.developed_channel needs viscosity.laminar");
     if (c.dims != 2) throw std::invalid_argument("reference.developed_channel is a 2D check");
     fluid_extent(c, 1, y0_, y1_);

@@ -175,7 +175,10 @@ RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObser
       parked += z == std::uint8_t(Zone::kParked);
     }
     const OpenBoundaryPlanes pl = open_boundary_planes(cfg, prm.h);
-    log("open boundaries: inlet at x = " + std::to_string(pl.inlet_x) + " m, outlet at " + std::to_string(pl.outlet_x) +
+    const std::string x_in = std::to_string(pl.inlet_x) + " m";
+    const std::string inlet = cfg.open_boundary.inlet.empty() ? "no inlet (fluid upstream of x = " + x_in + " is parked)"
+                                                               : "inlet at x = " + x_in;
+    log("open boundaries: " + inlet + ", outlet at " + std::to_string(pl.outlet_x) +
         " m, buffers " + std::to_string(pl.length) + " m deep; " + std::to_string(in) + " inlet, " +
         std::to_string(out) + " outlet and " + std::to_string(parked) + " parked particles");
   }

@@ -142,7 +142,7 @@ Spares add_open_boundary_buffers(const SimulationConfig& cfg, double h, const st
     const Vec3d p = out.pos[i];
     const int phase = two ? out.phase[i] : 0;
     ++duct_count[std::size_t(phase)];
-    if (p[0] < pl.inlet_x + pl.length - eps) {
+    if (!ob.inlet.empty() && p[0] < pl.inlet_x + pl.length - eps) {
       const InletBand* b = band_of(p);
       if (!b)
         throw std::invalid_argument("open_boundaries.inlet: no band covers the inlet section at (y, z) = (" +
@@ -168,9 +168,11 @@ Spares add_open_boundary_buffers(const SimulationConfig& cfg, double h, const st
     const double scale = ob.inlet[k].velocity * double(band_points[k].size()) / sum;
     for (std::size_t j : band_points[k]) out.vel[j][0] *= scale;
   }
+  // An outlet alone (no bands) feeds nothing: its parked slots are never claimed, so none are kept.
   Spares sp{std::vector<std::size_t>(rho0.size()), inlet_spot};
-  for (std::size_t k = 0; k < rho0.size(); ++k)
-    sp.count[k] = inlet_count[k] + std::size_t(std::ceil(ob.spares * double(duct_count[k])));
+  if (!ob.inlet.empty())
+    for (std::size_t k = 0; k < rho0.size(); ++k)
+      sp.count[k] = inlet_count[k] + std::size_t(std::ceil(ob.spares * double(duct_count[k])));
   return sp;
 }
 

@@ -151,7 +151,10 @@ struct OpenBoundaryConfig {
   // Parked particles per phase: its inlet buffer's count, plus this fraction of its particles
   // between the planes (what a change of holdup moves in or out of the duct).
   double spares = 0.3;
-  std::vector<InletBand> inlet;      // covering every fluid lattice point of the inlet section
+  // Covering every fluid lattice point of the inlet section. Empty: an outlet only, for fluid
+  // that reaches the duct from elsewhere (a junction, reservoirs); inlet_x then only parks fluid
+  // that drifts upstream of it.
+  std::vector<InletBand> inlet;
 };
 
 enum class IntegratorType { kVerlet, kSymplectic };

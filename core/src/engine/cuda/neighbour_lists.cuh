@@ -127,11 +127,11 @@ __global__ void build_neighbour_lists(DeviceGrid<F::dim> g, StateView<F::dim> s,
 
 // The skin a run's lists take, m; 0: the passes walk cells every step. Open-boundary runs walk
 // cells: particles enter, park and are recycled nearly every step, each of which would need the
-// lists rebuilt. SPH_CUDA_NEIGHBOUR_SKIN (in units of h; 0: cells) turns them on; 0.3 h balances
-// the longer lists ((1 + skin/2h)^D more entries) against sorting and building more often. The
-// default stays the cell walk until the lists have run on a GPU (no GPU could be started the
-// session they were written: docs/performance.md).
-constexpr double kDefaultSkin = 0.0;
+// lists rebuilt. SPH_CUDA_NEIGHBOUR_SKIN (in units of h; 0: cells) overrides the default; 0.3 h
+// balances the longer lists ((1 + skin/2h)^D more entries) against sorting and building more
+// often. On an H100 it ran the 2D dam break at 1.3M particles 1.53x and the 3D one at 1.2M 1.38x
+// faster than the cell walk (docs/performance.md).
+constexpr double kDefaultSkin = 0.3;
 
 template <int D>
 double neighbour_skin(bool open_boundaries, const StateLimits<D>& lim, double h, long n) {
