@@ -4,11 +4,15 @@
 // status, and the flow regime when the case measures it. A run stopped by the stability guard
 // also prints where: the offending particle and the five largest density errors of the last frame.
 // Then the run's largest density error and mass drift, and, for a case with flow_regime, the last
-// frame's measures and the label of every output frame.
-//   sph_bench_case CASE.yaml [--set PATH=VALUE ...] [--device cpu|cuda|auto] [--out DIR]
+// frame's measures and the label of every output frame. --wall-limit S cancels the run after S
+// wall seconds, so a call with a time limit still gets the summary of how far it went (status
+// "cancelled").
+//   sph_bench_case CASE.yaml [--set PATH=VALUE ...] [--device cpu|cuda|auto] [--out DIR] [--wall-limit S]
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -19,12 +23,15 @@
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: sph_bench_case CASE.yaml [--set PATH=VALUE ...] [--device cpu|cuda|auto] [--out DIR]\n");
+    std::fprintf(stderr,
+                 "usage: sph_bench_case CASE.yaml [--set PATH=VALUE ...] [--device cpu|cuda|auto] [--out DIR] "
+                 "[--wall-limit S]\n");
     return 2;
   }
   try {
     auto spec = sph::spec::load_case_file(argv[1]);
     sph::RunOptions opt;
+    double wall_limit_s = 0;
     for (int i = 2; i < argc; ++i) {
       const std::string a = argv[i];
       if (a == "--set" && i + 1 < argc) {
@@ -36,6 +43,10 @@ int main(int argc, char** argv) {
         opt.device = sph::device_choice_from_name(argv[++i]);
       } else if (a == "--out" && i + 1 < argc) {
         opt.out_dir = argv[++i];
+      } else if (a == "--wall-limit" && i + 1 < argc) {
+        char* end = nullptr;
+        wall_limit_s = std::strtod(argv[++i], &end);
+        if (*end || !(wall_limit_s > 0)) throw std::invalid_argument(std::string("--wall-limit wants seconds > 0, got ") + argv[i]);
       } else {
         throw std::invalid_argument("unknown argument " + a);
       }
@@ -45,15 +56,19 @@ int main(int argc, char** argv) {
     // says how far it got and how fast.
     struct LastFrame : sph::RunObserver {
       sph::Frame f;
-      double next_report_s = 30;
+      double next_report_s = 30, wall_limit_s = 0;
+      std::atomic<bool> cancel{false};
       void on_frame(const sph::Frame& x) override { f = x; }
       void on_progress(const sph::Progress& p) override {
+        if (wall_limit_s > 0 && p.wall_s >= wall_limit_s) cancel = true;
         if (p.wall_s < next_report_s) return;
         next_report_s += 30;
         std::fprintf(stderr, "  at %.0f s wall: t = %.4g s of %.4g, step %ld, %.4g particle-steps/s, max |rho/rho0 - 1| %.4f\n",
                      p.wall_s, p.time, p.end_time, p.step, p.particle_steps_per_s, p.max_density_error);
       }
     } last;
+    last.wall_limit_s = wall_limit_s;
+    opt.cancel = &last.cancel;
     const sph::RunSummary s = sph::run_case(cfg, opt, &last);
     std::printf("%-22s %10s %9s %9s %9s %12s %s\n", "case", "particles", "steps", "t_end_s", "wall_s",
                 "p_steps_s", "device / status / regime");
@@ -98,6 +113,7 @@ int main(int argc, char** argv) {
       });
       for (std::size_t k = 0; k < top; ++k) show("largest density error", order[k]);
     }
+    if (s.status == "cancelled") std::printf("  cancelled at the --wall-limit of %.0f s\n", wall_limit_s);
     return s.status == "completed" ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sph_bench_case: %s\n", e.what());
