@@ -344,6 +344,15 @@ TEST(CaseFile, OpenBoundariesAreCheckedAndTranslated) {
   bad("domain.box.min.x", "-0.001", "domain.box.min.x");
   bad("open_boundaries.inlet_x", "nan", "open_boundaries.inlet_x");     // never read as 0
   bad("open_boundaries.inlet[0].velocity", ".inf", "open_boundaries.inlet[0].velocity");
+  // An outlet alone (the Y-junction's): no bands, accepted and translated with none; a
+  // developed-channel reference, which needs the inlet's flux, is then refused.
+  const auto yj = sph::spec::to_config(sph::spec::load_case_file(std::string(SPH_CASES_DIR) + "/y_junction_2d.yaml"));
+  ASSERT_TRUE(yj.open_boundary.enabled);
+  EXPECT_TRUE(yj.open_boundary.inlet.empty());
+  EXPECT_DOUBLE_EQ(yj.open_boundary.outlet_x, 3.0);
+  auto no_bands = sph::spec::load_case_file(path);
+  no_bands.mutable_open_boundaries()->clear_inlet();
+  EXPECT_TRUE(has_error(sph::spec::validate(no_bands), "reference.developed_channel"));
 }
 
 }  // namespace
