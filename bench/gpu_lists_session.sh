@@ -5,7 +5,11 @@
 #                                              among them), then the 2D 1.3M and 3D 1.2M dam
 #                                              breaks on the lists and on the cells (same card)
 #   bash bench/gpu_lists_session.sh anchors    every resolution of ANCHORS.md on the lists
-#   bash bench/gpu_lists_session.sh yjunction  cases/y_junction_2d.yaml's 4 s on the lists
+#   bash bench/gpu_lists_session.sh yjunction  cases/y_junction_2d.yaml's 4 s (an outlet: cells), cancelled
+#                                              after 480 s wall with its summary (gpu_yjunction.args)
+#   bash bench/gpu_lists_session.sh verify     every gpu test (the lists' two-phase runs among them),
+#                                              then the Y-junction: what the lists' default and
+#                                              issue 6 wait for (about 9 minutes)
 #   bash bench/gpu_lists_session.sh lists      the lists' own GPU test, then the 2D and 3D pair on
 #                                              the lists and on the cells: the least that decides
 #                                              the default (about 3 minutes)
@@ -47,9 +51,12 @@ for part in "${@:-check}"; do
       fi
       if [ "$(left)" -gt 60 ]; then pair 0 60; fi
       if [ "$(left)" -gt 60 ]; then SPH_TEST_TIMEOUT="$(left)" bash bench/gpu_carried_run.sh tests; fi ;;
+    verify)
+      SPH_TEST_TIMEOUT=90 bash bench/gpu_carried_run.sh tests
+      SPH_BENCH_TIMEOUT=500 bash bench/gpu_carried_run.sh bench/gpu_yjunction.args ;;
     yjunction)
       SPH_CUDA_NEIGHBOUR_SKIN="$skin" SPH_BENCH_TIMEOUT="${SPH_YJ_TIMEOUT:-560}" \
         bash bench/gpu_carried_run.sh bench/gpu_yjunction.args ;;
-    *) echo "unknown part '$part': check, lists, anchors, yjunction or short" >&2; exit 2 ;;
+    *) echo "unknown part '$part': check, lists, anchors, yjunction, verify or short" >&2; exit 2 ;;
   esac
 done
