@@ -17,6 +17,25 @@ namespace {
 
 using sph::Zone;
 
+// A case run on the CPU with every frame it wrote.
+struct CpuRun {
+  sph::RunSummary summary;
+  std::vector<sph::Frame> frames;
+};
+
+CpuRun run_on_cpu(const sph::SimulationConfig& c) {
+  struct Frames : sph::RunObserver {
+    std::vector<sph::Frame>* out = nullptr;
+    void on_frame(const sph::Frame& f) override { out->push_back(f); }
+  } obs;
+  CpuRun run;
+  obs.out = &run.frames;
+  sph::RunOptions opt;
+  opt.device = sph::DeviceChoice::kCpu;
+  run.summary = sph::run_case(c, opt, &obs);
+  return run;
+}
+
 TEST(OpenBoundary, ZoneRules) {
   const sph::OpenBoundaryPlanes ob{0.0, 1.0, 0.1};
   // An inlet particle stays until it crosses the inlet plane, then becomes fluid and spawns.
@@ -190,16 +209,11 @@ TEST(OpenBoundary, RecyclingKeepsTheBudget) {
   for (bool two : {false, true}) {
     sph::SimulationConfig c = sph::test::open_channel_config(two);
     c.end_time = 0.2;  // the inlet feeds 0.02 m: ten buffer lengths, the whole duct once
-    sph::RunOptions opt;
-    opt.device = sph::DeviceChoice::kCpu;
-    struct Frames : sph::RunObserver {
-      std::vector<sph::Frame> frames;
-      void on_frame(const sph::Frame& f) override { frames.push_back(f); }
-    } obs;
-    const sph::RunSummary s = sph::run_case(c, opt, &obs);
+    const CpuRun run = run_on_cpu(c);
+    const sph::RunSummary& s = run.summary;
     ASSERT_EQ(s.status, "completed") << (s.failure ? s.failure->message : "");
-    ASSERT_GE(obs.frames.size(), 2u);
-    const sph::Frame& last = obs.frames.back();
+    ASSERT_GE(run.frames.size(), 2u);
+    const sph::Frame& last = run.frames.back();
     std::map<int, std::size_t> types;
     std::set<std::uint32_t> ids(last.id.begin(), last.id.end());
     EXPECT_EQ(ids.size(), last.n);  // no slot twice
@@ -240,16 +254,11 @@ TEST(OpenBoundary, OutletAloneDrainsTheDuct) {
   EXPECT_EQ(start[int(Zone::kParked)], 0u);  // no spares: nothing will claim them
   EXPECT_EQ(start[int(Zone::kFluid)], 200u);
   EXPECT_EQ(start[int(Zone::kOutlet)], 40u);
-  sph::RunOptions opt;
-  opt.device = sph::DeviceChoice::kCpu;
-  struct Frames : sph::RunObserver {
-    std::vector<sph::Frame> frames;
-    void on_frame(const sph::Frame& f) override { frames.push_back(f); }
-  } obs;
-  const sph::RunSummary s = sph::run_case(c, opt, &obs);
+  const CpuRun run = run_on_cpu(c);
+  const sph::RunSummary& s = run.summary;
   ASSERT_EQ(s.status, "completed") << (s.failure ? s.failure->message : "");
-  ASSERT_FALSE(obs.frames.empty());
-  const sph::Frame& last = obs.frames.back();
+  ASSERT_FALSE(run.frames.empty());
+  const sph::Frame& last = run.frames.back();
   std::map<int, std::size_t> types;
   for (std::size_t i = 0; i < last.n; ++i) ++types[last.kind[i]];
   EXPECT_EQ(types[sph::kTypeInletBuffer], 0u);
