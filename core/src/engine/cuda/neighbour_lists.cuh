@@ -130,9 +130,9 @@ __global__ void build_neighbour_lists(DeviceGrid<F::dim> g, StateView<F::dim> s,
 // lists rebuilt. SPH_CUDA_NEIGHBOUR_SKIN (in units of h; 0: cells) overrides the default; 0.3 h
 // balances the longer lists ((1 + skin/2h)^D more entries) against sorting and building more
 // often. On an H100 it ran the 2D dam break at 1.3M particles 1.53x and the 3D one at 1.2M 1.38x
-// faster than the cell walk (docs/performance.md). Two-phase scenes walk cells by default until
-// the lists' GPU test has run them (its two-phase runs, with shifting and surface tension, were
-// written in a session whose GPU budget ran out first); the variable turns the lists on for them.
+// faster than the cell walk (docs/performance.md). Two-phase scenes walk cells by default: the
+// lists' GPU test has not yet run its two-phase cases (shifting, surface tension) on a card; the
+// variable turns the lists on for them.
 constexpr double kDefaultSkin = 0.3;
 
 template <int D>
