@@ -1,11 +1,9 @@
 #pragma once
-// What the bench programs share on their command line: a main that turns a bad argument (an
-// unknown --device name among them: sph::device_choice_from_name) or a run that cannot start (no
-// GPU for --device cuda) into a message and exit 2 instead of an abort.
+// What the bench programs share: a main that turns a bad argument (an unknown --device name
+// among them: sph::device_choice_from_name) or a run that cannot start (no GPU for --device cuda)
+// into a message and exit 2 instead of an abort.
 #include <cstdio>
 #include <exception>
-
-#include "sph/engine/device_name.hpp"
 
 namespace sph::bench {
 

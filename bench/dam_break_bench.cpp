@@ -15,6 +15,7 @@
 #include <string>
 
 #include "bench_cli.hpp"
+#include "sph/engine/device_name.hpp"
 #include "sph/engine/run.hpp"
 #include "dam_break_cases.hpp"
 

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "bench_cli.hpp"
+#include "sph/engine/device_name.hpp"
 #include "sph/engine/run.hpp"
 
 namespace {

@@ -270,8 +270,10 @@ struct ListsScene {
 
 TEST(GpuNeighbourLists, ListsRunAsCellsDo) {
   SKIP_WITHOUT_GPU();
-  for (const ListsScene sc : {ListsScene{"one fluid", false, false, false}, ListsScene{"water and oil, shifting", true, true, false},
-                              ListsScene{"water and oil, shifting, tension", true, true, true}})
+  const ListsScene scenes[] = {{"one fluid", false, false, false},
+                               {"water and oil, shifting", true, true, false},
+                               {"water and oil, shifting, tension", true, true, true}};
+  for (const ListsScene& sc : scenes)
   for (auto integ : {sph::IntegratorType::kVerlet, sph::IntegratorType::kSymplectic}) {
     sph::SimulationConfig c;
     c.dims = 2;
