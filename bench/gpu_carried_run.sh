@@ -5,11 +5,13 @@
 #   bench/gpu_carried_run.sh validation     the validation cases on the GPU (coarse, as in CI)
 #   bench/gpu_carried_run.sh ARGS_FILE      the benchmark lines of ARGS_FILE, as gpu_session.sh
 #                                           reads them ("case CASE --set ..." lines: sph_bench_case)
-# Several may follow each other in one call. Logs in $OUT.
+# Several may follow each other in one call. Logs in $OUT. SPH_BINS_TAR names another pack of the
+# same binaries (a variant build, bench/pack_gpu_binaries.sh BUILD_DIR OUT_TAR).
 set -uo pipefail
 out="${OUT:-gpu-out}"; mkdir -p "$out"
-bins=/tmp/sph_bins
-if [ ! -x "$bins/sph_gpu_tests" ]; then mkdir -p "$bins" && tar xJf build/gpu_bins.tar.xz -C "$bins"; fi
+tarball="${SPH_BINS_TAR:-build/gpu_bins.tar.xz}"
+bins="/tmp/sph_bins_$(basename "$tarball" .tar.xz)"
+if [ ! -x "$bins/sph_gpu_tests" ]; then mkdir -p "$bins" && tar xJf "$tarball" -C "$bins"; fi
 export LD_LIBRARY_PATH="$bins/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 nvidia-smi --query-gpu=name,memory.total,driver_version,clocks.max.sm --format=csv > "$out/machine.txt" 2>&1
 cat "$out/machine.txt"

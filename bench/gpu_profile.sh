@@ -1,24 +1,56 @@
 #!/usr/bin/env bash
-# On the GPU machine, with build/gpu_bins.tar.xz carried (bench/pack_gpu_binaries.sh): Nsight
-# Compute over the 3D dam break (dp 0.0045, two wall layers, ~1.17M particles), in two passes:
-#   1. every kernel of a few steps, SpeedOfLight only: where a step's time goes (durations);
-#   2. the fluid pass in depth: occupancy, launch statistics (registers), memory and warp stalls.
-#   bash bench/gpu_profile.sh [3d|2d]     → $OUT/ncu-steps-*.txt, $OUT/ncu-fluid-*.txt
+# Where a GPU step's time goes, by Nsight Compute (ncu), on the carried binaries
+# (bench/gpu_carried_run.sh; SPH_BINS_TAR as there), caches left warm and clocks as found
+# (METHOD.md). Two passes over one dam-break run:
+#   1. every kernel of COUNT launches after SKIP: each kernel's share of the step (ncu serialises
+#      the launches it times, so these are the kernels' own times, without the host's gaps);
+#   2. the fluid pass in depth: occupancy, registers, memory and warp stalls.
+#   bash bench/gpu_profile.sh [3d|2d|"DAM BREAK ARGS"] [SKIP [COUNT]]   → $OUT/ncu-*
 set -uo pipefail
 out="${OUT:-gpu-out}"; mkdir -p "$out"
-bins=/tmp/sph_bins
-if [ ! -x "$bins/sph_bench_dam_break" ]; then mkdir -p "$bins" && tar xJf build/gpu_bins.tar.xz -C "$bins"; fi
+tarball="${SPH_BINS_TAR:-build/gpu_bins.tar.xz}"
+bins="/tmp/sph_bins_$(basename "$tarball" .tar.xz)"
+if [ ! -x "$bins/sph_gpu_tests" ]; then mkdir -p "$bins" && tar xJf "$tarball" -C "$bins"; fi
 export LD_LIBRARY_PATH="$bins/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
-what="${1:-3d}"
-if [ "$what" = 3d ]; then args="3d --dp 0.0045 --time 0.004 --layers 2"; else args="2d --dp 0.00125 --time 0.001"; fi
-# Skip the first steps (scene upload, warm-up), then one step's kernels: a step launches ~15-30.
-timeout 120 ncu --clock-control none --launch-skip 300 --launch-count 60 --section SpeedOfLight \
-  "$bins/sph_bench_dam_break" $args --device cuda > "$out/ncu-steps-$what.txt" 2>&1
-echo "ncu steps exit $?"
-grep -E "^  [a-z_]+.*\(|Duration|Memory Throughput|Compute \(SM\) Throughput" "$out/ncu-steps-$what.txt" | head -150 > "$out/ncu-steps-$what-short.txt"
-timeout 150 ncu --clock-control none --kernel-name regex:fluid_pass --launch-skip 10 --launch-count 1 \
+ncu_bin="$(command -v ncu || ls /opt/nvidia/nsight-compute/*/ncu 2>/dev/null | head -1)"
+if [ -z "$ncu_bin" ]; then echo "no ncu on this machine"; exit 0; fi
+# ncu writes its report when the program ends: the spans keep the runs short (a step launches 5
+# kernels, and some 25 more when it sorts).
+case "${1:-3d}" in
+  3d) args="3d --dp 0.0045 --time 0.02 --layers 2"; skip=1200 ;;
+  2d) args="2d --dp 0.00125 --time 0.005"; skip=3000 ;;
+  *) args="$1"; skip=1000 ;;
+esac
+skip="${2:-$skip}"; count="${3:-400}"
+tag="$(basename "$tarball" .tar.xz)-$(echo "$args" | cut -d' ' -f1-3 | tr -c 'a-z0-9.' '_')"
+"$ncu_bin" --clock-control none --cache-control none --launch-skip "$skip" --launch-count "$count" \
+  --metrics gpu__time_duration.sum --csv --print-kernel-base function \
+  "$bins/sph_bench_dam_break" $args --device cuda > "$out/ncu-steps-$tag.csv" 2> "$out/ncu-steps-$tag.err" &
+pid=$!; ( sleep "${SPH_PROFILE_TIMEOUT:-150}"; kill "$pid" 2>/dev/null ) & wait "$pid"
+echo "ncu steps exit $? ($args, launches $skip to $((skip + count)))"
+python3 - "$out/ncu-steps-$tag.csv" <<'EOF'
+import csv, sys, collections
+rows = list(csv.reader(l for l in open(sys.argv[1]) if l.startswith('"')))
+if not rows:
+    print("no kernels timed"); sys.exit(0)
+head = rows[0]
+k, m, v, u = (head.index(c) for c in ("Kernel Name", "Metric Name", "Metric Value", "Metric Unit"))
+us = {"nsecond": 1e-3, "usecond": 1.0, "msecond": 1e3}
+total, calls = collections.Counter(), collections.Counter()
+for r in rows[1:]:
+    if r[m] == "gpu__time_duration.sum":
+        total[r[k]] += float(r[v].replace(",", "")) * us.get(r[u], 1.0)
+        calls[r[k]] += 1
+s = sum(total.values())
+print(f"{'kernel':44s} {'calls':>6s} {'us/call':>9s} {'share':>6s}")
+for name, t in total.most_common():
+    print(f"{name[:44]:44s} {calls[name]:6d} {t / calls[name]:9.1f} {100 * t / s:5.1f}%")
+print(f"kernel time {s / 1e3:.2f} ms over {sum(calls.values())} launches")
+EOF
+"$ncu_bin" --clock-control none --cache-control none --kernel-name regex:fluid_pass --launch-skip 20 --launch-count 1 \
   --section SpeedOfLight --section Occupancy --section LaunchStats --section MemoryWorkloadAnalysis \
   --section WarpStateStats --section ComputeWorkloadAnalysis --section SchedulerStats --section InstructionStats \
-  "$bins/sph_bench_dam_break" $args --device cuda > "$out/ncu-fluid-$what.txt" 2>&1
-echo "ncu fluid exit $?"
-grep -v "^==PROF==" "$out/ncu-fluid-$what.txt" | grep -E "Duration|Throughput|Registers|Occupancy|Stall|Hit Rate|Warp Cycles|Block Limit|Issued|Eligible|Executed Ipc" | head -60
+  "$bins/sph_bench_dam_break" $args --device cuda > "$out/ncu-fluid-$tag.txt" 2>&1 &
+pid=$!; ( sleep "${SPH_PROFILE_TIMEOUT:-150}"; kill "$pid" 2>/dev/null ) & wait "$pid"
+echo "ncu fluid pass exit $?"
+grep -v "^==PROF==" "$out/ncu-fluid-$tag.txt" | grep -E "Duration|Throughput|Registers|Occupancy|Stall|Hit Rate|Warp Cycles|Block Limit|Issued|Eligible|Executed Ipc" | head -40

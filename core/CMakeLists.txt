@@ -29,6 +29,13 @@ if(SPH_HAVE_CUDA)
   target_compile_options(sph_core PRIVATE
     $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr -lineinfo -Xcompiler=-Wall,-Wno-unknown-pragmas>)
   set_target_properties(sph_core PROPERTIES CUDA_SEPARABLE_COMPILATION OFF POSITION_INDEPENDENT_CODE ON)
+  # Fast division and square root in the kernels (2 ulp instead of IEEE rounding; denormals
+  # flushed): the pair law divides four or five times a pair. DualSPHysics builds with
+  # USE_FAST_MATH too. The GPU tests hold the CPU agreement either way (forces within 2e-5).
+  option(SPH_CUDA_FAST_MATH "CUDA kernels with -prec-div=false -prec-sqrt=false -ftz=true" OFF)
+  if(SPH_CUDA_FAST_MATH)
+    target_compile_options(sph_core PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:-prec-div=false -prec-sqrt=false -ftz=true>)
+  endif()
 else()
   target_sources(sph_core PRIVATE src/engine/cuda/no_cuda.cpp)
 endif()

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# One device call that weighs a variant build against the baseline on the same card: both packs
+# carried (carry: ["build/gpu_bins.tar.xz", "build/gpu_variant.tar.xz"]; make the second with
+# bench/pack_gpu_binaries.sh BUILD_DIR build/gpu_variant.tar.xz). Parts, in the order given:
+#   tests     the gpu tests on the baseline, then on the variant (CPU agreement)
+#   profile   bench/gpu_profile.sh 2d and 3d on the baseline: each kernel's share of a step
+#   ab        bench/gpu_ab.args on the baseline, the variant, the baseline again (the spread)
+#   skin      the 3D case of gpu_ab.args on the baseline at SKINS (units of h; default 0.2 0.15)
+# A part is skipped once fewer than its seconds are left of END_S (default 560) into the call.
+#   bash bench/gpu_tuning_session.sh tests profile ab skin
+set -uo pipefail
+out="${OUT:-gpu-out}"; mkdir -p "$out"
+end="${END_S:-560}"
+base=build/gpu_bins.tar.xz; variant=build/gpu_variant.tar.xz
+left() { echo $((end - SECONDS)); }
+# Runs "$@" if at least $1 seconds are left.
+if_time() {
+  local need="$1"; shift
+  if [ "$(left)" -lt "$need" ]; then echo "--- skipped (only $(left) s left): $*"; return; fi
+  "$@"
+}
+bench_with() {  # tarball, args file, timeout a run
+  echo "--- $(basename "$1" .tar.xz): $2"
+  SPH_BINS_TAR="$1" SPH_BENCH_TIMEOUT="$3" bash bench/gpu_carried_run.sh "$2" | grep --line-buffered -E "steps/s|neighbours|stopped|^NVIDIA|^name"
+}
+for part in "$@"; do
+  echo "=== $part at $SECONDS s"
+  case "$part" in
+    tests)
+      for t in "$base" "$variant"; do
+        echo "--- $(basename "$t" .tar.xz)"
+        if_time 100 env SPH_BINS_TAR="$t" SPH_TEST_TIMEOUT=90 bash bench/gpu_carried_run.sh tests | tail -25
+      done ;;
+    profile)
+      if_time 120 bash bench/gpu_profile.sh 2d
+      if_time 120 bash bench/gpu_profile.sh 3d ;;
+    ab)
+      for t in "$base" "$variant" "$base"; do if_time 90 bench_with "$t" bench/gpu_ab.args 60; done ;;
+    skin)
+      grep '^3d' bench/gpu_ab.args > "$out/skin.args"
+      for s in ${SKINS:-0.2 0.15}; do
+        echo "--- skin $s h"
+        ( export SPH_CUDA_NEIGHBOUR_SKIN="$s"; if_time 40 bench_with "$base" "$out/skin.args" 40 )
+      done ;;
+    *) echo "unknown part '$part': tests, profile, ab or skin" >&2; exit 2 ;;
+  esac
+done
+echo "=== done at $SECONDS s"
