@@ -1,17 +1,18 @@
 #!/usr/bin/env bash
-# One device call that weighs a variant build against the baseline on the same card: both packs
-# carried (carry: ["build/gpu_bins.tar.xz", "build/gpu_variant.tar.xz"]; make the second with
-# bench/pack_gpu_binaries.sh BUILD_DIR build/gpu_variant.tar.xz). Parts, in the order given:
-#   tests     the gpu tests on the baseline, then on the variant (CPU agreement)
+# One device call that weighs variant builds against the baseline on the same card: the packs
+# carried (carry: ["build/gpu_bins.tar.xz", "build/gpu_variant.tar.xz", ...]; make each variant's
+# with bench/pack_gpu_binaries.sh BUILD_DIR build/gpu_NAME.tar.xz; VARIANTS lists them, default
+# build/gpu_variant.tar.xz). Parts, in the order given:
+#   tests     the gpu tests on the baseline, then on each variant (CPU agreement)
 #   profile   bench/gpu_profile.sh 2d and 3d on the baseline: each kernel's share of a step
-#   ab        bench/gpu_ab.args on the baseline, the variant, the baseline again (the spread)
+#   ab        bench/gpu_ab.args on the baseline, each variant, the baseline again (the spread)
 #   skin      the 3D case of gpu_ab.args on the baseline at SKINS (units of h; default 0.2 0.15)
 # A part is skipped once fewer than its seconds are left of END_S (default 560) into the call.
 #   bash bench/gpu_tuning_session.sh tests profile ab skin
 set -uo pipefail
 out="${OUT:-gpu-out}"; mkdir -p "$out"
 end="${END_S:-560}"
-base=build/gpu_bins.tar.xz; variant=build/gpu_variant.tar.xz
+base=build/gpu_bins.tar.xz; variants=${VARIANTS:-build/gpu_variant.tar.xz}
 left() { echo $((end - SECONDS)); }
 # Runs "$@" if at least $1 seconds are left.
 if_time() {
@@ -27,7 +28,7 @@ for part in "$@"; do
   echo "=== $part at $SECONDS s"
   case "$part" in
     tests)
-      for t in "$base" "$variant"; do
+      for t in "$base" $variants; do
         echo "--- $(basename "$t" .tar.xz)"
         if_time 100 env SPH_BINS_TAR="$t" SPH_TEST_TIMEOUT=90 bash bench/gpu_carried_run.sh tests | tail -25
       done ;;
@@ -35,7 +36,7 @@ for part in "$@"; do
       if_time 120 bash bench/gpu_profile.sh 2d
       if_time 120 bash bench/gpu_profile.sh 3d ;;
     ab)
-      for t in "$base" "$variant" "$base"; do if_time 90 bench_with "$t" bench/gpu_ab.args 60; done ;;
+      for t in "$base" $variants "$base"; do if_time 90 bench_with "$t" bench/gpu_ab.args 60; done ;;
     skin)
       grep '^3d' bench/gpu_ab.args > "$out/skin.args"
       for s in ${SKINS:-0.2 0.15}; do

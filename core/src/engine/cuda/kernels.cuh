@@ -196,8 +196,18 @@ __global__ void prepass(DeviceGrid<F::dim> g, StateView<F::dim> s, PairParams<F>
 
 // Fluid particles [nb, n): momentum and continuity from every neighbour (and the terms the
 // scene's features add).
+// Blocks an SM should hold at once: the plain single-phase pass fits 6 of 256 threads in 40
+// registers (5 at the 48-53 it takes unbounded), which hides more of its gather latency.
+#ifndef SPH_CUDA_FLUID_MIN_BLOCKS
+#define SPH_CUDA_FLUID_MIN_BLOCKS 1
+#endif
 template <class F>
-__global__ void fluid_pass(DeviceGrid<F::dim> g, StateView<F::dim> s, NeighbourListView list, PairParams<F> prm,
+constexpr int fluid_min_blocks() {
+  return F::multiphase || F::shifting || F::prepass || F::laminar ? 1 : SPH_CUDA_FLUID_MIN_BLOCKS;
+}
+
+template <class F>
+__global__ void __launch_bounds__(kBlock, fluid_min_blocks<F>()) fluid_pass(DeviceGrid<F::dim> g, StateView<F::dim> s, NeighbourListView list, PairParams<F> prm,
                            Vec<F::dim> gravity, int nb, int n, float support2, DerivView<F::dim> out) {
   constexpr int D = F::dim;
   const int a = nb + blockIdx.x * blockDim.x + threadIdx.x;

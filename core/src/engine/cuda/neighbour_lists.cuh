@@ -73,11 +73,17 @@ __device__ __forceinline__ void for_each_candidate(const DeviceGrid<F::dim>& g, 
     float cs[D];
     for (int d = 0; d < D; ++d) cs[d] = float(g.cell_size[d]);
     const int count = int(list.count[a]);
+    const std::uint32_t* entry = list.entry + a;
+    const std::size_t stride = std::size_t(list.n);
+    // Entry k + 1 is read before entry k's pair is summed, so that its load does not wait behind
+    // the pair's own loads (the entry, then b's data, are two dependent reads an entry).
+    std::uint32_t e = count > 0 ? __ldg(entry) : 0u;
     for (int k = 0; k < count; ++k) {
+      const std::uint32_t next = k + 1 < count ? __ldg(entry + std::size_t(k + 1) * stride) : 0u;
       float shift[D];
-      const int b = list_neighbour<D>(__ldg(&list.entry[std::size_t(k) * std::size_t(list.n) + std::size_t(a)]), cs,
-                                      shift);
+      const int b = list_neighbour<D>(e, cs, shift);
       visit(b, static_cast<const float*>(shift), species_at(b, nb, s.phase1_begin));
+      e = next;
     }
     return;
   }
