@@ -37,27 +37,23 @@ inline GuardFailure particle_budget(int phase, std::size_t spares) {
           -1, double(spares), 0};
 }
 
-// The step a backend takes from its reductions: the case's fixed Δt or the governing limit,
-// refused under the floor, shortened to land on the next output time. nu_max: 0 unless laminar.
+// The rule a run's steps follow (physics/time_step.hpp), from its case. nu_max: 0 unless laminar.
+inline DtRule dt_rule(const SimulationConfig& cfg, const ResolvedParams& prm, double nu_max) {
+  return {prm.h, prm.c0, cfg.cfl, cfg.dt_fixed, nu_max, prm.dt_capillary, prm.dt_min};
+}
+
+inline StepResult step_result(const DtRule::Decision& d, double dt_min) {
+  StepResult r;
+  r.dt = d.dt;
+  r.limit = d.limit;
+  if (d.below_floor) r.failure = dt_floor(d.dt, dt_min, d.limit);
+  return r;
+}
+
+// The step a backend takes from its reductions (DtRule::decide).
 inline StepResult step_from_reductions(const SimulationConfig& cfg, const ResolvedParams& prm, double max_force2,
                                        double max_visc, double nu_max, double dt_cap) {
-  StepResult r;
-  DtChoice c{cfg.dt_fixed, DtLimit::kFixed};
-  if (cfg.dt_fixed <= 0) {
-    c = choose_dt(prm.h, prm.c0, cfg.cfl, max_force2, max_visc, nu_max);
-    if (prm.dt_capillary > 0 && prm.dt_capillary < c.dt) c = {prm.dt_capillary, DtLimit::kCapillary};
-  }
-  r.limit = c.limit;
-  r.dt = c.dt;
-  if (r.dt < prm.dt_min) {
-    r.failure = dt_floor(r.dt, prm.dt_min, c.limit);
-    return r;
-  }
-  if (dt_cap < r.dt) {
-    r.dt = dt_cap;
-    r.limit = DtLimit::kOutputTime;
-  }
-  return r;
+  return step_result(dt_rule(cfg, prm, nu_max).decide(max_force2, max_visc, dt_cap), prm.dt_min);
 }
 
 }  // namespace sph::guard

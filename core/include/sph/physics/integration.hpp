@@ -18,7 +18,7 @@ struct VerletStep {
   float dtf, dt2, half_dt2;
   bool euler;
 
-  static VerletStep make(double dt, bool euler) {
+  SPH_HD static VerletStep make(double dt, bool euler) {
     return {dt, float(dt), float(2 * dt), float(0.5 * dt * dt), euler};
   }
   SPH_HD double position(double x, float v, float a) const { return x + dt * v + double(half_dt2 * a); }
@@ -35,7 +35,7 @@ struct SymplecticStep {
   double dt;
   float hdt, dtf;
 
-  static SymplecticStep make(double dt) { return {dt, float(0.5 * dt), float(dt)}; }
+  SPH_HD static SymplecticStep make(double dt) { return {dt, float(0.5 * dt), float(dt)}; }
   SPH_HD double predict_position(double x, float v) const { return x + double(hdt) * v; }
   SPH_HD float predict(float q, float rate) const { return q + hdt * rate; }
   SPH_HD float correct(float q_old, float rate) const { return q_old + dtf * rate; }

@@ -12,6 +12,7 @@
 #include "device_array.cuh"
 #include "kernels.cuh"
 #include "open_boundary_kernels.cuh"
+#include "step_records.cuh"
 #include "sph/engine/cell_list.hpp"
 #include "sph/engine/guard.hpp"
 #include "sph/engine/particles.hpp"
@@ -137,8 +138,8 @@ class CudaSolver final : public Solver {
           "sort size");
     sort_temp_.resize(std::max<std::size_t>(temp, 1));
     lists_.init(skin, 2.0 * prm.h, cfg.dp, n_);
-    red_.resize(1);
-    rec_.resize(1);
+    records_.init();
+    dt_rule_ = guard::dt_rule(cfg_, prm_, nu_max_);
     diag_.resize(1);
     dbuf_.resize(n_);
     fbuf_.resize(n_);
@@ -507,36 +508,34 @@ class CudaSolver final : public Solver {
   // Open boundaries, after a step: zone changes and the inlet's new particles.
   std::optional<GuardFailure> open_boundary_step() {
     if (!open() || n_ == nb_) return std::nullopt;
-    reset_guard();
+    records_.reset_guard();
     check(cudaMemsetAsync(claimed_.data(), 0, sizeof(unsigned int) * kSpecies<F>), "claims reset");
     open_boundary_pass<F><<<blocks_for(n_ - nb_), kBlock>>>(buffer_view(), planes_, grid_.cells, grid_.stride, nb_, n_,
-                                                            claimed_.data(), rec_.data());
-    GuardRecord g{};
-    check(cudaMemcpy(&g, rec_.data(), sizeof g, cudaMemcpyDeviceToHost), "open boundary pass");
+                                                            claimed_.data(), records_.guard());
+    const GuardRecord g = records_.read_guard();
     if (g.code == kGuardBudget) return guard::particle_budget(g.particle, std::size_t(g.value));
     return std::nullopt;
   }
 
-  StepResult choose_step(double dt_cap) {
-    check(cudaMemsetAsync(red_.data(), 0, sizeof(StepReduction)), "reduction reset");  // all-zero bits: 0.f, no failure
+  // Zeroes the step's records and reduces the rates into them.
+  void reduce_rates() {
+    records_.reset();
     // Max |v| bounds the Symplectic predictor's move, which only the lists need.
     SpeedView<D> speed{};
     if (lists_.on() && cfg_.integrator == IntegratorType::kSymplectic)
       for (int d = 0; d < D; ++d) speed.vel[d] = vel_[d].data();
-    reduce_step<D><<<264, kBlock>>>(deriv_view(), speed, open() ? zone_.data() : nullptr, nb_, n_, red_.data());
-    StepReduction r{};
-    check(cudaMemcpy(&r, red_.data(), sizeof r, cudaMemcpyDeviceToHost), "reduction");
-    StepResult res;
-    if (r.non_finite) {
-      res.failure = guard::non_finite_rate(long(particle_id(r.non_finite - 1)));
+    reduce_step<D><<<264, kBlock>>>(deriv_view(), speed, open() ? zone_.data() : nullptr, nb_, n_, records_.reduction());
+  }
+
+  // The step the device chose, from its records read back.
+  StepResult step_from(const StepRecords& h) {
+    if (h.red.non_finite) {
+      StepResult res;
+      res.failure = guard::non_finite_rate(long(particle_id(h.red.non_finite - 1)));
       return res;
     }
-    float f2, vm, v2;
-    std::memcpy(&f2, &r.max_f2_bits, sizeof f2);
-    std::memcpy(&vm, &r.max_visc_bits, sizeof vm);
-    std::memcpy(&v2, &r.max_v2_bits, sizeof v2);
-    speed_max_ = std::max(std::sqrt(double(v2)), body_speed_max_);
-    return guard::step_from_reductions(cfg_, prm_, double(f2), double(vm), nu_max_, dt_cap);
+    speed_max_ = std::max(std::sqrt(double(float_of_bits(h.red.max_v2_bits))), body_speed_max_);
+    return guard::step_result({h.choice.dt, DtLimit(h.choice.limit), h.choice.failure == kChoiceFloor}, prm_.dt_min);
   }
 
   std::uint32_t particle_id(int sorted_index) const {
@@ -545,16 +544,9 @@ class CudaSolver final : public Solver {
     return id;
   }
 
-  void reset_guard() {
-    check(cudaMemsetAsync(rec_.data(), 0, sizeof(GuardRecord)), "guard reset");
-  }
   // Also gives the step's largest move, for the lists' skin.
-  std::optional<GuardFailure> read_guard(double& step_move) {
-    GuardRecord g{};
-    check(cudaMemcpy(&g, rec_.data(), sizeof g, cudaMemcpyDeviceToHost), "guard");
-    float move2;
-    std::memcpy(&move2, &g.max_move2_bits, sizeof move2);
-    step_move = std::sqrt(double(move2));
+  std::optional<GuardFailure> guard_failure(const GuardRecord& g, double& step_move) {
+    step_move = std::sqrt(double(float_of_bits(g.max_move2_bits)));
     if (g.code == 0) return std::nullopt;
     lists_.invalidate();
     const long pid = long(particle_id(g.particle));
@@ -563,17 +555,21 @@ class CudaSolver final : public Solver {
     return guard::left_domain(pid, g.value);
   }
 
+  // Δt is chosen on the device and the integrator runs right behind it; the host waits once, for
+  // the records of the whole step.
   StepResult verlet_step(double dt_cap) {
     sort_and_evaluate();
     extrapolate();
-    StepResult r = choose_step(dt_cap);
-    if (r.failure) return r;
+    reduce_rates();
+    choose_step_on_device<<<1, 1>>>(records_.reduction(), dt_rule_, dt_cap, records_.choice());
     const bool euler = cfg_.verlet_corrector_steps > 0 && (steps_ + 1) % cfg_.verlet_corrector_steps == 0;
-    reset_guard();
     verlet_update<D><<<blocks_for(n_), kBlock>>>(integrator_view(), limits_, motions_.data(), nb_, n_, t_,
-                                                  VerletStep::make(r.dt, euler), rec_.data());
+                                                  records_.choice(), euler, records_.guard());
+    const StepRecords h = records_.read();
+    StepResult r = step_from(h);
+    if (r.failure) return r;
     double step_move = 0;
-    if (auto f = read_guard(step_move)) {
+    if (auto f = guard_failure(h.guard, step_move)) {
       r.failure = f;
       return r;
     }
@@ -591,21 +587,31 @@ class CudaSolver final : public Solver {
     return r;
   }
 
+  // Δt is chosen on the device, as for Verlet. With lists, the mid-step search needs the
+  // predictor's move bound, so the host waits for Δt there too; with cells it waits once a step.
   StepResult symplectic_step(double dt_cap) {
     sort_and_evaluate(false);  // the predictor rewrites *_old
     extrapolate();
-    StepResult r = choose_step(dt_cap);
-    if (r.failure) return r;
-    const SymplecticStep st = SymplecticStep::make(r.dt);
-    symplectic_predict<D><<<blocks_for(n_), kBlock>>>(integrator_view(), limits_, motions_.data(), nb_, n_, t_, st);
-    // The predictor moved every particle by at most ½Δt·max|v| (a body by its speed over the half step).
-    const double half_move = 0.5 * r.dt * speed_max_;
+    reduce_rates();
+    choose_step_on_device<<<1, 1>>>(records_.reduction(), dt_rule_, dt_cap, records_.choice());
+    double half_move = 0;
+    if (lists_.on()) {
+      const StepRecords h = records_.read();
+      const StepResult r = step_from(h);
+      if (r.failure) return r;
+      // The predictor moves every particle by at most ½Δt·max|v| (a body by its speed over the half step).
+      half_move = 0.5 * r.dt * speed_max_;
+    }
+    symplectic_predict<D><<<blocks_for(n_), kBlock>>>(integrator_view(), limits_, motions_.data(), nb_, n_, t_,
+                                                       records_.choice());
     const bool sorted_mid_step = sort_and_evaluate(true, half_move);
-    reset_guard();
-    symplectic_correct<D><<<blocks_for(n_), kBlock>>>(integrator_view(), limits_, motions_.data(), nb_, n_, t_, st,
-                                                       rec_.data());
+    symplectic_correct<D><<<blocks_for(n_), kBlock>>>(integrator_view(), limits_, motions_.data(), nb_, n_, t_,
+                                                       records_.choice(), records_.guard());
+    const StepRecords h = records_.read();
+    StepResult r = step_from(h);
+    if (r.failure) return r;  // the predictor and the corrector left the state as it was
     double step_move = 0;
-    if (auto f = read_guard(step_move)) {
+    if (auto f = guard_failure(h.guard, step_move)) {
       for (int d = 0; d < D; ++d) {
         pos_[d].swap(pos_old_[d]);
         vel_[d].swap(vel_old_[d]);
@@ -668,8 +674,8 @@ class CudaSolver final : public Solver {
   DeviceArray<float> fbuf_;
   DeviceArray<unsigned char> sort_temp_;
   DeviceArray<PrescribedMotion> motions_;
-  DeviceArray<StepReduction> red_;
-  DeviceArray<GuardRecord> rec_;
+  StepRecordStore records_;
+  DtRule dt_rule_{};
   mutable DeviceArray<DiagnosticsSums> diag_;
 };
 

@@ -4,6 +4,7 @@
 // order are in cells.cuh; the neighbour lists the passes walk in neighbour_lists.cuh.
 #include "cells.cuh"
 #include "neighbour_lists.cuh"
+#include "sph/physics/time_step.hpp"
 
 namespace sph::cuda {
 
@@ -312,6 +313,29 @@ __global__ void reduce_step(DerivView<D> der, SpeedView<D> sv, const std::uint8_
   }
 }
 
+// The step chosen on the device from the reductions (DtRule::decide), so that the integrator
+// launches right behind reduce_step instead of after a round trip to the host: one wait a step.
+enum StepChoiceFailure : int { kChoiceOk = 0, kChoiceNonFinite = 1, kChoiceFloor = 2 };
+struct StepChoice {
+  double dt;
+  int limit;    // DtLimit
+  int failure;  // StepChoiceFailure; the integrator then leaves the state as it is
+};
+
+// One thread.
+__global__ inline void choose_step_on_device(const StepReduction* red, DtRule rule, double dt_cap, StepChoice* out) {
+  const StepReduction r = *red;
+  if (r.non_finite) {
+    out->failure = kChoiceNonFinite;
+    return;
+  }
+  const DtRule::Decision d =
+      rule.decide(double(__uint_as_float(r.max_f2_bits)), double(__uint_as_float(r.max_visc_bits)), dt_cap);
+  out->dt = d.dt;
+  out->limit = int(d.limit);
+  out->failure = d.below_floor ? kChoiceFloor : kChoiceOk;
+}
+
 // What the guard found in a new state: the first failure code wins (check_state's codes);
 // particle is the sorted index.
 struct GuardRecord {
@@ -377,7 +401,10 @@ __device__ __forceinline__ void shift_state(const IntegratorView<D>& v, int i, d
 // the end (no early return), where the step's largest move is reduced a warp at a time.
 template <int D>
 __global__ void verlet_update(IntegratorView<D> v, StateLimits<D> lim, const PrescribedMotion* motions, int nb, int n,
-                              double t, VerletStep st, GuardRecord* rec) {
+                              double t, const StepChoice* choice, bool euler, GuardRecord* rec) {
+  const StepChoice c = *choice;
+  if (c.failure != kChoiceOk) return;  // no step: the state stays the last good one
+  const VerletStep st = VerletStep::make(c.dt, euler);
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   float move2 = 0.f;
   if (i < n && i >= nb) {
@@ -417,7 +444,10 @@ __global__ void verlet_update(IntegratorView<D> v, StateLimits<D> lim, const Pre
 // Symplectic predictor: *_old ← state n; state ← n + ½.
 template <int D>
 __global__ void symplectic_predict(IntegratorView<D> v, StateLimits<D> lim, const PrescribedMotion* motions, int nb,
-                                   int n, double t, SymplecticStep st) {
+                                   int n, double t, const StepChoice* choice) {
+  const StepChoice c = *choice;
+  if (c.failure != kChoiceOk) return;  // no step: the state stays the last good one
+  const SymplecticStep st = SymplecticStep::make(c.dt);
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
   for (int d = 0; d < D; ++d) {
@@ -448,7 +478,10 @@ __global__ void symplectic_predict(IntegratorView<D> v, StateLimits<D> lim, cons
 // step's largest move (from state n) reduced as in verlet_update.
 template <int D>
 __global__ void symplectic_correct(IntegratorView<D> v, StateLimits<D> lim, const PrescribedMotion* motions, int nb,
-                                   int n, double t, SymplecticStep st, GuardRecord* rec) {
+                                   int n, double t, const StepChoice* choice, GuardRecord* rec) {
+  const StepChoice c = *choice;
+  if (c.failure != kChoiceOk) return;
+  const SymplecticStep st = SymplecticStep::make(c.dt);
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   float move2 = 0.f;
   if (i < n && i >= nb) {
