@@ -5,7 +5,8 @@
 # build/gpu_variant.tar.xz). Parts, in the order given:
 #   tests     the gpu tests on the baseline, then on each variant (CPU agreement)
 #   profile   bench/gpu_profile.sh 2d and 3d on the baseline: each kernel's share of a step
-#   ab        bench/gpu_ab.args on the baseline, each variant, the baseline again (the spread)
+#   ab        AB_ARGS (default bench/gpu_ab.args) on the baseline, each variant, the baseline again
+#             (each run only while AB_NEED seconds, default 90, are left)
 #   skin      the 3D case of gpu_ab.args on the baseline at SKINS (units of h; default 0.2 0.15)
 # A part is skipped once fewer than its seconds are left of END_S (default 560) into the call.
 #   bash bench/gpu_tuning_session.sh tests profile ab skin
@@ -36,9 +37,9 @@ for part in "$@"; do
       if_time 120 bash bench/gpu_profile.sh 2d
       if_time 120 bash bench/gpu_profile.sh 3d ;;
     ab)
-      for t in "$base" $variants "$base"; do if_time 90 bench_with "$t" bench/gpu_ab.args 60; done ;;
+      for t in "$base" $variants "$base"; do if_time "${AB_NEED:-90}" bench_with "$t" "${AB_ARGS:-bench/gpu_ab.args}" 60; done ;;
     skin)
-      grep '^3d' bench/gpu_ab.args > "$out/skin.args"
+      grep '^3d' "${AB_ARGS:-bench/gpu_ab.args}" > "$out/skin.args"
       for s in ${SKINS:-0.2 0.15}; do
         echo "--- skin $s h"
         ( export SPH_CUDA_NEIGHBOUR_SKIN="$s"; if_time 40 bench_with "$base" "$out/skin.args" 40 )
