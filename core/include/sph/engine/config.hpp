@@ -216,7 +216,7 @@ struct SimulationConfig {
   int verlet_corrector_steps = 40;   // N_s
   double cfl = 0.2;
   double dt_fixed = 0;               // s; > 0 replaces the variable step
-  double dt_min = 0;                 // s; 0: 1e-6 of the first step's Δt
+  double dt_min = 0;                 // s; 0: 1e-4 of the acoustic limit C_CFL h / c0 (run.cpp)
   double end_time = 1;               // s
   double output_interval = 0.1;      // s; 0: first and last frame only
   double max_density_error = 0.05;   // stop when |ρ/ρ0 - 1| exceeds it (fluid)
