@@ -12,6 +12,7 @@ add_executable(sph_unit_tests
   unit/two_phase_terms_test.cpp
   unit/flow_regime_test.cpp
   unit/open_boundary_test.cpp
+  unit/time_step_test.cpp
 )
 target_link_libraries(sph_unit_tests PRIVATE sph::core GTest::gtest_main)
 # Unit tests are small: one thread each, so `ctest -j2` runs two at once without oversubscribing.
