@@ -9,10 +9,7 @@
 # same binaries (a variant build, bench/pack_gpu_binaries.sh BUILD_DIR OUT_TAR).
 set -uo pipefail
 out="${OUT:-gpu-out}"; mkdir -p "$out"
-tarball="${SPH_BINS_TAR:-build/gpu_bins.tar.xz}"
-bins="/tmp/sph_bins_$(basename "$tarball" .tar.xz)"
-if [ ! -x "$bins/sph_gpu_tests" ]; then mkdir -p "$bins" && tar xJf "$tarball" -C "$bins"; fi
-export LD_LIBRARY_PATH="$bins/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+source "$(dirname "$0")/gpu_unpack.sh"
 nvidia-smi --query-gpu=name,memory.total,driver_version,clocks.max.sm --format=csv > "$out/machine.txt" 2>&1
 cat "$out/machine.txt"
 for what in "${@:-bench/gpu_short.args}"; do

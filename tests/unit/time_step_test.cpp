@@ -63,7 +63,7 @@ TEST(DtRule, UnderTheFloorTheStepIsRefused) {
   const auto d = plain_rule().decide(f * f, 0.0, 1e-9);
   EXPECT_TRUE(d.below_floor);
   EXPECT_EQ(d.limit, sph::DtLimit::kForce);  // the limit that fell, not the output cap
-  const sph::StepResult r = sph::guard::step_result(d, 1e-7);
+  const sph::StepResult r = sph::guard::step_result(plain_rule(), d);
   ASSERT_TRUE(r.failure.has_value());
   EXPECT_EQ(r.failure->limit, "dt_floor");
 }

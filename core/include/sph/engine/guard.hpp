@@ -42,18 +42,19 @@ inline DtRule dt_rule(const SimulationConfig& cfg, const ResolvedParams& prm, do
   return {prm.h, prm.c0, cfg.cfl, cfg.dt_fixed, nu_max, prm.dt_capillary, prm.dt_min};
 }
 
-inline StepResult step_result(const DtRule::Decision& d, double dt_min) {
+inline StepResult step_result(const DtRule& rule, const DtRule::Decision& d) {
   StepResult r;
   r.dt = d.dt;
   r.limit = d.limit;
-  if (d.below_floor) r.failure = dt_floor(d.dt, dt_min, d.limit);
+  if (d.below_floor) r.failure = dt_floor(d.dt, rule.dt_min, d.limit);
   return r;
 }
 
 // The step a backend takes from its reductions (DtRule::decide).
 inline StepResult step_from_reductions(const SimulationConfig& cfg, const ResolvedParams& prm, double max_force2,
                                        double max_visc, double nu_max, double dt_cap) {
-  return step_result(dt_rule(cfg, prm, nu_max).decide(max_force2, max_visc, dt_cap), prm.dt_min);
+  const DtRule rule = dt_rule(cfg, prm, nu_max);
+  return step_result(rule, rule.decide(max_force2, max_visc, dt_cap));
 }
 
 }  // namespace sph::guard

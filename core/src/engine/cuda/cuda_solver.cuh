@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <optional>
 #include <string>
 
@@ -103,7 +102,6 @@ class CudaSolver final : public Solver {
     grid_.stride = grid_.cells + (open() ? 1 : 0);
     if (double(kSpecies<F>) * double(grid_.stride) + 1 > 4.0e9)
       throw std::runtime_error("the domain has too many cells for 32-bit keys");
-    nu_max_ = max_kinematic_viscosity<F>(cfg);
 
     nkeys_ = std::uint32_t(kSpecies<F>) * std::uint32_t(grid_.stride);
     begin_.resize(nkeys_ + 1);
@@ -139,7 +137,7 @@ class CudaSolver final : public Solver {
     sort_temp_.resize(std::max<std::size_t>(temp, 1));
     lists_.init(skin, 2.0 * prm.h, cfg.dp, n_);
     records_.init();
-    dt_rule_ = guard::dt_rule(cfg_, prm_, nu_max_);
+    dt_rule_ = guard::dt_rule(cfg_, prm_, max_kinematic_viscosity<F>(cfg));
     diag_.resize(1);
     dbuf_.resize(n_);
     fbuf_.resize(n_);
@@ -215,10 +213,7 @@ class CudaSolver final : public Solver {
     g.kinetic_energy = s.kinetic;
     for (int d = 0; d < D; ++d) g.momentum[d] = s.momentum[d];
     g.mass = s.mass;
-    unsigned bits = s.max_density_error_bits;
-    float e;
-    std::memcpy(&e, &bits, sizeof e);
-    g.max_density_error = e;
+    g.max_density_error = float_of_bits(s.max_density_error_bits);
     return g;
   }
 
@@ -535,7 +530,7 @@ class CudaSolver final : public Solver {
       return res;
     }
     speed_max_ = std::max(std::sqrt(double(float_of_bits(h.red.max_v2_bits))), body_speed_max_);
-    return guard::step_result({h.choice.dt, DtLimit(h.choice.limit), h.choice.failure == kChoiceFloor}, prm_.dt_min);
+    return guard::step_result(dt_rule_, {h.choice.dt, DtLimit(h.choice.limit), h.choice.failure == kChoiceFloor});
   }
 
   std::uint32_t particle_id(int sorted_index) const {
@@ -650,7 +645,6 @@ class CudaSolver final : public Solver {
   OpenBoundaryPlanes planes_{};
   OutletPressure outlet_{};
   StateLimits<D> limits_{};
-  double nu_max_ = 0;
   double t_ = 0;
   long steps_ = 0;
   NeighbourLists<F> lists_;

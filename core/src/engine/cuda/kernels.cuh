@@ -195,10 +195,9 @@ __global__ void prepass(DeviceGrid<F::dim> g, StateView<F::dim> s, PairParams<F>
   if constexpr (F::sps) out.tau[a] = res.tau;
 }
 
-// Fluid particles [nb, n): momentum and continuity from every neighbour (and the terms the
-// scene's features add).
-// Blocks an SM should hold at once: the plain single-phase pass fits 6 of 256 threads in 40
-// registers (5 at the 48-53 it takes unbounded), which hides more of its gather latency.
+// Blocks of the fluid pass an SM should hold at once (a tuning knob, measured by variant builds;
+// 1: no bound). The plain single-phase pass takes 48-53 registers, 5 blocks of 256 an SM; 6
+// would cap it at 40. Passes with more terms keep their registers.
 #ifndef SPH_CUDA_FLUID_MIN_BLOCKS
 #define SPH_CUDA_FLUID_MIN_BLOCKS 1
 #endif
@@ -207,9 +206,12 @@ constexpr int fluid_min_blocks() {
   return F::multiphase || F::shifting || F::prepass || F::laminar ? 1 : SPH_CUDA_FLUID_MIN_BLOCKS;
 }
 
+// Fluid particles [nb, n): momentum and continuity from every neighbour (and the terms the
+// scene's features add).
 template <class F>
-__global__ void __launch_bounds__(kBlock, fluid_min_blocks<F>()) fluid_pass(DeviceGrid<F::dim> g, StateView<F::dim> s, NeighbourListView list, PairParams<F> prm,
-                           Vec<F::dim> gravity, int nb, int n, float support2, DerivView<F::dim> out) {
+__global__ void __launch_bounds__(kBlock, fluid_min_blocks<F>())
+    fluid_pass(DeviceGrid<F::dim> g, StateView<F::dim> s, NeighbourListView list, PairParams<F> prm,
+               Vec<F::dim> gravity, int nb, int n, float support2, DerivView<F::dim> out) {
   constexpr int D = F::dim;
   const int a = nb + blockIdx.x * blockDim.x + threadIdx.x;
   if (a >= n) return;

@@ -1,6 +1,6 @@
 #pragma once
 // The few bytes a step leaves on the device for the host: the reductions Δt comes from, the step
-// chosen from them (Verlet chooses it on the device) and what the guard found in the new state.
+// chosen from them on the device, and what the guard found in the new state.
 // They sit in one allocation, so that one copy brings a whole step's back.
 #include <cstring>
 
