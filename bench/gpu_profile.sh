@@ -32,7 +32,7 @@ if not rows:
     print("no kernels timed"); sys.exit(0)
 head = rows[0]
 k, m, v, u = (head.index(c) for c in ("Kernel Name", "Metric Name", "Metric Value", "Metric Unit"))
-us = {"nsecond": 1e-3, "usecond": 1.0, "msecond": 1e3}
+us = {"nsecond": 1e-3, "usecond": 1.0, "msecond": 1e3, "ns": 1e-3, "us": 1.0, "ms": 1e3}
 total, calls = collections.Counter(), collections.Counter()
 for r in rows[1:]:
     if r[m] == "gpu__time_duration.sum":

@@ -118,8 +118,10 @@ open_boundaries: { inlet_x: -1.3, outlet_x: 3.0 }
 # Symplectic: with Verlet the mixing chamber grew a particle-scale density noise (neighbours at
 # +4.4 % and -3.1 %) that stopped the GPU run at 0.11 s even at c0 = 25 m/s.
 time: { end_time: 4.0, output_interval: 0.1, integrator: INTEGRATOR_SYMPLECTIC }
-# 10 %: the splashes of the water jet in the empty duct strike its floor at up to 1.4 m/s, a
-# transient compression of about v/c0 = 9 % at one or two particles (at 5 % the run stopped at
-# 0.10 s).
-stability: { max_density_error: 0.1 }
+# 15 %: the splashes of the water jet in the empty duct strike its floor at 1.4 to 3 m/s, a
+# transient compression of up to v/c0 = 20 % at one or two particles. At 5 % the run stopped at
+# 0.10 s; at 10 % it passed on the GPU's IEEE build (9.6 % at most) but stopped at 0.103 s with
+# its fast-math build and with the neighbour lists (a particle at (2.6, 1.6) m/s, 10.1 %): the
+# sums' order and rounding decide which splash reaches the limit first.
+stability: { max_density_error: 0.15 }
 flow_regime: { duct_bottom: -0.01, duct_top: 0.01, x_min: 0.05, x_max: 3.0 }

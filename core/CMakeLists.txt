@@ -30,9 +30,12 @@ if(SPH_HAVE_CUDA)
     $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr -lineinfo -Xcompiler=-Wall,-Wno-unknown-pragmas>)
   set_target_properties(sph_core PROPERTIES CUDA_SEPARABLE_COMPILATION OFF POSITION_INDEPENDENT_CODE ON)
   # Fast division and square root in the kernels (2 ulp instead of IEEE rounding; denormals
-  # flushed): the pair law divides four or five times a pair. DualSPHysics builds with
-  # USE_FAST_MATH too. The GPU tests hold the CPU agreement either way (forces within 2e-5).
-  option(SPH_CUDA_FAST_MATH "CUDA kernels with -prec-div=false -prec-sqrt=false -ftz=true" OFF)
+  # flushed): the pair law divides four or five times a pair, and the fluid pass is issue-bound
+  # (Nsight Compute: 3.4 instructions a cycle of 4). On an H100, with the device's Δt choice that
+  # came in the same build, it ran the 2D dam break at 1.3M particles 1.25x and the 3D one at 1.2M
+  # 1.32x faster (docs/performance.md); the GPU tests hold the CPU agreement with it (forces
+  # within 7e-6 of their largest value). DualSPHysics builds with USE_FAST_MATH too.
+  option(SPH_CUDA_FAST_MATH "CUDA kernels with -prec-div=false -prec-sqrt=false -ftz=true" ON)
   if(SPH_CUDA_FAST_MATH)
     target_compile_options(sph_core PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:-prec-div=false -prec-sqrt=false -ftz=true>)
   endif()

@@ -90,7 +90,7 @@ class CudaSolver final : public Solver {
     motions_.upload(hm);
 
     limits_ = make_state_limits<D>(cfg, prm);
-    const double skin = neighbour_skin<D>(open(), F::multiphase, limits_, prm.h, n_);
+    const double skin = neighbour_skin<D>(open(), limits_, prm.h, n_);
     const CellGrid<D> cg = CellGrid<D>::make(limits_, 2.0 * prm.h + skin);  // 2h: the CPU's cells
     for (int d = 0; d < D; ++d) {
       grid_.origin[d] = cg.origin[d];

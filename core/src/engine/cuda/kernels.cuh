@@ -195,11 +195,12 @@ __global__ void prepass(DeviceGrid<F::dim> g, StateView<F::dim> s, PairParams<F>
   if constexpr (F::sps) out.tau[a] = res.tau;
 }
 
-// Blocks of the fluid pass an SM should hold at once (a tuning knob, measured by variant builds;
-// 1: no bound). The plain single-phase pass takes 48-53 registers, 5 blocks of 256 an SM; 6
-// would cap it at 40. Passes with more terms keep their registers.
+// Blocks of the plain fluid pass an SM holds at once (a tuning knob, measured by variant builds;
+// 1: no bound). Unbounded it takes 48-53 registers, 5 blocks of 256 an SM; 6 caps it at 40 (75 %
+// occupancy, no spills), which ran the 2D dam break at 1.3M particles 2.9 % and the 3D one at
+// 1.2M 5.3 % faster on an H100 (docs/performance.md). Passes with more terms keep their registers.
 #ifndef SPH_CUDA_FLUID_MIN_BLOCKS
-#define SPH_CUDA_FLUID_MIN_BLOCKS 1
+#define SPH_CUDA_FLUID_MIN_BLOCKS 6
 #endif
 template <class F>
 constexpr int fluid_min_blocks() {
@@ -282,8 +283,8 @@ struct SpeedView {
   const float* vel[D];  // null: no speed reduced
 };
 
-// `zone` (open boundaries, else null): only particles the forces move set Δt; parked ones are
-// not checked.
+// `zone` (open boundaries, else null): only particles the forces move (and the boundary, whose
+// density the continuity moves) set Δt and have their rates checked; parked ones add nothing.
 template <int D>
 __global__ void reduce_step(DerivView<D> der, SpeedView<D> sv, const std::uint8_t* zone, int nb, int n,
                             StepReduction* out) {
@@ -295,7 +296,9 @@ __global__ void reduce_step(DerivView<D> der, SpeedView<D> sv, const std::uint8_
     for (int d = 0; d < D; ++d) f2 += der.acc[d][i] * der.acc[d][i];
     if (sv.vel[0])
       for (int d = 0; d < D; ++d) v2 += sv.vel[d][i] * sv.vel[d][i];
-    if (!isfinite(f2) || !isfinite(der.drho[i])) atomicMax(&out->non_finite, i + 1);
+    // Only rates an integrator reads are checked: a buffer particle's are never used (its state
+    // comes from its mirror point and the guard checks that state), so a NaN there stops nothing.
+    if (integrates_forces(z) && (!isfinite(f2) || !isfinite(der.drho[i]))) atomicMax(&out->non_finite, i + 1);
     v2max = fmaxf(v2max, v2);
     if (i >= nb && integrates_forces(z)) {
       f2max = fmaxf(f2max, f2);

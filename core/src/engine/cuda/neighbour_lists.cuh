@@ -136,15 +136,15 @@ __global__ void build_neighbour_lists(DeviceGrid<F::dim> g, StateView<F::dim> s,
 // lists rebuilt. SPH_CUDA_NEIGHBOUR_SKIN (in units of h; 0: cells) overrides the default; 0.3 h
 // balances the longer lists ((1 + skin/2h)^D more entries) against sorting and building more
 // often. On an H100 it ran the 2D dam break at 1.3M particles 1.53x and the 3D one at 1.2M 1.38x
-// faster than the cell walk (docs/performance.md). Two-phase scenes walk cells by default: the
-// lists' GPU test has not yet run its two-phase cases (shifting, surface tension) on a card; the
-// variable turns the lists on for them.
+// faster than the cell walk (docs/performance.md). Two-phase scenes take them too: the lists'
+// GPU test runs water under oil with shifting, and with surface tension, within 2e-7 m of the
+// cells over 600 steps (H100, 2026-12-15).
 constexpr double kDefaultSkin = 0.3;
 
 template <int D>
-double neighbour_skin(bool open_boundaries, bool two_phase, const StateLimits<D>& lim, double h, long n) {
+double neighbour_skin(bool open_boundaries, const StateLimits<D>& lim, double h, long n) {
   if (open_boundaries || n > kListMaxParticles) return 0.0;
-  double skin = two_phase ? 0.0 : kDefaultSkin;
+  double skin = kDefaultSkin;
   if (const char* e = std::getenv("SPH_CUDA_NEIGHBOUR_SKIN"); e && *e) {
     char* end = nullptr;
     const double v = std::strtod(e, &end);
