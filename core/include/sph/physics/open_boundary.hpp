@@ -124,6 +124,10 @@ SPH_HD bool is_buffer(std::uint8_t zone) {
   return zone == std::uint8_t(Zone::kInlet) || zone == std::uint8_t(Zone::kOutlet);
 }
 SPH_HD bool is_parked(std::uint8_t zone) { return zone == std::uint8_t(Zone::kParked); }
+// Whether a particle's rates are read by an integrator, so that a non-finite one must stop the
+// run: a boundary particle's continuity and a fluid particle the forces move. A buffer particle's
+// rates are never used (its state comes from its mirror point, and the guard checks that state).
+SPH_HD bool rates_integrated(bool fluid, std::uint8_t zone) { return !fluid || integrates_forces(zone); }
 
 // The codes frames and checkpoints give a particle's type: ParticleKind's 0 (boundary) and
 // 1 (fluid), then the buffers and parked slots of an open-boundary run.

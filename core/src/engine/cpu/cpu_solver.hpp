@@ -218,8 +218,7 @@ class CpuSolver final : public Solver {
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       double f2 = 0;
       for (int d = 0; d < D; ++d) f2 += double(der_.acc[d][i]) * der_.acc[d][i];
-      // As on the GPU, only rates an integrator reads: a buffer's or a parked slot's are unused.
-      if ((!is_fluid(i) || integrated(i)) && (!std::isfinite(f2) || !std::isfinite(der_.drho[i]))) {
+      if (rates_integrated(is_fluid(i), zone(i)) && (!std::isfinite(f2) || !std::isfinite(der_.drho[i]))) {
 #pragma omp atomic write
         bad = long(i);
       }

@@ -296,11 +296,10 @@ __global__ void reduce_step(DerivView<D> der, SpeedView<D> sv, const std::uint8_
     for (int d = 0; d < D; ++d) f2 += der.acc[d][i] * der.acc[d][i];
     if (sv.vel[0])
       for (int d = 0; d < D; ++d) v2 += sv.vel[d][i] * sv.vel[d][i];
-    // Only rates an integrator reads are checked: a buffer particle's are never used (its state
-    // comes from its mirror point and the guard checks that state), so a NaN there stops nothing.
-    if (integrates_forces(z) && (!isfinite(f2) || !isfinite(der.drho[i]))) atomicMax(&out->non_finite, i + 1);
+    const bool used = rates_integrated(i >= nb, z);
+    if (used && (!isfinite(f2) || !isfinite(der.drho[i]))) atomicMax(&out->non_finite, i + 1);
     v2max = fmaxf(v2max, v2);
-    if (i >= nb && integrates_forces(z)) {
+    if (i >= nb && used) {
       f2max = fmaxf(f2max, f2);
       vmax = fmaxf(vmax, der.visc_max[i]);
     }
