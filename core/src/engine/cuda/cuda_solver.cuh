@@ -9,6 +9,7 @@
 #include <string>
 
 #include "device_array.cuh"
+#include "integrator_kernels.cuh"
 #include "kernels.cuh"
 #include "open_boundary_kernels.cuh"
 #include "step_records.cuh"
@@ -266,6 +267,7 @@ class CudaSolver final : public Solver {
 
   void restore(const Checkpoint& c) override {
     lists_.invalidate();
+    packed_ = false;
     if (c.n != std::size_t(n_))
       throw std::invalid_argument("the checkpoint holds " + std::to_string(c.n) + " particles, the case " +
                                   std::to_string(n_));
@@ -362,8 +364,9 @@ class CudaSolver final : public Solver {
   // lists, the particles are sorted and the lists built only when some particle may have moved
   // skin/2 since the last build (two particles then approach by at most the skin, so every pair
   // inside 2h is still listed); otherwise the passes walk the lists of the last build, from the
-  // cells of that build. Returns whether it sorted.
-  bool sort_and_evaluate(bool history = true, double ahead = 0) {
+  // cells of that build. `reduce`: the passes reduce the rates into the step's records, for Δt
+  // (the step's first evaluation). Returns whether it sorted.
+  bool sort_and_evaluate(bool history = true, double ahead = 0, bool reduce = false) {
     const bool rebuild = !lists_.on() || lists_.stale(ahead);
     StateView<D> sv = state_view();
     if (rebuild) {
@@ -389,28 +392,24 @@ class CudaSolver final : public Solver {
       // kind needs no permutation: species-major order keeps every species in its index range.
       cell_begin<<<blocks_for(long(nkeys_) + 1), kBlock>>>(keys_sorted_.data(), n_, nkeys_, begin_.data());
     }
-    OffsetView<D> ov;
-    for (int d = 0; d < D; ++d) {
-      ov.pos[d] = pos_[d].data();
-      ov.cell[d] = cell_[d].data();
+    sv = state_view();  // the sort swapped the arrays
+    if (rebuild || !packed_) {
+      offsets_and_pressure<F><<<blocks_for(n_), kBlock>>>(packer(true), sv, n_, rebuild);
+      packed_ = true;
     }
-    for (int d = 0; d < D; ++d) ov.vel[d] = vel_[d].data();
-    ov.rho = rho_.data();
-    ov.near = near_.data();
-    ov.state = state_.data();
-    offsets_and_pressure<F><<<blocks_for(n_), kBlock>>>(grid_, ov, eos_, pair_, nb_, phase1_begin_, n_, rebuild);
-    sv = state_view();
     if (rebuild && lists_.on()) lists_.build(grid_, sv, nb_);
     const NeighbourListView lv = lists_.view();
     const DerivView<D> dv = deriv_view();
     const float support2 = float(4.0 * prm_.h * prm_.h);
-    if (nb_ > 0) boundary_pass<F><<<blocks_for(nb_), kBlock>>>(grid_, sv, lv, pair_, nb_, support2, dv);
+    const RateReduction red{reduce ? records_.reduction() : nullptr,
+                            lists_.on() && cfg_.integrator == IntegratorType::kSymplectic};
+    if (nb_ > 0) boundary_pass<F><<<blocks_for(nb_), kBlock>>>(grid_, sv, lv, pair_, nb_, support2, dv, red);
     if constexpr (F::prepass) {
       if (n_ > nb_) prepass<F><<<blocks_for(n_ - nb_), kBlock>>>(grid_, sv, pair_, nb_, n_, support2, dv);
     }
     Vec<D> g;
     for (int d = 0; d < D; ++d) g[d] = gravity_[d];
-    if (n_ > nb_) fluid_pass<F><<<blocks_for(n_ - nb_), kBlock>>>(grid_, sv, lv, pair_, g, nb_, n_, support2, dv);
+    if (n_ > nb_) fluid_pass<F><<<blocks_for(n_ - nb_), kBlock>>>(grid_, sv, lv, pair_, g, nb_, n_, support2, dv, red);
     check(cudaGetLastError(), "interaction kernels");
     return rebuild;
   }
@@ -512,14 +511,17 @@ class CudaSolver final : public Solver {
     return std::nullopt;
   }
 
-  // Zeroes the step's records and reduces the rates into them.
-  void reduce_rates() {
-    records_.reset();
-    // Max |v| bounds the Symplectic predictor's move, which only the lists need.
-    SpeedView<D> speed{};
-    if (lists_.on() && cfg_.integrator == IntegratorType::kSymplectic)
-      for (int d = 0; d < D; ++d) speed.vel[d] = vel_[d].data();
-    reduce_step<D><<<264, kBlock>>>(deriv_view(), speed, open() ? zone_.data() : nullptr, nb_, n_, records_.reduction());
+  // The packing of the state for the passes (PairPacker). `always`: for offsets_and_pressure;
+  // otherwise for an integrator, which packs only where a step may skip that kernel: with the
+  // lists on, and no open boundaries (whose zone changes and recycling move particles after it).
+  PairPacker<F> packer(bool always) {
+    PairPacker<F> p{grid_, {}, nullptr, nullptr, eos_, pair_, nb_, phase1_begin_};
+    for (int d = 0; d < D; ++d) p.cell[d] = cell_[d].data();
+    if (always || (lists_.on() && !open())) {
+      p.near = near_.data();
+      p.state = state_.data();
+    }
+    return p;
   }
 
   // The step the device chose, from its records read back.
@@ -544,6 +546,7 @@ class CudaSolver final : public Solver {
     step_move = std::sqrt(double(float_of_bits(g.max_move2_bits)));
     if (g.code == 0) return std::nullopt;
     lists_.invalidate();
+    packed_ = false;
     const long pid = long(particle_id(g.particle));
     if (g.code == kGuardNonFinite) return guard::non_finite_state(pid);
     if (g.code == kGuardDensity) return guard::density_error(pid, g.value, cfg_.max_density_error);
@@ -553,13 +556,15 @@ class CudaSolver final : public Solver {
   // Δt is chosen on the device and the integrator runs right behind it; the host waits once, for
   // the records of the whole step.
   StepResult verlet_step(double dt_cap) {
-    sort_and_evaluate();
+    records_.reset();
+    sort_and_evaluate(true, 0, true);
     extrapolate();
-    reduce_rates();
     choose_step_on_device<<<1, 1>>>(records_.reduction(), dt_rule_, dt_cap, records_.choice());
     const bool euler = cfg_.verlet_corrector_steps > 0 && (steps_ + 1) % cfg_.verlet_corrector_steps == 0;
-    verlet_update<D><<<blocks_for(n_), kBlock>>>(integrator_view(), limits_, motions_.data(), nb_, n_, t_,
-                                                  records_.choice(), euler, records_.guard());
+    const PairPacker<F> pk = packer(false);
+    verlet_update<F><<<blocks_for(n_), kBlock>>>(integrator_view(), limits_, motions_.data(), nb_, n_, t_,
+                                                  records_.choice(), euler, records_.guard(), pk);
+    packed_ = pk.near != nullptr;
     const StepRecords h = records_.read();
     StepResult r = step_from(h);
     if (r.failure) return r;
@@ -585,9 +590,9 @@ class CudaSolver final : public Solver {
   // Δt is chosen on the device, as for Verlet. With lists, the mid-step search needs the
   // predictor's move bound, so the host waits for Δt there too; with cells it waits once a step.
   StepResult symplectic_step(double dt_cap) {
-    sort_and_evaluate(false);  // the predictor rewrites *_old
+    records_.reset();
+    sort_and_evaluate(false, 0, true);  // the predictor rewrites *_old
     extrapolate();
-    reduce_rates();
     choose_step_on_device<<<1, 1>>>(records_.reduction(), dt_rule_, dt_cap, records_.choice());
     double half_move = 0;
     if (lists_.on()) {
@@ -597,11 +602,14 @@ class CudaSolver final : public Solver {
       // The predictor moves every particle by at most ½Δt·max|v| (a body by its speed over the half step).
       half_move = 0.5 * r.dt * speed_max_;
     }
-    symplectic_predict<D><<<blocks_for(n_), kBlock>>>(integrator_view(), limits_, motions_.data(), nb_, n_, t_,
-                                                       records_.choice());
+    const PairPacker<F> pk = packer(false);
+    symplectic_predict<F><<<blocks_for(n_), kBlock>>>(integrator_view(), limits_, motions_.data(), nb_, n_, t_,
+                                                       records_.choice(), pk);
+    packed_ = pk.near != nullptr;
     const bool sorted_mid_step = sort_and_evaluate(true, half_move);
-    symplectic_correct<D><<<blocks_for(n_), kBlock>>>(integrator_view(), limits_, motions_.data(), nb_, n_, t_,
-                                                       records_.choice(), records_.guard());
+    symplectic_correct<F><<<blocks_for(n_), kBlock>>>(integrator_view(), limits_, motions_.data(), nb_, n_, t_,
+                                                       records_.choice(), records_.guard(), pk);
+    packed_ = pk.near != nullptr;
     const StepRecords h = records_.read();
     StepResult r = step_from(h);
     if (r.failure) return r;  // the predictor and the corrector left the state as it was
@@ -648,6 +656,9 @@ class CudaSolver final : public Solver {
   double t_ = 0;
   long steps_ = 0;
   NeighbourLists<F> lists_;
+  // Whether near_ and state_ hold the current state (packed by offsets_and_pressure or by the
+  // integrator), so that a step that does not sort skips offsets_and_pressure.
+  bool packed_ = false;
   // What bounds the Symplectic predictor's move for the lists: max |v| of the last reduced state
   // (Symplectic with lists only), bodies' speeds included, and the fastest prescribed motion.
   double speed_max_ = 0;

@@ -1,7 +1,9 @@
 #pragma once
-// The CUDA backend's kernels. Like the OpenMP loops, they own iteration and memory only: every
-// formula comes from core/include/sph/physics/. The grid, the state view and the species-major
-// order are in cells.cuh; the neighbour lists the passes walk in neighbour_lists.cuh.
+// The CUDA backend's sort, interaction passes and reductions. Like the OpenMP loops, they own
+// iteration and memory only: every formula comes from core/include/sph/physics/. The grid, the
+// state view and the species-major order are in cells.cuh; the neighbour lists the passes walk in
+// neighbour_lists.cuh; the integrators in integrator_kernels.cuh.
+#include "block_max.cuh"
 #include "cells.cuh"
 #include "neighbour_lists.cuh"
 #include "sph/physics/time_step.hpp"
@@ -57,63 +59,129 @@ __global__ inline void cell_begin(const std::uint32_t* keys, int n, std::uint32_
   begin[k] = std::uint32_t(lo);
 }
 
-template <int D>
-struct OffsetView {
-  const double* pos[D];
-  const float* vel[D];
-  const float* rho;
+// A particle's packed pair data, as the passes read it: its cell-relative offset (cell_list.hpp)
+// and its pressure from the EOS of its phase in `near`, its velocity and density in `state`.
+// A sort assigns each particle the cell it is in; between sorts it keeps that cell, which its
+// neighbour list refers to, and its offset may run up to skin/2 past it (on a periodic axis,
+// from the nearest image of the cell). With the lists on, the integrator kernels pack each new
+// state as they write it, so a step without a sort reads the state once instead of twice.
+template <class F>
+struct PairPacker {
+  static constexpr int D = F::dim;
+  DeviceGrid<D> grid;
   int* cell[D];
-  float4* near;
+  float4* near;  // null: nothing packed (the integrators leave it to offsets_and_pressure)
   float4* state;
+  TaitEos eos;
+  PairParams<F> prm;
+  int nb, phase1_begin;
+
+  __device__ __forceinline__ bool on() const { return near != nullptr; }
+
+  // Particle i at x with velocity u and density rho; `assign`: it takes the cell it is in.
+  __device__ __forceinline__ void pack(int i, const double* x, const float* u, float rho, bool assign) const {
+    float o[3] = {0.f, 0.f, 0.f}, w[3] = {0.f, 0.f, 0.f};
+    for (int d = 0; d < D; ++d) {
+      int c;
+      if (assign) {
+        c = grid.coord(d, x[d]);
+        cell[d][i] = c;
+      } else {
+        c = cell[d][i];
+      }
+      double off = x[d] - (grid.origin[d] + c * grid.cell_size[d]);
+      if (!assign && grid.periodic[d]) {
+        const double period = grid.n[d] * grid.cell_size[d];
+        off -= period * rint(off / period);
+      }
+      o[d] = float(off);
+      w[d] = u[d];
+    }
+    float p;
+    if constexpr (F::multiphase) {
+      p = i < nb ? prm.phases.wall_pressure(rho) : prm.phases.pressure(rho, phase_of(i, phase1_begin));
+    } else {
+      p = eos.pressure(rho);
+    }
+    near[i] = make_float4(o[0], o[1], o[2], p);
+    state[i] = make_float4(w[0], w[1], w[2], rho);
+  }
 };
 
-// Cell-relative offsets (see cell_list.hpp) and pressure from the EOS of the particle's phase,
-// packed as the pairs read them. `assign_cells`: each particle takes the cell it is in (after a
-// sort); otherwise it keeps the cell of the last sort, which its neighbour list refers to, and
-// its offset may run up to skin/2 past that cell (on a periodic axis, the nearest image of it).
+// Packs the sorted state (`assign_cells`: right after a sort) for the passes.
 template <class F>
-__global__ void offsets_and_pressure(DeviceGrid<F::dim> g, OffsetView<F::dim> v, TaitEos eos, PairParams<F> prm,
-                                     int nb, int phase1_begin, int n, bool assign_cells) {
+__global__ void offsets_and_pressure(PairPacker<F> pk, StateView<F::dim> s, int n, bool assign_cells) {
   constexpr int D = F::dim;
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
-  float o[3] = {0.f, 0.f, 0.f}, u[3] = {0.f, 0.f, 0.f};
+  double x[D];
+  float u[D];
   for (int d = 0; d < D; ++d) {
-    const double x = v.pos[d][i];
-    int c;
-    if (assign_cells) {
-      c = g.coord(d, x);
-      v.cell[d][i] = c;
-    } else {
-      c = v.cell[d][i];
-    }
-    double off = x - (g.origin[d] + c * g.cell_size[d]);
-    if (!assign_cells && g.periodic[d]) {
-      const double period = g.n[d] * g.cell_size[d];
-      off -= period * rint(off / period);
-    }
-    o[d] = float(off);
-    u[d] = v.vel[d][i];
+    x[d] = s.pos[d][i];
+    u[d] = s.vel[d][i];
   }
-  const float rho = v.rho[i];
-  float p;
-  if constexpr (F::multiphase) {
-    p = i < nb ? prm.phases.wall_pressure(rho) : prm.phases.pressure(rho, phase_of(i, phase1_begin));
-  } else {
-    p = eos.pressure(rho);
-  }
-  v.near[i] = make_float4(o[0], o[1], o[2], p);
-  v.state[i] = make_float4(u[0], u[1], u[2], rho);
+  pk.pack(i, x, u, s.rho[i], assign_cells);
 }
 
+// Reductions for Δt and the guard: max |f|², max visc over fluid; any non-finite derivative;
+// and max |v|² over every particle, which bounds how far the Symplectic predictor moves them
+// (the neighbour lists' skin; only where RateReduction::speed is set). Only particles whose
+// rates an integrator reads (open_boundary.hpp: rates_integrated) set Δt and are checked; parked
+// ones add nothing.
+struct StepReduction {
+  unsigned int max_f2_bits;    // float bits; non-negative floats order as unsigned ints
+  unsigned int max_visc_bits;
+  unsigned int max_v2_bits;
+  int non_finite;              // sorted index + 1 of a particle with a non-finite derivative, 0 if none
+};
+
+// The passes reduce their rates as they write them, a block at a time, into `out` (null: not
+// this evaluation: the Symplectic mid-step one, or a forces check).
+struct RateReduction {
+  StepReduction* out;
+  bool speed;  // also max |v|²
+};
+
+// What particle i adds to the reductions: f2 and visc count for integrated fluid rates only; a
+// non-finite speed counts as infinite (the lists are rebuilt, and the guard stops the run).
+struct RateMaxima {
+  float f2 = 0.f, visc = 0.f, v2 = 0.f;
+};
+
+template <int D>
+__device__ __forceinline__ RateMaxima rate_maxima(const RateReduction& red, int i, bool fluid, std::uint8_t zone,
+                                                  const float* acc, float drho, float visc, const Vec<D>& vel) {
+  RateMaxima m;
+  float f2 = 0.f;
+  for (int d = 0; d < D; ++d) f2 += acc[d] * acc[d];
+  const bool used = rates_integrated(fluid, zone);
+  const bool finite = isfinite(f2) && isfinite(drho);
+  if (used && !finite) atomicMax(&red.out->non_finite, i + 1);
+  if (fluid && used && finite) {
+    m.f2 = f2;
+    m.visc = isfinite(visc) ? visc : 0.f;
+  }
+  if (red.speed) {
+    float v2 = 0.f;
+    for (int d = 0; d < D; ++d) v2 += vel[d] * vel[d];
+    m.v2 = isfinite(v2) ? v2 : INFINITY;
+  }
+  return m;
+}
+
+// Every thread of the block must call it.
+__device__ __forceinline__ void reduce_rate_maxima(const RateReduction& red, const RateMaxima& m) {
+  StepReduction* o = red.out;
+  block_max_to<3>({{&o->max_f2_bits, &o->max_visc_bits, red.speed ? &o->max_v2_bits : nullptr}, {m.f2, m.visc, m.v2}});
+}
 
 // Boundary particles [0, nb): continuity from fluid neighbours and (laminar) no-slip velocity.
 template <class F>
-__global__ void boundary_pass(DeviceGrid<F::dim> g, StateView<F::dim> s, NeighbourListView list, PairParams<F> prm,
-                              int nb, float support2, DerivView<F::dim> out) {
+__device__ __forceinline__ RateMaxima boundary_rates(const DeviceGrid<F::dim>& g, const StateView<F::dim>& s,
+                                                     const NeighbourListView& list, const PairParams<F>& prm, int nb,
+                                                     float support2, const DerivView<F::dim>& out,
+                                                     const RateReduction& red, int a) {
   constexpr int D = F::dim;
-  const int a = blockIdx.x * blockDim.x + threadIdx.x;
-  if (a >= nb) return;
   int c[D];
   Vec<D> va;
   for (int d = 0; d < D; ++d) {
@@ -140,6 +208,18 @@ __global__ void boundary_pass(DeviceGrid<F::dim> g, StateView<F::dim> s, Neighbo
     const Vec<D> vw = no_slip_velocity(va, ns);
     for (int d = 0; d < D; ++d) out.wall_vel[d][a] = vw[d];
   }
+  if (!red.out) return {};
+  const float zero[D] = {};
+  return rate_maxima<D>(red, a, false, std::uint8_t(Zone::kFluid), zero, drho, 0.f, va);
+}
+
+template <class F>
+__global__ void boundary_pass(DeviceGrid<F::dim> g, StateView<F::dim> s, NeighbourListView list, PairParams<F> prm,
+                              int nb, float support2, DerivView<F::dim> out, RateReduction red) {
+  const int a = blockIdx.x * blockDim.x + threadIdx.x;
+  RateMaxima m;
+  if (a < nb) m = boundary_rates<F>(g, s, list, prm, nb, support2, out, red, a);
+  if (red.out) reduce_rate_maxima(red, m);
 }
 
 // Particle i's pre-pass results, as far as the scene computes them.
@@ -207,16 +287,14 @@ constexpr int fluid_min_blocks() {
   return F::multiphase || F::shifting || F::prepass || F::laminar ? 1 : SPH_CUDA_FLUID_MIN_BLOCKS;
 }
 
-// Fluid particles [nb, n): momentum and continuity from every neighbour (and the terms the
-// scene's features add).
+// Fluid particle a: momentum and continuity from every neighbour (and the terms the scene's
+// features add).
 template <class F>
-__global__ void __launch_bounds__(kBlock, fluid_min_blocks<F>())
-    fluid_pass(DeviceGrid<F::dim> g, StateView<F::dim> s, NeighbourListView list, PairParams<F> prm,
-               Vec<F::dim> gravity, int nb, int n, float support2, DerivView<F::dim> out) {
+__device__ __forceinline__ RateMaxima fluid_rates(const DeviceGrid<F::dim>& g, const StateView<F::dim>& s,
+                                                  const NeighbourListView& list, const PairParams<F>& prm,
+                                                  const Vec<F::dim>& gravity, int nb, float support2,
+                                                  const DerivView<F::dim>& out, const RateReduction& red, int a) {
   constexpr int D = F::dim;
-  const int a = nb + blockIdx.x * blockDim.x + threadIdx.x;
-  if (a >= n) return;
-  if (s.zone && is_parked(s.zone[a])) return;  // its rates are never read (reduce_step, integrators)
   int c[D];
   ParticleState<D> sa;
   for (int d = 0; d < D; ++d) {
@@ -255,7 +333,11 @@ __global__ void __launch_bounds__(kBlock, fluid_min_blocks<F>())
       if (b_fluid) gather_prepass_terms<F>(prm, sa, nbr, pre_a, prepass_of<F>(out, b), acc);
     }
   });
-  for (int d = 0; d < D; ++d) out.acc[d][a] = acc.base.acc[d] + gravity[d];
+  float f[D];
+  for (int d = 0; d < D; ++d) {
+    f[d] = acc.base.acc[d] + gravity[d];
+    out.acc[d][a] = f[d];
+  }
   out.drho[a] = acc.base.drho;
   out.visc_max[a] = acc.base.visc_max;
   if constexpr (F::shifting) {
@@ -266,59 +348,25 @@ __global__ void __launch_bounds__(kBlock, fluid_min_blocks<F>())
     }
     out.shift_drho[a] = sr.drho;
   }
+  if (!red.out) return {};
+  return rate_maxima<D>(red, a, true, s.zone ? s.zone[a] : std::uint8_t(Zone::kFluid), f, acc.base.drho,
+                        acc.base.visc_max, sa.vel);
 }
 
-// Reductions for Δt and the guard: max |f|², max visc over fluid; any non-finite derivative;
-// and max |v|² over every particle, which bounds how far the Symplectic predictor moves them
-// (the neighbour lists' skin; only where SpeedView's pointers are set).
-struct StepReduction {
-  unsigned int max_f2_bits;    // float bits; non-negative floats order as unsigned ints
-  unsigned int max_visc_bits;
-  unsigned int max_v2_bits;
-  int non_finite;              // sorted index + 1 of a particle with a non-finite derivative, 0 if none
-};
-
-template <int D>
-struct SpeedView {
-  const float* vel[D];  // null: no speed reduced
-};
-
-// `zone` (open boundaries, else null): only particles the forces move (and the boundary, whose
-// density the continuity moves) set Δt and have their rates checked; parked ones add nothing.
-template <int D>
-__global__ void reduce_step(DerivView<D> der, SpeedView<D> sv, const std::uint8_t* zone, int nb, int n,
-                            StepReduction* out) {
-  float f2max = 0.f, vmax = 0.f, v2max = 0.f;
-  for (int i = blockIdx.x * blockDim.x + threadIdx.x; i < n; i += gridDim.x * blockDim.x) {
-    const std::uint8_t z = zone && i >= nb ? zone[i] : std::uint8_t(Zone::kFluid);
-    if (is_parked(z)) continue;
-    float f2 = 0.f, v2 = 0.f;
-    for (int d = 0; d < D; ++d) f2 += der.acc[d][i] * der.acc[d][i];
-    if (sv.vel[0])
-      for (int d = 0; d < D; ++d) v2 += sv.vel[d][i] * sv.vel[d][i];
-    const bool used = rates_integrated(i >= nb, z);
-    if (used && (!isfinite(f2) || !isfinite(der.drho[i]))) atomicMax(&out->non_finite, i + 1);
-    v2max = fmaxf(v2max, v2);
-    if (i >= nb && used) {
-      f2max = fmaxf(f2max, f2);
-      vmax = fmaxf(vmax, der.visc_max[i]);
-    }
-  }
-  for (int o = 16; o > 0; o >>= 1) {
-    f2max = fmaxf(f2max, __shfl_xor_sync(0xffffffffu, f2max, o));
-    vmax = fmaxf(vmax, __shfl_xor_sync(0xffffffffu, vmax, o));
-    v2max = fmaxf(v2max, __shfl_xor_sync(0xffffffffu, v2max, o));
-  }
-  if ((threadIdx.x & 31) == 0) {
-    if (isfinite(f2max)) atomicMax(&out->max_f2_bits, __float_as_uint(f2max));
-    if (isfinite(vmax)) atomicMax(&out->max_visc_bits, __float_as_uint(vmax));
-    // A non-finite speed makes the bound infinite: the lists are rebuilt, and the guard stops the run.
-    atomicMax(&out->max_v2_bits, isfinite(v2max) ? __float_as_uint(v2max) : 0x7f800000u);
-  }
+// Fluid particles [nb, n), and the step's reductions over them. A parked particle's rates are
+// never read (rates_integrated): it is skipped.
+template <class F>
+__global__ void __launch_bounds__(kBlock, fluid_min_blocks<F>())
+    fluid_pass(DeviceGrid<F::dim> g, StateView<F::dim> s, NeighbourListView list, PairParams<F> prm,
+               Vec<F::dim> gravity, int nb, int n, float support2, DerivView<F::dim> out, RateReduction red) {
+  const int a = nb + blockIdx.x * blockDim.x + threadIdx.x;
+  RateMaxima m;
+  if (a < n && !(s.zone && is_parked(s.zone[a]))) m = fluid_rates<F>(g, s, list, prm, gravity, nb, support2, out, red, a);
+  if (red.out) reduce_rate_maxima(red, m);
 }
 
 // The step chosen on the device from the reductions (DtRule::decide), so that the integrator
-// launches right behind reduce_step instead of after a round trip to the host: one wait a step.
+// launches right behind the passes instead of after a round trip to the host: one wait a step.
 enum StepChoiceFailure : int { kChoiceOk = 0, kChoiceNonFinite = 1, kChoiceFloor = 2 };
 struct StepChoice {
   double dt;
@@ -338,186 +386,6 @@ __global__ inline void choose_step_on_device(const StepReduction* red, DtRule ru
   out->dt = d.dt;
   out->limit = int(d.limit);
   out->failure = d.below_floor ? kChoiceFloor : kChoiceOk;
-}
-
-// What the guard found in a new state: the first failure code wins (check_state's codes);
-// particle is the sorted index.
-struct GuardRecord {
-  int code;
-  int particle;
-  double value;
-  unsigned int max_move2_bits;  // float bits of the step's largest |Δx|² over every particle (the lists' skin)
-};
-
-template <int D>
-__device__ __forceinline__ void guard_check(const StateLimits<D>& lim, int i, const double* pos, const float* vel,
-                                            float rho, int phase, GuardRecord* rec) {
-  double value = 0;
-  const int code = check_state<D>(lim, pos, vel, rho, value, phase);
-  if (code && atomicCAS(&rec->code, 0, code) == 0) {
-    rec->particle = i;
-    rec->value = value;
-  }
-}
-
-// The mutable particle state an integrator kernel reads and writes.
-template <int D>
-struct IntegratorView {
-  double* pos[D];
-  float* vel[D];
-  float* rho;
-  double* pos_old[D];
-  float* vel_old[D];
-  float* rho_old;
-  double* pos_new[D];
-  float* vel_new[D];
-  float* rho_new;
-  const std::uint16_t* body;
-  const float* acc[D];
-  const float* drho;
-  // Shifting scenes: the rates of fluid_pass (null otherwise).
-  const float* shift_dr[D];
-  const float* shift_dv[D];
-  const float* shift_drho;
-  int phase1_begin;
-  const std::uint8_t* zone;  // open boundaries (open_boundary.hpp); null otherwise
-};
-
-template <int D>
-__device__ __forceinline__ std::uint8_t zone_at(const IntegratorView<D>& v, int i) {
-  return v.zone ? v.zone[i] : std::uint8_t(Zone::kFluid);
-}
-
-// Shifting of fluid particle i's new state, when the scene shifts.
-template <int D>
-__device__ __forceinline__ void shift_state(const IntegratorView<D>& v, int i, double dt, double* p, float* u,
-                                            float& rho) {
-  if (!v.shift_drho) return;
-  float dr[D], dv[D];
-  for (int d = 0; d < D; ++d) {
-    dr[d] = v.shift_dr[d][i];
-    dv[d] = v.shift_dv[d][i];
-  }
-  apply_shift<D>(dt, dr, dv, v.shift_drho[i], p, u, rho);
-}
-
-// The Verlet step of physics/integration.hpp: the new state goes to *_new. Every lane reaches
-// the end (no early return), where the step's largest move is reduced a warp at a time.
-template <int D>
-__global__ void verlet_update(IntegratorView<D> v, StateLimits<D> lim, const PrescribedMotion* motions, int nb, int n,
-                              double t, const StepChoice* choice, bool euler, GuardRecord* rec) {
-  const StepChoice c = *choice;
-  if (c.failure != kChoiceOk) return;  // no step: the state stays the last good one
-  const VerletStep st = VerletStep::make(c.dt, euler);
-  const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  float move2 = 0.f;
-  if (i < n && i >= nb) {
-    double p[D];
-    float u[D];
-    // Open boundaries: a buffer particle moves at its own velocity, a parked one not at all.
-    const std::uint8_t z = zone_at(v, i);
-    const bool forced = integrates_forces(z), parked = is_parked(z);
-    for (int d = 0; d < D; ++d) {
-      const float a = forced ? v.acc[d][i] : 0.f;
-      p[d] = parked ? v.pos[d][i] : st.position(v.pos[d][i], v.vel[d][i], a);
-      u[d] = forced ? st.velocity(v.vel[d][i], v.vel_old[d][i], a) : v.vel[d][i];
-    }
-    float r = forced ? st.density(v.rho[i], v.rho_old[i], v.drho[i]) : v.rho[i];
-    if (forced) shift_state<D>(v, i, st.dt, p, u, r);
-    for (int d = 0; d < D; ++d) {
-      move2 += float((p[d] - v.pos[d][i]) * (p[d] - v.pos[d][i]));
-      p[d] = lim.wrap(d, p[d]);
-      v.pos_new[d][i] = p[d];
-      v.vel_new[d][i] = u[d];
-    }
-    v.rho_new[i] = r;
-    if (!parked) guard_check<D>(lim, i, p, u, r, phase_of(i, v.phase1_begin), rec);
-  } else if (i < n) {
-    v.rho_new[i] = boundary_density(st.density(v.rho[i], v.rho_old[i], v.drho[i]), float(lim.rho0));
-    const std::uint16_t b = v.body[i];
-    for (int d = 0; d < D; ++d) {
-      const double dx = body_displacement(motions, b, t, st.dt, d);
-      move2 += float(dx * dx);
-      v.pos_new[d][i] = lim.wrap(d, v.pos[d][i] + dx);
-      v.vel_new[d][i] = float(body_velocity(motions, b, t + st.dt, d));
-    }
-  }
-  warp_max_to(&rec->max_move2_bits, move2);
-}
-
-// Symplectic predictor: *_old ← state n; state ← n + ½.
-template <int D>
-__global__ void symplectic_predict(IntegratorView<D> v, StateLimits<D> lim, const PrescribedMotion* motions, int nb,
-                                   int n, double t, const StepChoice* choice) {
-  const StepChoice c = *choice;
-  if (c.failure != kChoiceOk) return;  // no step: the state stays the last good one
-  const SymplecticStep st = SymplecticStep::make(c.dt);
-  const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i >= n) return;
-  for (int d = 0; d < D; ++d) {
-    v.pos_old[d][i] = v.pos[d][i];
-    v.vel_old[d][i] = v.vel[d][i];
-  }
-  v.rho_old[i] = v.rho[i];
-  if (i >= nb) {
-    const std::uint8_t z = zone_at(v, i);
-    if (is_parked(z)) return;
-    const bool forced = integrates_forces(z);
-    for (int d = 0; d < D; ++d) {
-      v.pos[d][i] = lim.wrap(d, st.predict_position(v.pos[d][i], v.vel[d][i]));
-      if (forced) v.vel[d][i] = st.predict(v.vel[d][i], v.acc[d][i]);
-    }
-    if (forced) v.rho[i] = st.predict(v.rho[i], v.drho[i]);
-  } else {
-    v.rho[i] = boundary_density(st.predict(v.rho[i], v.drho[i]), float(lim.rho0));
-    const std::uint16_t b = v.body[i];
-    for (int d = 0; d < D; ++d) {
-      v.pos[d][i] = lim.wrap(d, v.pos[d][i] + body_displacement(motions, b, t, 0.5 * st.dt, d));
-      v.vel[d][i] = float(body_velocity(motions, b, t + 0.5 * st.dt, d));
-    }
-  }
-}
-
-// Symplectic corrector: the new state from *_old and the half-step derivatives, into *_new; the
-// step's largest move (from state n) reduced as in verlet_update.
-template <int D>
-__global__ void symplectic_correct(IntegratorView<D> v, StateLimits<D> lim, const PrescribedMotion* motions, int nb,
-                                   int n, double t, const StepChoice* choice, GuardRecord* rec) {
-  const StepChoice c = *choice;
-  if (c.failure != kChoiceOk) return;
-  const SymplecticStep st = SymplecticStep::make(c.dt);
-  const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  float move2 = 0.f;
-  if (i < n && i >= nb) {
-    double p[D];
-    float u[D];
-    const std::uint8_t z = zone_at(v, i);
-    const bool forced = integrates_forces(z), parked = is_parked(z);
-    for (int d = 0; d < D; ++d) {
-      u[d] = forced ? st.correct(v.vel_old[d][i], v.acc[d][i]) : v.vel_old[d][i];
-      p[d] = parked ? v.pos_old[d][i] : st.correct_position(v.pos_old[d][i], v.vel_old[d][i], u[d]);
-    }
-    float r = forced ? st.correct(v.rho_old[i], v.drho[i]) : v.rho_old[i];
-    if (forced) shift_state<D>(v, i, st.dt, p, u, r);
-    for (int d = 0; d < D; ++d) {
-      move2 += float((p[d] - v.pos_old[d][i]) * (p[d] - v.pos_old[d][i]));
-      p[d] = lim.wrap(d, p[d]);
-      v.pos_new[d][i] = p[d];
-      v.vel_new[d][i] = u[d];
-    }
-    v.rho_new[i] = r;
-    if (!parked) guard_check<D>(lim, i, p, u, r, phase_of(i, v.phase1_begin), rec);
-  } else if (i < n) {
-    v.rho_new[i] = boundary_density(st.correct(v.rho_old[i], v.drho[i]), float(lim.rho0));
-    const std::uint16_t b = v.body[i];
-    for (int d = 0; d < D; ++d) {
-      const double dx = body_displacement(motions, b, t, st.dt, d);
-      move2 += float(dx * dx);
-      v.pos_new[d][i] = lim.wrap(d, v.pos_old[d][i] + dx);
-      v.vel_new[d][i] = float(body_velocity(motions, b, t + st.dt, d));
-    }
-  }
-  warp_max_to(&rec->max_move2_bits, move2);
 }
 
 // Diagnostics over fluid particles, accumulated in double.

@@ -96,13 +96,6 @@ __device__ __forceinline__ void for_each_candidate(const DeviceGrid<F::dim>& g, 
   });
 }
 
-// Max of a non-negative float over a block's lanes into *bits (float bits order as unsigned
-// ints): one atomic a warp. Every lane of the warp must call it.
-__device__ __forceinline__ void warp_max_to(unsigned int* bits, float v) {
-  for (int o = 16; o > 0; o >>= 1) v = fmaxf(v, __shfl_xor_sync(0xffffffffu, v, o));
-  if ((threadIdx.x & 31) == 0 && v > 0.f) atomicMax(bits, __float_as_uint(v));
-}
-
 // Each particle's neighbours within `radius2` (= (2h + skin)²) from the cells, which must have a
 // side of at least 2h + skin: boundary particles list fluid neighbours only (the boundary pass
 // reads no other), fluid particles every one. Lists longer than `cap` are cut there; the longest

@@ -1,7 +1,7 @@
 #pragma once
 // The CUDA backend's open-boundary kernels (physics/open_boundary.hpp; the CPU's twins are
 // CpuSolver::extrapolate_buffers and open_boundary_pass). They run only in an open-boundary run.
-#include "kernels.cuh"
+#include "integrator_kernels.cuh"
 #include "sph/engine/pair_params.hpp"
 
 namespace sph::cuda {

@@ -5,7 +5,7 @@
 #include <cstring>
 
 #include "device_array.cuh"
-#include "kernels.cuh"
+#include "integrator_kernels.cuh"
 
 namespace sph::cuda {
 
