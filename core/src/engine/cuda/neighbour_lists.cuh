@@ -9,11 +9,13 @@
 // sort and the screening run once every several steps instead of every step (Verlet 1967;
 // the "neighbour list with skin" of molecular dynamics, as GPUSPH uses it).
 //
-// Layout: entry k of particle a at entry[k·n + a], so a warp reading its k-th entries reads one
-// coalesced line. Each entry is b | code << 26, where code holds the cell offset (δx, δy, δz) ∈
-// {-1, 0, 1}^D of b's cell from a's, 2 bits an axis: with the cell-relative offsets of
-// cell_list.hpp, r_ab = o_a − δ·cell_size − o_b, exactly as in the cell loops, periodic images
-// included.
+// Layout: chunks of four entries, entries 4j to 4j + 3 of particle a in chunk[j·n + a] (16 bytes),
+// so a warp reading its j-th chunks reads 512 contiguous bytes, and the build writes a lane's
+// entries 16 bytes at a time (written one 4-byte entry at a time at a stride of n, each lane
+// touching its own sector, the build took a fifth of the 3D step). Each entry is b | code << 26,
+// where code holds the cell offset (δx, δy, δz) ∈ {-1, 0, 1}^D of b's cell from a's, 2 bits an
+// axis: with the cell-relative offsets of cell_list.hpp, r_ab = o_a − δ·cell_size − o_b, exactly
+// as in the cell loops, periodic images included.
 #include <cuda_runtime.h>
 
 #include <algorithm>
@@ -33,10 +35,12 @@ constexpr int kListIndexBits = 26;
 constexpr std::uint32_t kListIndexMask = (1u << kListIndexBits) - 1;
 constexpr long kListMaxParticles = long(kListIndexMask) + 1;
 
+constexpr int kListChunk = 4;  // entries a chunk (one uint4)
+
 struct NeighbourListView {
-  const std::uint32_t* entry = nullptr;  // null: the passes walk cells
+  const uint4* chunk = nullptr;          // null: the passes walk cells
   const std::uint32_t* count = nullptr;  // entries of each particle
-  int n = 0;                             // the stride between a particle's entries
+  int n = 0;                             // the stride between a particle's chunks
 };
 
 template <int D>
@@ -69,21 +73,26 @@ __device__ __forceinline__ void for_each_candidate(const DeviceGrid<F::dim>& g, 
                                                    const NeighbourListView& list, int a, const int* c, int nb,
                                                    int first_species, Visit&& visit) {
   constexpr int D = F::dim;
-  if (list.entry) {
+  if (list.chunk) {
     float cs[D];
     for (int d = 0; d < D; ++d) cs[d] = float(g.cell_size[d]);
     const int count = int(list.count[a]);
-    const std::uint32_t* entry = list.entry + a;
+    const uint4* chunk = list.chunk + a;
     const std::size_t stride = std::size_t(list.n);
-    // Entry k + 1 is read before entry k's pair is summed, so that its load does not wait behind
-    // the pair's own loads (the entry, then b's data, are two dependent reads an entry).
-    std::uint32_t e = count > 0 ? __ldg(entry) : 0u;
+    // The entries left of the chunk shift down through q; the next chunk is read before the
+    // chunk's last pair is summed, so that its load does not wait behind the pair's own loads
+    // (the chunk, then b's data, are two dependent reads).
+    uint4 q = count > 0 ? __ldg(chunk) : make_uint4(0u, 0u, 0u, 0u);
     for (int k = 0; k < count; ++k) {
-      const std::uint32_t next = k + 1 < count ? __ldg(entry + std::size_t(k + 1) * stride) : 0u;
+      const std::uint32_t e = q.x;
+      q.x = q.y;
+      q.y = q.z;
+      q.z = q.w;
+      if ((k & (kListChunk - 1)) == kListChunk - 1 && k + 1 < count)
+        q = __ldg(chunk + std::size_t(k / kListChunk + 1) * stride);
       float shift[D];
       const int b = list_neighbour<D>(e, cs, shift);
       visit(b, static_cast<const float*>(shift), species_at(b, nb, s.phase1_begin));
-      e = next;
     }
     return;
   }
@@ -98,11 +107,12 @@ __device__ __forceinline__ void for_each_candidate(const DeviceGrid<F::dim>& g, 
 
 // Each particle's neighbours within `radius2` (= (2h + skin)²) from the cells, which must have a
 // side of at least 2h + skin: boundary particles list fluid neighbours only (the boundary pass
-// reads no other), fluid particles every one. Lists longer than `cap` are cut there; the longest
-// count goes to *max_count so the store can grow the lists and build again.
+// reads no other), fluid particles every one. Lists longer than `cap` (a whole number of chunks)
+// are cut there; the longest count goes to *max_count so the store can grow the lists and build
+// again. A lane gathers a chunk in q, its entries shifting in from the top, and writes it whole.
 template <class F>
 __global__ void build_neighbour_lists(DeviceGrid<F::dim> g, StateView<F::dim> s, int nb, int n, float radius2, int cap,
-                                      std::uint32_t* entry, std::uint32_t* count, unsigned int* max_count) {
+                                      uint4* chunk, std::uint32_t* count, unsigned int* max_count) {
   constexpr int D = F::dim;
   const int a = blockIdx.x * blockDim.x + threadIdx.x;
   int k = 0;
@@ -110,14 +120,27 @@ __global__ void build_neighbour_lists(DeviceGrid<F::dim> g, StateView<F::dim> s,
     int c[D];
     for (int d = 0; d < D; ++d) c[d] = s.cell[d][a];
     const Vec<D> oa = first_components<D>(s.near[a]);
+    uint4 q = make_uint4(0u, 0u, 0u, 0u);
+    auto push = [&](std::uint32_t e) {
+      q.x = q.y;
+      q.y = q.z;
+      q.z = q.w;
+      q.w = e;
+    };
     for_each_candidate<F>(g, s, NeighbourListView{}, a, c, nb, a < nb ? 1 : 0, [&](int b, const float* shift, int) {
       Vec<D> r;
       const float r2 = separation<D>(oa, shift, __ldg(&s.near[b]), r);
       if (r2 < radius2 && b != a) {
-        if (k < cap) entry[std::size_t(k) * std::size_t(n) + std::size_t(a)] = list_entry<D>(b, shift);
+        push(list_entry<D>(b, shift));
+        if ((k & (kListChunk - 1)) == kListChunk - 1 && k < cap)
+          chunk[std::size_t(k / kListChunk) * std::size_t(n) + std::size_t(a)] = q;
         ++k;
       }
     });
+    if ((k & (kListChunk - 1)) != 0 && k < cap) {
+      for (int j = k & (kListChunk - 1); j < kListChunk; ++j) push(0u);
+      chunk[std::size_t(k / kListChunk) * std::size_t(n) + std::size_t(a)] = q;
+    }
     count[a] = std::uint32_t(k < cap ? k : cap);
   }
   const unsigned int longest = __reduce_max_sync(0xffffffffu, unsigned(k));
@@ -188,7 +211,7 @@ class NeighbourLists {
     const float radius2 = float(radius_ * radius_);
     for (;;) {
       check(cudaMemsetAsync(longest_.data(), 0, sizeof(unsigned int)), "list reset");
-      build_neighbour_lists<F><<<blocks_for(n_), kBlock>>>(g, s, nb, n_, radius2, cap_, entry_.data(), count_.data(),
+      build_neighbour_lists<F><<<blocks_for(n_), kBlock>>>(g, s, nb, n_, radius2, cap_, chunk_.data(), count_.data(),
                                                            longest_.data());
       unsigned int longest = 0;
       check(cudaMemcpy(&longest, longest_.data(), sizeof longest, cudaMemcpyDeviceToHost), "neighbour lists");
@@ -204,7 +227,7 @@ class NeighbourLists {
   NeighbourListView view() const {
     NeighbourListView l;
     if (on()) {
-      l.entry = entry_.data();
+      l.chunk = chunk_.data();
       l.count = count_.data();
       l.n = n_;
     }
@@ -220,8 +243,9 @@ class NeighbourLists {
 
  private:
   void reserve(int cap) {
-    cap_ = cap;
-    entry_.resize(std::size_t(cap) * std::size_t(n_));
+    const int chunks = (cap + kListChunk - 1) / kListChunk;
+    cap_ = chunks * kListChunk;
+    chunk_.resize(std::size_t(chunks) * std::size_t(n_));
   }
 
   double skin_ = 0, radius_ = 0;  // m
@@ -229,7 +253,8 @@ class NeighbourLists {
   bool valid_ = false;
   long builds_ = 0;
   int cap_ = 0, n_ = 0;
-  DeviceArray<std::uint32_t> entry_, count_;
+  DeviceArray<uint4> chunk_;
+  DeviceArray<std::uint32_t> count_;
   DeviceArray<unsigned int> longest_;
 };
 
