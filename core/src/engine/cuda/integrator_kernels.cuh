@@ -67,6 +67,30 @@ __device__ __forceinline__ void shift_state(const IntegratorView<D>& v, int i, d
   apply_shift<D>(dt, dr, dv, v.shift_drho[i], p, u, rho);
 }
 
+// Boundary particle i's new state, into *_new: moved from `from` with its body over dt, with
+// density r (and packed, as the integrators pack). Returns its move squared.
+template <class F>
+__device__ __forceinline__ float move_with_body(const IntegratorView<F::dim>& v, const StateLimits<F::dim>& lim,
+                                                const PrescribedMotion* motions, double* const* from, int i, double t,
+                                                double dt, float r, const PairPacker<F>& pk) {
+  constexpr int D = F::dim;
+  const std::uint16_t b = v.body[i];
+  double p[D];
+  float u[D];
+  float move2 = 0.f;
+  for (int d = 0; d < D; ++d) {
+    const double dx = body_displacement(motions, b, t, dt, d);
+    move2 += float(dx * dx);
+    p[d] = lim.wrap(d, from[d][i] + dx);
+    u[d] = float(body_velocity(motions, b, t + dt, d));
+    v.pos_new[d][i] = p[d];
+    v.vel_new[d][i] = u[d];
+  }
+  v.rho_new[i] = r;
+  if (pk.on()) pk.pack(i, p, u, r, false);
+  return move2;
+}
+
 // The Verlet step of physics/integration.hpp: the new state goes to *_new (and, with the lists,
 // packed for the passes). Every thread reaches the end (no early return), where the step's
 // largest move is reduced a block at a time.
@@ -104,19 +128,7 @@ __global__ void verlet_update(IntegratorView<F::dim> v, StateLimits<F::dim> lim,
     if (!parked) guard_check<D>(lim, i, p, u, r, phase_of(i, v.phase1_begin), rec);
   } else if (i < n) {
     const float r = boundary_density(st.density(v.rho[i], v.rho_old[i], v.drho[i]), float(lim.rho0));
-    v.rho_new[i] = r;
-    const std::uint16_t b = v.body[i];
-    double p[D];
-    float u[D];
-    for (int d = 0; d < D; ++d) {
-      const double dx = body_displacement(motions, b, t, st.dt, d);
-      move2 += float(dx * dx);
-      p[d] = lim.wrap(d, v.pos[d][i] + dx);
-      u[d] = float(body_velocity(motions, b, t + st.dt, d));
-      v.pos_new[d][i] = p[d];
-      v.vel_new[d][i] = u[d];
-    }
-    if (pk.on()) pk.pack(i, p, u, r, false);
+    move2 = move_with_body<F>(v, lim, motions, v.pos, i, t, st.dt, r, pk);
   }
   block_max_to<1>({{&rec->max_move2_bits}, {move2}});
 }
@@ -197,19 +209,7 @@ __global__ void symplectic_correct(IntegratorView<F::dim> v, StateLimits<F::dim>
     if (!parked) guard_check<D>(lim, i, p, u, r, phase_of(i, v.phase1_begin), rec);
   } else if (i < n) {
     const float r = boundary_density(st.correct(v.rho_old[i], v.drho[i]), float(lim.rho0));
-    v.rho_new[i] = r;
-    const std::uint16_t b = v.body[i];
-    double p[D];
-    float u[D];
-    for (int d = 0; d < D; ++d) {
-      const double dx = body_displacement(motions, b, t, st.dt, d);
-      move2 += float(dx * dx);
-      p[d] = lim.wrap(d, v.pos_old[d][i] + dx);
-      u[d] = float(body_velocity(motions, b, t + st.dt, d));
-      v.pos_new[d][i] = p[d];
-      v.vel_new[d][i] = u[d];
-    }
-    if (pk.on()) pk.pack(i, p, u, r, false);
+    move2 = move_with_body<F>(v, lim, motions, v.pos_old, i, t, st.dt, r, pk);
   }
   block_max_to<1>({{&rec->max_move2_bits}, {move2}});
 }
