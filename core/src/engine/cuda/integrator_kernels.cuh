@@ -67,6 +67,27 @@ __device__ __forceinline__ void shift_state(const IntegratorView<D>& v, int i, d
   apply_shift<D>(dt, dr, dv, v.shift_drho[i], p, u, rho);
 }
 
+// Fluid particle i's new state (p before the periodic wrap), into *_new (and packed, as the
+// integrators pack); the guard checks it unless the particle is parked. Returns its move squared
+// from `from`.
+template <class F>
+__device__ __forceinline__ float store_fluid_state(const IntegratorView<F::dim>& v, const StateLimits<F::dim>& lim,
+                                                   double* const* from, int i, double* p, const float* u, float r,
+                                                   bool parked, const PairPacker<F>& pk, GuardRecord* rec) {
+  constexpr int D = F::dim;
+  float move2 = 0.f;
+  for (int d = 0; d < D; ++d) {
+    move2 += float((p[d] - from[d][i]) * (p[d] - from[d][i]));
+    p[d] = lim.wrap(d, p[d]);
+    v.pos_new[d][i] = p[d];
+    v.vel_new[d][i] = u[d];
+  }
+  v.rho_new[i] = r;
+  if (pk.on()) pk.pack(i, p, u, r, false);
+  if (!parked) guard_check<D>(lim, i, p, u, r, phase_of(i, v.phase1_begin), rec);
+  return move2;
+}
+
 // Boundary particle i's new state, into *_new: moved from `from` with its body over dt, with
 // density r (and packed, as the integrators pack). Returns its move squared.
 template <class F>
@@ -117,15 +138,7 @@ __global__ void verlet_update(IntegratorView<F::dim> v, StateLimits<F::dim> lim,
     }
     float r = forced ? st.density(v.rho[i], v.rho_old[i], v.drho[i]) : v.rho[i];
     if (forced) shift_state<D>(v, i, st.dt, p, u, r);
-    for (int d = 0; d < D; ++d) {
-      move2 += float((p[d] - v.pos[d][i]) * (p[d] - v.pos[d][i]));
-      p[d] = lim.wrap(d, p[d]);
-      v.pos_new[d][i] = p[d];
-      v.vel_new[d][i] = u[d];
-    }
-    v.rho_new[i] = r;
-    if (pk.on()) pk.pack(i, p, u, r, false);
-    if (!parked) guard_check<D>(lim, i, p, u, r, phase_of(i, v.phase1_begin), rec);
+    move2 = store_fluid_state<F>(v, lim, v.pos, i, p, u, r, parked, pk, rec);
   } else if (i < n) {
     const float r = boundary_density(st.density(v.rho[i], v.rho_old[i], v.drho[i]), float(lim.rho0));
     move2 = move_with_body<F>(v, lim, motions, v.pos, i, t, st.dt, r, pk);
@@ -198,15 +211,7 @@ __global__ void symplectic_correct(IntegratorView<F::dim> v, StateLimits<F::dim>
     }
     float r = forced ? st.correct(v.rho_old[i], v.drho[i]) : v.rho_old[i];
     if (forced) shift_state<D>(v, i, st.dt, p, u, r);
-    for (int d = 0; d < D; ++d) {
-      move2 += float((p[d] - v.pos_old[d][i]) * (p[d] - v.pos_old[d][i]));
-      p[d] = lim.wrap(d, p[d]);
-      v.pos_new[d][i] = p[d];
-      v.vel_new[d][i] = u[d];
-    }
-    v.rho_new[i] = r;
-    if (pk.on()) pk.pack(i, p, u, r, false);
-    if (!parked) guard_check<D>(lim, i, p, u, r, phase_of(i, v.phase1_begin), rec);
+    move2 = store_fluid_state<F>(v, lim, v.pos_old, i, p, u, r, parked, pk, rec);
   } else if (i < n) {
     const float r = boundary_density(st.correct(v.rho_old[i], v.drho[i]), float(lim.rho0));
     move2 = move_with_body<F>(v, lim, motions, v.pos_old, i, t, st.dt, r, pk);
