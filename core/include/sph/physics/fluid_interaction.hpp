@@ -70,6 +70,14 @@ struct PairParams {
   float min_colour_grad;  // 1/m: |∇C| above it marks the interface (two phases)
 };
 
+// The pressure a particle shows its neighbours in the pair law: one phase, the case's EOS; two
+// phases, the EOS of its phase (walls: theirs) plus the background pressure (multiphase.hpp).
+template <class F>
+SPH_HD float pair_pressure(const PairParams<F>& p, const TaitEos& eos, float rho, bool fluid, int phase) {
+  if constexpr (F::multiphase) return fluid ? p.phases.pressure(rho, phase) : p.phases.wall_pressure(rho);
+  else return eos.pressure(rho);
+}
+
 // What a particle gathers from its neighbours.
 template <int D>
 struct FluidAccumulator {

@@ -564,7 +564,7 @@ class CudaSolver final : public Solver {
     const PairPacker<F> pk = packer(false);
     verlet_update<F><<<blocks_for(n_), kBlock>>>(integrator_view(), limits_, motions_.data(), nb_, n_, t_,
                                                   records_.choice(), euler, records_.guard(), pk);
-    packed_ = pk.near != nullptr;
+    packed_ = pk.on();
     const StepRecords h = records_.read();
     StepResult r = step_from(h);
     if (r.failure) return r;
@@ -605,11 +605,11 @@ class CudaSolver final : public Solver {
     const PairPacker<F> pk = packer(false);
     symplectic_predict<F><<<blocks_for(n_), kBlock>>>(integrator_view(), limits_, motions_.data(), nb_, n_, t_,
                                                        records_.choice(), pk);
-    packed_ = pk.near != nullptr;
+    packed_ = pk.on();
     const bool sorted_mid_step = sort_and_evaluate(true, half_move);
     symplectic_correct<F><<<blocks_for(n_), kBlock>>>(integrator_view(), limits_, motions_.data(), nb_, n_, t_,
                                                        records_.choice(), records_.guard(), pk);
-    packed_ = pk.near != nullptr;
+    packed_ = pk.on();
     const StepRecords h = records_.read();
     StepResult r = step_from(h);
     if (r.failure) return r;  // the predictor and the corrector left the state as it was

@@ -76,7 +76,7 @@ struct PairPacker {
   PairParams<F> prm;
   int nb, phase1_begin;
 
-  __device__ __forceinline__ bool on() const { return near != nullptr; }
+  SPH_HD bool on() const { return near != nullptr; }
 
   // Particle i at x with velocity u and density rho; `assign`: it takes the cell it is in.
   __device__ __forceinline__ void pack(int i, const double* x, const float* u, float rho, bool assign) const {
@@ -97,12 +97,7 @@ struct PairPacker {
       o[d] = float(off);
       w[d] = u[d];
     }
-    float p;
-    if constexpr (F::multiphase) {
-      p = i < nb ? prm.phases.wall_pressure(rho) : prm.phases.pressure(rho, phase_of(i, phase1_begin));
-    } else {
-      p = eos.pressure(rho);
-    }
+    const float p = pair_pressure(prm, eos, rho, i >= nb, phase_of(i, phase1_begin));
     near[i] = make_float4(o[0], o[1], o[2], p);
     state[i] = make_float4(w[0], w[1], w[2], rho);
   }

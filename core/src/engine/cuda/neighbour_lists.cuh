@@ -61,6 +61,17 @@ __device__ __forceinline__ int list_neighbour(std::uint32_t e, const float* cell
   return int(e & kListIndexMask);
 }
 
+// A chunk as a queue of four entries: returns the first and shifts the rest down, e coming in
+// last. Reading takes entries out at the front; building puts them in at the back.
+__device__ __forceinline__ std::uint32_t shift_chunk(uint4& q, std::uint32_t e) {
+  const std::uint32_t first = q.x;
+  q.x = q.y;
+  q.y = q.z;
+  q.z = q.w;
+  q.w = e;
+  return first;
+}
+
 // The sort species of sorted index b (species-major order: boundary, phase 0, phase 1).
 __device__ __forceinline__ int species_at(int b, int nb, int phase1_begin) {
   return b < nb ? 0 : 1 + phase_of(b, phase1_begin);
@@ -84,10 +95,7 @@ __device__ __forceinline__ void for_each_candidate(const DeviceGrid<F::dim>& g, 
     // (the chunk, then b's data, are two dependent reads).
     uint4 q = count > 0 ? __ldg(chunk) : make_uint4(0u, 0u, 0u, 0u);
     for (int k = 0; k < count; ++k) {
-      const std::uint32_t e = q.x;
-      q.x = q.y;
-      q.y = q.z;
-      q.z = q.w;
+      const std::uint32_t e = shift_chunk(q, 0u);
       if ((k & (kListChunk - 1)) == kListChunk - 1 && k + 1 < count)
         q = __ldg(chunk + std::size_t(k / kListChunk + 1) * stride);
       float shift[D];
@@ -121,24 +129,18 @@ __global__ void build_neighbour_lists(DeviceGrid<F::dim> g, StateView<F::dim> s,
     for (int d = 0; d < D; ++d) c[d] = s.cell[d][a];
     const Vec<D> oa = first_components<D>(s.near[a]);
     uint4 q = make_uint4(0u, 0u, 0u, 0u);
-    auto push = [&](std::uint32_t e) {
-      q.x = q.y;
-      q.y = q.z;
-      q.z = q.w;
-      q.w = e;
-    };
     for_each_candidate<F>(g, s, NeighbourListView{}, a, c, nb, a < nb ? 1 : 0, [&](int b, const float* shift, int) {
       Vec<D> r;
       const float r2 = separation<D>(oa, shift, __ldg(&s.near[b]), r);
       if (r2 < radius2 && b != a) {
-        push(list_entry<D>(b, shift));
+        shift_chunk(q, list_entry<D>(b, shift));
         if ((k & (kListChunk - 1)) == kListChunk - 1 && k < cap)
           chunk[std::size_t(k / kListChunk) * std::size_t(n) + std::size_t(a)] = q;
         ++k;
       }
     });
     if ((k & (kListChunk - 1)) != 0 && k < cap) {
-      for (int j = k & (kListChunk - 1); j < kListChunk; ++j) push(0u);
+      for (int j = k & (kListChunk - 1); j < kListChunk; ++j) shift_chunk(q, 0u);
       chunk[std::size_t(k / kListChunk) * std::size_t(n) + std::size_t(a)] = q;
     }
     count[a] = std::uint32_t(k < cap ? k : cap);

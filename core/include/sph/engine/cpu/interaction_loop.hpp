@@ -65,15 +65,10 @@ void compute_pressure(const ParticleStore<F::dim>& s, const TaitEos& eos, const 
                       std::vector<float>& pressure) {
   const std::ptrdiff_t n = std::ptrdiff_t(s.size());
   pressure.resize(s.size());
-  if constexpr (F::multiphase) {
-    constexpr auto kFluid = std::uint8_t(ParticleKind::kFluid);
+  constexpr auto kFluid = std::uint8_t(ParticleKind::kFluid);
 #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i)
-      pressure[i] = s.kind[i] == kFluid ? prm.phases.pressure(s.rho[i], s.phase[i]) : prm.phases.wall_pressure(s.rho[i]);
-  } else {
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i) pressure[i] = eos.pressure(s.rho[i]);
-  }
+  for (std::ptrdiff_t i = 0; i < n; ++i)
+    pressure[i] = pair_pressure(prm, eos, s.rho[i], s.kind[i] == kFluid, F::multiphase ? int(s.phase[i]) : 0);
 }
 
 namespace detail {
