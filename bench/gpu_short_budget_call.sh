@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# One device call for when device time is short: the most telling results first, so a call cut
+# at its limit still brings back what ran (logs in $OUT). Carry build/gpu_new.tar.xz (the
+# candidate) and build/gpu_bins.tar.xz (the baseline), both from bench/pack_gpu_binaries.sh.
+#   1. the gpu tests on the candidate (CPU agreement); if they fail the baseline runs the rest;
+#   2. each line of bench/gpu_ab.args on both packs, one after the other, 2D 5.1M first (the
+#      size still under 2× DualSPHysics), then 3D 1.2M, then 2D 1.3M;
+#   3. the Y-junction's 4 s on the winner with what is left of END_S (default 575) seconds.
+#   bash bench/gpu_short_budget_call.sh
+set -uo pipefail
+out="${OUT:-gpu-out}"; mkdir -p "$out"
+end="${END_S:-575}"
+bench_line() {  # pack name, args file
+  SPH_BINS_TAR="build/$1.tar.xz" SPH_BENCH_TIMEOUT=40 bash bench/gpu_carried_run.sh "$2" 2>&1 |
+    grep -E "steps/s|stopped|^NVIDIA" | sed "s/^/$1 /"
+}
+SPH_BINS_TAR=build/gpu_new.tar.xz SPH_TEST_TIMEOUT=60 bash bench/gpu_carried_run.sh tests > "$out/tests.txt" 2>&1
+tail -6 "$out/tests.txt"
+winner=gpu_new
+grep -q "gpu tests exit 0" "$out/tests.txt" || winner=gpu_bins
+for line in 2 3 1; do
+  sed -n "${line}p" bench/gpu_ab.args > "$out/ab_line$line.args"
+  bench_line gpu_new "$out/ab_line$line.args"
+  bench_line gpu_bins "$out/ab_line$line.args"
+  echo "at $SECONDS s"
+done
+wall=$((end - SECONDS))
+echo "case cases/y_junction_2d.yaml --wall-limit $wall" > "$out/yjunction.args"
+echo "=== y-junction on $winner, wall limit $wall s"
+SPH_BINS_TAR="build/$winner.tar.xz" SPH_BENCH_TIMEOUT=$((wall + 20)) bash bench/gpu_carried_run.sh "$out/yjunction.args" > "$out/yjunction.txt" 2>&1
+tail -20 "$out/yjunction.txt"
+echo "=== done at $SECONDS s"
