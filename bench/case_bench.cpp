@@ -3,10 +3,10 @@
 // no gRPC). Prints one line: case, particles, steps, simulated time, wall, particle-steps/s, device,
 // status, and the flow regime when the case measures it. A run stopped by the stability guard
 // also prints where: the offending particle and the five largest density errors of the last frame.
-// Then the run's largest density error and mass drift, and, for a case with flow_regime, the last
-// frame's measures and the label of every output frame. --wall-limit S cancels the run after S
-// wall seconds, so a call with a time limit still gets the summary of how far it went (status
-// "cancelled").
+// Then the run's largest density error and mass change (with open boundaries, of the fluid
+// between the planes), and, for a case with flow_regime, the last frame's measures and the label
+// of every output frame. --wall-limit S cancels the run after S wall seconds, so a call with a
+// time limit still gets the summary of how far it went (status "cancelled").
 //   sph_bench_case CASE.yaml [--set PATH=VALUE ...] [--device cpu|cuda|auto] [--out DIR] [--wall-limit S]
 #include <algorithm>
 #include <atomic>
@@ -76,7 +76,10 @@ static int run_bench(int argc, char** argv) {
               s.wall_s, s.wall_s > 0 ? double(s.particles) * double(s.steps) / s.wall_s : 0.0, s.device.c_str(),
               s.status.c_str(), s.regime.empty() ? "-" : s.regime.c_str());
   std::printf("  neighbours: %s\n", s.neighbour_search.c_str());
-  std::printf("  max |rho/rho0 - 1| %.4f, mass %+.3f %%, governing dt limit %s\n", s.max_density_error,
+  // With open boundaries the fluid's mass is not conserved but fed and drained, so the change is
+  // named as what it is: what the outlet let out less what the inlet let in.
+  std::printf("  max |rho/rho0 - 1| %.4f, %s %+.3f %%, governing dt limit %s\n", s.max_density_error,
+              cfg.open_boundary.enabled ? "fluid mass between the planes (inflow less outflow)" : "mass",
               s.initial_mass > 0 ? 100 * (s.final_mass / s.initial_mass - 1) : 0.0, s.governing_dt_limit.c_str());
   if (s.regime_measures) {
     const sph::RegimeMeasures& m = *s.regime_measures;
