@@ -76,8 +76,8 @@ static int run_bench(int argc, char** argv) {
               s.wall_s, s.wall_s > 0 ? double(s.particles) * double(s.steps) / s.wall_s : 0.0, s.device.c_str(),
               s.status.c_str(), s.regime.empty() ? "-" : s.regime.c_str());
   std::printf("  neighbours: %s\n", s.neighbour_search.c_str());
-  // With open boundaries the fluid's mass is not conserved but fed and drained, so the change is
-  // named as what it is: what the outlet let out less what the inlet let in.
+  // With open boundaries the fluid between the planes is fed and drained, not conserved: its
+  // change is what the inlet let in less what the outlet let out, and the line says so.
   std::printf("  max |rho/rho0 - 1| %.4f, %s %+.3f %%, governing dt limit %s\n", s.max_density_error,
               cfg.open_boundary.enabled ? "fluid mass between the planes (inflow less outflow)" : "mass",
               s.initial_mass > 0 ? 100 * (s.final_mass / s.initial_mass - 1) : 0.0, s.governing_dt_limit.c_str());

@@ -21,10 +21,7 @@ if_time() {
   if [ "$(left)" -lt "$need" ]; then echo "--- skipped (only $(left) s left): $*"; return; fi
   "$@"
 }
-bench_with() {  # tarball, args file, timeout a run
-  echo "--- $(basename "$1" .tar.xz): $2"
-  SPH_BINS_TAR="$1" SPH_BENCH_TIMEOUT="$3" bash bench/gpu_carried_run.sh "$2" | grep --line-buffered -E "steps/s|neighbours|stopped|^NVIDIA|^name"
-}
+source "$(dirname "$0")/gpu_bench_pack.sh"
 for part in "$@"; do
   echo "=== $part at $SECONDS s"
   case "$part" in
@@ -37,12 +34,12 @@ for part in "$@"; do
       if_time 120 bash bench/gpu_profile.sh 2d
       if_time 120 bash bench/gpu_profile.sh 3d ;;
     ab)
-      for t in "$base" $variants "$base"; do if_time "${AB_NEED:-90}" bench_with "$t" "${AB_ARGS:-bench/gpu_ab.args}" 60; done ;;
+      for t in "$base" $variants "$base"; do if_time "${AB_NEED:-90}" bench_pack "$t" "${AB_ARGS:-bench/gpu_ab.args}" 60; done ;;
     skin)
       grep '^3d' "${AB_ARGS:-bench/gpu_ab.args}" > "$out/skin.args"
       for s in ${SKINS:-0.2 0.15}; do
         echo "--- skin $s h"
-        ( export SPH_CUDA_NEIGHBOUR_SKIN="$s"; if_time 40 bench_with "$base" "$out/skin.args" 40 )
+        ( export SPH_CUDA_NEIGHBOUR_SKIN="$s"; if_time 40 bench_pack "$base" "$out/skin.args" 40 )
       done ;;
     *) echo "unknown part '$part': tests, profile, ab or skin" >&2; exit 2 ;;
   esac
