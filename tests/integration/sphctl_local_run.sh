@@ -3,19 +3,21 @@
 # field named, a guard stop with exit code 1, --json output, and the files ParaView opens.
 #   sphctl_local_run.sh SPHCTL CASES_DIR WORK_DIR
 set -euo pipefail
+# Output is matched as `grep -q P <<< "$out"`, never `echo "$out" | grep -q P`: grep -q exits at
+# its first match, and an echo still writing then dies of SIGPIPE, which pipefail makes a failure.
 sphctl="$1"; cases="$2"; work="$3"
 rm -rf "$work"; mkdir -p "$work"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 # 1. A short run completes, writes the three files, and says where the ParaView file is.
 out=$("$sphctl" run --local "$cases/demo.yaml" --out "$work/demo" --set time.end_time=0.02 --set time.output_interval=0.01 --device cpu)
-echo "$out" | grep -q "^status: completed" || fail "demo did not complete: $out"
-echo "$out" | grep -q "ParaView: open .*/frames.xdmf" || fail "no ParaView line"
+grep -q "^status: completed" <<< "$out" || fail "demo did not complete: $out"
+grep -q "ParaView: open .*/frames.xdmf" <<< "$out" || fail "no ParaView line"
 for f in frames.h5 frames.xdmf summary.json; do [ -s "$work/demo/$f" ] || fail "missing $f"; done
 grep -q '"status": "completed"' "$work/demo/summary.json" || fail "summary status"
 grep -q '"particle_steps_per_s"' "$work/demo/summary.json" || fail "summary keys"
 grep -c "<Grid Name=\"step" "$work/demo/frames.xdmf" | grep -qx 3 || fail "expected 3 frames in the XDMF"
-echo "$out" | grep -q "^progress " || fail "no plain progress lines off a terminal"
+grep -q "^progress " <<< "$out" || fail "no plain progress lines off a terminal"
 
 # 2. --json prints the summary on stdout.
 "$sphctl" run --local "$cases/demo.yaml" --out "$work/json" --set time.end_time=0.005 --json > "$work/json.out"
@@ -34,8 +36,8 @@ set +e
 err=$("$sphctl" run --local "$work/bad.yaml" --out "$work/bad" 2>&1); rc=$?
 set -e
 [ $rc -eq 2 ] || fail "bad case exit code $rc"
-echo "$err" | grep -q "fluid.density = -1: must be > 0" || fail "density error not named: $err"
-echo "$err" | grep -q "fluid_blocks\[0\].box.max.y = 0: must exceed min.y = 0.5" || fail "box error not named: $err"
+grep -q "fluid.density = -1: must be > 0" <<< "$err" || fail "density error not named: $err"
+grep -q "fluid_blocks\[0\].box.max.y = 0: must exceed min.y = 0.5" <<< "$err" || fail "box error not named: $err"
 [ ! -e "$work/bad" ] || fail "a refused case wrote output"
 
 # 4. The guard: a sound speed far too low stops the run with exit 1 and names the limit.
@@ -70,8 +72,8 @@ sleep 0.3
 kill -INT $pid; wait $pid || true
 [ -s "$work/resume/checkpoint.h5" ] || fail "no checkpoint written"
 out=$("$sphctl" run --local "$cases/demo.yaml" --out "$work/resume" --resume --set time.end_time=0.3)
-echo "$out" | grep -q "^resumed from: t = " || fail "did not resume: $out"
-echo "$out" | grep -q "^status: completed" || fail "resumed run did not complete"
+grep -q "^resumed from: t = " <<< "$out" || fail "did not resume: $out"
+grep -q "^status: completed" <<< "$out" || fail "resumed run did not complete"
 
 # 7. validate.
 "$sphctl" validate "$cases/couette_2d.yaml" | grep -q "valid" || fail "validate"

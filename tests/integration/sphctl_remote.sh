@@ -4,6 +4,8 @@
 # is not there, and a missing token.
 #   sphctl_remote.sh SPHCTL SPHD CASES_DIR WORK_DIR
 set -euo pipefail
+# Output is matched as `grep -q P <<< "$out"`, never `echo "$out" | grep -q P`: grep -q exits at
+# its first match, and an echo still writing then dies of SIGPIPE, which pipefail makes a failure.
 sphctl="$1"; sphd="$2"; cases="$3"; work="$4"
 rm -rf "$work"; mkdir -p "$work"
 fail() { echo "FAIL: $*" >&2; [ -f "$work/sphd.log" ] && tail -20 "$work/sphd.log" >&2; exit 1; }
@@ -25,15 +27,15 @@ set +e
 out=$("$sphctl" list 2>&1); rc=$?
 set -e
 [ $rc -eq 4 ] || fail "no daemon: expected exit 4, got $rc: $out"
-echo "$out" | grep -q "cannot reach sphd at 127.0.0.1:$port" || fail "no daemon message: $out"
+grep -q "cannot reach sphd at 127.0.0.1:$port" <<< "$out" || fail "no daemon message: $out"
 
 start_daemon
 trap 'kill -9 $daemon 2>/dev/null || true' EXIT
 
 # 1. submit --watch: progress lines off a terminal, the result, exit 0.
 out=$("$sphctl" submit "$cases/demo.yaml" --set particle_spacing=0.04 --set time.end_time=0.1 --watch)
-echo "$out" | grep -q "^progress " || fail "no progress lines: $out"
-echo "$out" | grep -q ": completed$" || fail "not completed: $out"
+grep -q "^progress " <<< "$out" || fail "no progress lines: $out"
+grep -q ": completed$" <<< "$out" || fail "not completed: $out"
 job=$(echo "$out" | sed -n 's/^job \(j[0-9a-f]*\) queued.*/\1/p')
 [ -n "$job" ] || fail "no job id in: $out"
 
@@ -44,7 +46,7 @@ job=$(echo "$out" | sed -n 's/^job \(j[0-9a-f]*\) queued.*/\1/p')
 
 # 3. fetch: the files land and ParaView's file is named; the HDF5 opens.
 out=$("$sphctl" fetch "$job" -o "$work/fetched")
-echo "$out" | grep -q "ParaView: open .*/frames.xdmf" || fail "fetch: $out"
+grep -q "ParaView: open .*/frames.xdmf" <<< "$out" || fail "fetch: $out"
 for f in frames.h5 frames.xdmf summary.json job.log; do [ -s "$work/fetched/$f" ] || fail "missing $f"; done
 cmp "$work/fetched/summary.json" "$work/data/jobs/$job/summary.json" || fail "summary differs"
 if command -v h5ls > /dev/null; then h5ls "$work/fetched/frames.h5" | grep -q . || fail "h5ls"; fi
@@ -62,7 +64,7 @@ grid:
   time.end_time: [0.01, 0.02]
 YAML
 out=$("$sphctl" sweep "$work/sweep.yaml" --watch) || fail "sweep exit $?: $out"
-echo "$out" | grep -q "2 completed, 0 failed or cancelled, of 2" || fail "sweep: $out"
+grep -q "2 completed, 0 failed or cancelled, of 2" <<< "$out" || fail "sweep: $out"
 [ "$("$sphctl" list --state completed | grep -c speeds)" -eq 2 ] || fail "list --state of the sweep"
 
 # 6. A bad case: exit 2 with the field named, nothing queued.
@@ -71,7 +73,7 @@ set +e
 out=$("$sphctl" submit "$cases/demo.yaml" --set particle_spacing=-1 2>&1); rc=$?
 set -e
 [ $rc -eq 2 ] || fail "bad case: expected exit 2, got $rc"
-echo "$out" | grep -q "particle_spacing" || fail "bad case message: $out"
+grep -q "particle_spacing" <<< "$out" || fail "bad case message: $out"
 n_after=$("$sphctl" list --json | python3 -c 'import json,sys; print(len(json.load(sys.stdin).get("jobs",[])))')
 [ "$n_before" = "$n_after" ] || fail "a bad case was queued"
 
@@ -125,7 +127,7 @@ start_daemon --max-particles 1
 for f in "$cases"/sweeps/*.yaml; do
   set +e; out=$("$sphctl" sweep "$f" 2>&1); rc=$?; set -e
   [ $rc -ne 0 ] || fail "sweep $f queued by a daemon of one particle"
-  echo "$out" | grep -q "points\[0\]: .*accepts at most 1" || fail "shipped sweep $f: $out"
+  grep -q "points\[0\]: .*accepts at most 1" <<< "$out" || fail "shipped sweep $f: $out"
 done
 stop_daemon
 
