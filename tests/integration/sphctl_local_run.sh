@@ -76,5 +76,5 @@ grep -q "^resumed from: t = " <<< "$out" || fail "did not resume: $out"
 grep -q "^status: completed" <<< "$out" || fail "resumed run did not complete"
 
 # 7. validate.
-"$sphctl" validate "$cases/couette_2d.yaml" | grep -q "valid" || fail "validate"
+grep -q "valid" <<< "$("$sphctl" validate "$cases/couette_2d.yaml")" || fail "validate"
 echo "1 passed, 0 failed"

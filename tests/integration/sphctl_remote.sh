@@ -40,8 +40,8 @@ job=$(echo "$out" | sed -n 's/^job \(j[0-9a-f]*\) queued.*/\1/p')
 [ -n "$job" ] || fail "no job id in: $out"
 
 # 2. list and show know it; --json parses.
-"$sphctl" list | grep -q "^$job *completed" || fail "list"
-"$sphctl" show "$job" | grep -q "particles:" || fail "show"
+grep -q "^$job *completed" <<< "$("$sphctl" list)" || fail "list"
+grep -q "particles:" <<< "$("$sphctl" show "$job")" || fail "show"
 "$sphctl" show "$job" --json | python3 -c 'import json,sys; j=json.load(sys.stdin); assert j["state"]=="COMPLETED", j'
 
 # 3. fetch: the files land and ParaView's file is named; the HDF5 opens.
@@ -49,7 +49,7 @@ out=$("$sphctl" fetch "$job" -o "$work/fetched")
 grep -q "ParaView: open .*/frames.xdmf" <<< "$out" || fail "fetch: $out"
 for f in frames.h5 frames.xdmf summary.json job.log; do [ -s "$work/fetched/$f" ] || fail "missing $f"; done
 cmp "$work/fetched/summary.json" "$work/data/jobs/$job/summary.json" || fail "summary differs"
-if command -v h5ls > /dev/null; then h5ls "$work/fetched/frames.h5" | grep -q . || fail "h5ls"; fi
+if command -v h5ls > /dev/null; then grep -q . <<< "$(h5ls "$work/fetched/frames.h5")" || fail "h5ls"; fi
 
 # 4. run (no --local) goes through the daemon and fetches into --out.
 out=$("$sphctl" run "$cases/demo.yaml" --set particle_spacing=0.05 --set time.end_time=0.02 --out "$work/run")
