@@ -2,14 +2,16 @@
 # marked otherwise. Command-line flags override this file.
 listen: 127.0.0.1:50051        # host:port; 0.0.0.0:50051 for remote clients (then set a token and TLS)
 data_dir: /var/lib/sphd        # jobs.db and jobs/ID/ (frames, summary, log, checkpoint, events)
-# token_file: /etc/sphd/token  # clients must send "authorization: Bearer <token>"
+# token_file: /etc/sphd/tokens # "TOKEN USER [ROLE]" a line, mode 600; clients send "authorization: Bearer <token>"
+insecure: false                # true: allow a non-loopback listen without tokens
 # tls_cert: /etc/sphd/cert.pem # with tls_key: serve TLS
 # tls_key: /etc/sphd/key.pem
 gpus: -1                       # GPUs to schedule on; -1: all the CUDA runtime sees; 0: none
-cpu_threads: 0                 # threads all CPU jobs share; 0: every core
+cpu_threads: 0                 # threads all CPU jobs share; 0: every core the daemon may use
 cpu_threads_per_job: 0         # threads of one CPU job; 0: all of cpu_threads (one CPU job at a time)
 checkpoint_interval_s: 60      # wall seconds between a running job's checkpoints
 progress_interval_s: 0.5       # wall seconds between progress events
 max_queued: 1000               # queued + running jobs beyond which submits are refused
 max_particles: 0               # largest case accepted; 0: half the memory at ~1 KB a particle
+max_run_time_s: 0              # wall seconds one run of a job may take (then FAILED, wall_time); 0: no limit
 log_level: info                # trace, debug, info, warn, error

@@ -3,6 +3,7 @@
 find_package(SQLite3 REQUIRED)
 find_package(spdlog REQUIRED)
 add_library(sph_server
+  src/access.cpp
   src/daemon_config.cpp
   src/job_store.cpp
   src/job_events.cpp

@@ -44,6 +44,15 @@ if(SPH_BUILD_SPEC AND SPH_BUILD_SERVER)
   add_dependencies(sph_sphd_tests sphd)
   # Each test's daemon runs its jobs on one thread; two tests at a time fill the 2-core CI box.
   gtest_discover_tests(sph_sphd_tests PROPERTIES LABELS integration TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+
+  # Hostile and careless requests, named clients, and the windows a kill -9 leaves.
+  add_executable(sph_sphd_hostile_tests integration/sphd_hostile_test.cpp)
+  target_link_libraries(sph_sphd_hostile_tests PRIVATE sph::service_proto sph::spec GTest::gtest_main)
+  target_compile_definitions(sph_sphd_hostile_tests PRIVATE SPHD_PATH="$<TARGET_FILE:sphd>"
+                             SPHCTL_PATH="$<TARGET_FILE:sphctl>" SPH_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
+                             SPH_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/sphd_work")
+  add_dependencies(sph_sphd_hostile_tests sphd sphctl)
+  gtest_discover_tests(sph_sphd_hostile_tests PROPERTIES LABELS integration TIMEOUT 600 DISCOVERY_TIMEOUT 60)
   add_test(NAME sphctl.remote COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sphctl_remote.sh
            $<TARGET_FILE:sphctl> $<TARGET_FILE:sphd> ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/sphctl_remote)
   set_tests_properties(sphctl.remote PROPERTIES LABELS integration TIMEOUT 600)

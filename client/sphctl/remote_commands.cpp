@@ -4,10 +4,13 @@
 #include <grpcpp/grpcpp.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <ctime>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -56,6 +59,22 @@ void prepare(grpc::ClientContext& ctx, const RemoteOptions& r, double deadline_s
     ctx.set_deadline(std::chrono::system_clock::now() + std::chrono::milliseconds(long(deadline_s * 1000)));
 }
 
+std::string grpc_code_name(grpc::StatusCode c) {
+  static const char* names[] = {"OK", "CANCELLED", "UNKNOWN", "INVALID_ARGUMENT", "DEADLINE_EXCEEDED", "NOT_FOUND",
+                                "ALREADY_EXISTS", "PERMISSION_DENIED", "RESOURCE_EXHAUSTED", "FAILED_PRECONDITION",
+                                "ABORTED", "OUT_OF_RANGE", "UNIMPLEMENTED", "INTERNAL", "UNAVAILABLE", "DATA_LOSS",
+                                "UNAUTHENTICATED"};
+  const int i = int(c);
+  return i >= 0 && i < int(std::size(names)) ? names[i] : std::to_string(i);
+}
+
+// A file name a server may hand the client: a plain name in the fetch folder, never a path.
+bool plain_file_name(const std::string& n) {
+  if (n.empty() || n.size() > 128 || n == "." || n == "..") return false;
+  return std::all_of(n.begin(), n.end(),
+                     [](unsigned char c) { return std::isalnum(c) || c == '.' || c == '_' || c == '-'; });
+}
+
 // A failed call: the daemon's message, and the exit code its status maps to.
 int report(const grpc::Status& s, const RemoteOptions& r, const std::string& what) {
   int code = 5;
@@ -68,10 +87,22 @@ int report(const grpc::Status& s, const RemoteOptions& r, const std::string& wha
     default: code = 5;
   }
   std::string msg = s.error_message();
-  if (code == 4) msg = "cannot reach sphd at " + r.server + " (" + msg + "); is it running? (--server, SPH_SERVER)";
+  if (code == 4) {
+    // A plaintext client on a TLS port (or the reverse) sees the connection dropped at the
+    // handshake, not a refused connection: say so rather than ask whether sphd runs.
+    const bool handshake = msg.find("Socket closed") != std::string::npos ||
+                           msg.find("handshake") != std::string::npos ||
+                           msg.find("Connection reset") != std::string::npos ||
+                           msg.find("SSL") != std::string::npos;
+    const bool tls = r.tls || !r.tls_ca.empty();
+    msg = "cannot reach sphd at " + r.server + " (" + msg + "); " +
+          (handshake ? (tls ? "it answers but not over TLS, or its certificate is not trusted (--tls-ca)"
+                            : "it answers but the connection was dropped: does it serve TLS? (--tls, --tls-ca)")
+                     : std::string("is it running? (--server, SPH_SERVER)"));
+  }
   if (r.json) {
-    std::cout << "{\"status\": \"error\", \"code\": \"" << s.error_code() << "\", \"what\": \"" << what
-              << "\", \"message\": " << std::quoted(msg) << "}\n";
+    const nlohmann::json j = {{"status", "error"}, {"code", grpc_code_name(s.error_code())}, {"what", what}, {"message", msg}};
+    std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   } else {
     std::fprintf(stderr, "sphctl %s: %s\n", what.c_str(), msg.c_str());
   }
@@ -310,11 +341,12 @@ int remote_list(const RemoteOptions& r, const std::vector<std::string>& states, 
     std::cout << to_json(resp);
     return 0;
   }
-  std::printf("%-12s %-10s %6s  %-24s %-12s %-20s %s\n", "ID", "STATE", "DONE", "NAME", "SWEEP", "SUBMITTED", "LABEL");
+  std::printf("%-12s %-10s %6s  %-24s %-12s %-10s %-20s %s\n", "ID", "STATE", "DONE", "NAME", "SWEEP", "OWNER",
+              "SUBMITTED", "LABEL");
   for (const auto& j : resp.jobs())
-    std::printf("%-12s %-10s %5.1f%%  %-24s %-12s %-20s %s\n", j.id().c_str(), state_name(j.state()).c_str(),
+    std::printf("%-12s %-10s %5.1f%%  %-24s %-12s %-10s %-20s %s\n", j.id().c_str(), state_name(j.state()).c_str(),
                 100 * j.progress(), j.name().c_str(), j.sweep_id().empty() ? "-" : j.sweep_id().c_str(),
-                when(j.submitted_unix_s()).c_str(), j.label().c_str());
+                j.owner().empty() ? "-" : j.owner().c_str(), when(j.submitted_unix_s()).c_str(), j.label().c_str());
   return 0;
 }
 
@@ -336,9 +368,9 @@ int remote_show(const RemoteOptions& r, const std::string& id) {
     std::cout << to_json(j);
     return 0;
   }
-  std::printf("job %s: %s (%.1f%%)\nname: %s  label: %s  priority: %d  sweep: %s\n", j.id().c_str(),
+  std::printf("job %s: %s (%.1f%%)\nname: %s  label: %s  priority: %d  sweep: %s  owner: %s\n", j.id().c_str(),
               state_name(j.state()).c_str(), 100 * j.progress(), j.name().c_str(), j.label().c_str(), j.priority(),
-              j.sweep_id().empty() ? "-" : j.sweep_id().c_str());
+              j.sweep_id().empty() ? "-" : j.sweep_id().c_str(), j.owner().empty() ? "-" : j.owner().c_str());
   for (const auto& o : j.overrides()) std::printf("override: %s = %s\n", o.path().c_str(), o.value().c_str());
   std::printf("submitted: %s  started: %s  finished: %s\n", when(j.submitted_unix_s()).c_str(),
               when(j.started_unix_s()).c_str(), when(j.finished_unix_s()).c_str());
@@ -374,6 +406,13 @@ int remote_fetch(const RemoteOptions& r, const std::string& job_id, const std::s
       return 5;
     }
   }
+  // No path from the wire (nor from --file) leaves `dir`.
+  for (const auto& name : files)
+    if (!plain_file_name(name)) {
+      std::fprintf(stderr, "sphctl fetch: '%s' is not a plain file name (letters, digits, '.', '_', '-'); refused\n",
+                   spec::clamp_echo(name, 120).c_str());
+      return names.empty() ? 5 : 2;
+    }
   std::filesystem::create_directories(dir);
   for (const auto& name : files) {
     const auto part = std::filesystem::path(dir) / (name + ".part");

@@ -1,5 +1,7 @@
 #include "sph/server/daemon_config.hpp"
 
+#include <sched.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
@@ -30,6 +32,10 @@ constexpr long kBytesPerParticle = 1024;
 
 }  // namespace
 
+bool is_loopback(const std::string& listen) {
+  return listen.rfind("127.", 0) == 0 || listen.rfind("localhost:", 0) == 0 || listen.rfind("[::1]:", 0) == 0;
+}
+
 void load_config_file(const std::string& path, DaemonConfig& cfg) {
   YAML::Node root;
   try {
@@ -58,6 +64,8 @@ void load_config_file(const std::string& path, DaemonConfig& cfg) {
   read("max_queued", cfg.max_queued);
   read("max_particles", cfg.max_particles);
   read("log_level", cfg.log_level);
+  read("insecure", cfg.insecure);
+  read("max_run_time_s", cfg.max_run_time_s);
   for (const auto& kv : root) {
     const auto key = kv.first.as<std::string>();
     if (!known.count(key)) throw std::runtime_error(path + ": unknown setting '" + key + "'");
@@ -65,7 +73,10 @@ void load_config_file(const std::string& path, DaemonConfig& cfg) {
 }
 
 void finalize_config(DaemonConfig& cfg) {
-  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+  // The cores this process may run on (taskset, cgroup cpusets), not every core of the machine.
+  int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0) cores = std::max(1, CPU_COUNT(&set));
   if (cfg.cpu_threads < 0) throw std::runtime_error("cpu_threads: must be ≥ 0 (0: every core)");
   if (cfg.cpu_threads == 0) cfg.cpu_threads = cores;
   if (cfg.cpu_threads_per_job < 0) throw std::runtime_error("cpu_threads_per_job: must be ≥ 0");
@@ -84,18 +95,31 @@ void finalize_config(DaemonConfig& cfg) {
     throw std::runtime_error("listen: '" + cfg.listen + "' is not host:port (e.g. 127.0.0.1:50051)");
   if (cfg.tls_cert.empty() != cfg.tls_key.empty())
     throw std::runtime_error("tls_cert and tls_key: give both (PEM files) or neither");
+  if (!(cfg.max_run_time_s >= 0)) throw std::runtime_error("max_run_time_s: must be ≥ 0 (0: no limit)");
   if (!cfg.token_file.empty()) {
+    struct stat st {};
+    if (stat(cfg.token_file.c_str(), &st) != 0) throw std::runtime_error("token_file: cannot read '" + cfg.token_file + "'");
+    // Tokens are passwords: a file others can read (or write) gives them away.
+    if (st.st_mode & (S_IRWXG | S_IRWXO))
+      throw std::runtime_error("token_file: '" + cfg.token_file + "' is readable or writable by others (mode " +
+                               [&] {
+                                 char m[8];
+                                 std::snprintf(m, sizeof m, "%04o", unsigned(st.st_mode & 07777));
+                                 return std::string(m);
+                               }() +
+                               "); chmod 600 it");
     std::ifstream f(cfg.token_file);
     if (!f) throw std::runtime_error("token_file: cannot read '" + cfg.token_file + "'");
     std::stringstream ss;
     ss << f.rdbuf();
-    cfg.token = ss.str();
-    while (!cfg.token.empty() && (cfg.token.back() == '\n' || cfg.token.back() == '\r' || cfg.token.back() == ' '))
-      cfg.token.pop_back();
-    if (cfg.token.empty()) throw std::runtime_error("token_file: '" + cfg.token_file + "' is empty");
+    cfg.access = AccessTable::parse(ss.str(), "token_file " + cfg.token_file);
   } else if (const char* t = std::getenv("SPHD_TOKEN"); t && *t) {
-    cfg.token = t;
+    cfg.access = AccessTable::single(t);
   }
+  if (!is_loopback(cfg.listen) && cfg.access.open() && !cfg.insecure)
+    throw std::runtime_error("listen: '" + cfg.listen +
+                             "' is not loopback and no token is set: anyone who reaches it could submit and cancel "
+                             "jobs. Give a token_file (or SPHD_TOKEN), or set insecure: true");
   static const char* levels[] = {"trace", "debug", "info", "warn", "error"};
   bool ok = false;
   for (const char* l : levels) ok = ok || cfg.log_level == l;

@@ -61,10 +61,25 @@ std::int64_t JobEventLog::append(v1::JobEvent event) {
   return seq;
 }
 
-std::int64_t JobEventLog::append_finished(const v1::Job& job) {
-  v1::JobEvent e;
-  *e.mutable_finished() = job;
-  return append(std::move(e));
+std::int64_t JobEventLog::append_finished_once(const v1::Job& job) {
+  std::int64_t seq;
+  {
+    std::lock_guard lock(mu_);
+    if (finished_) {
+      for (auto it = events_.rbegin(); it != events_.rend(); ++it)
+        if (it->has_finished()) return it->sequence();
+      return next_sequence_ - 1;
+    }
+    v1::JobEvent e;
+    *e.mutable_finished() = job;
+    seq = next_sequence_++;
+    e.set_sequence(seq);
+    persist(e);
+    finished_ = true;
+    events_.push_back(std::move(e));
+  }
+  cv_.notify_all();
+  return seq;
 }
 
 void JobEventLog::publish_frame(const Frame& f) {

@@ -1,5 +1,8 @@
 #include "sph/server/job_runner.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <fstream>
 #include <sstream>
 
@@ -93,6 +96,26 @@ JobOutcome engine_failure(const std::string& what) {
   return out;
 }
 
+namespace {
+
+// The result files and their folder to the disk, before the store records the job as ended: a
+// power cut after that commit must not leave a COMPLETED job with empty or torn files.
+void sync_results(const std::filesystem::path& job_dir, const std::vector<std::string>& files) {
+  for (const auto& f : files) {
+    const int fd = ::open((job_dir / f).c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) continue;
+    (void)::fsync(fd);
+    ::close(fd);
+  }
+  const int dir = ::open(job_dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir >= 0) {
+    (void)::fsync(dir);
+    ::close(dir);
+  }
+}
+
+}  // namespace
+
 std::vector<std::string> result_files(const std::filesystem::path& job_dir) {
   std::vector<std::string> out;
   for (const char* f : {"frames.h5", "frames.xdmf", "summary.json", "job.log"})
@@ -116,6 +139,7 @@ JobOutcome run_job(const StoredJob& job, const JobPlacement& where, const Runner
     opt.checkpoint_interval_s = settings.checkpoint_interval_s;
     opt.resume = true;  // a job that ran before (daemon stopped or killed) goes on from its checkpoint
     opt.cancel = &control.stop;
+    opt.max_wall_s = settings.max_run_time_s;
     std::ostringstream where_text;
     where_text << "running on " << (where.device == DeviceChoice::kCuda ? "GPU " + std::to_string(where.cuda_device) : "the CPU")
                << " with " << where.threads << " thread" << (where.threads == 1 ? "" : "s");
@@ -141,6 +165,7 @@ JobOutcome run_job(const StoredJob& job, const JobPlacement& where, const Runner
     obs.error(std::string("the engine failed: ") + e.what());
   }
   out.files = result_files(settings.job_dir);
+  sync_results(settings.job_dir, out.files);
   return out;
 }
 

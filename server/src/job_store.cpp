@@ -83,6 +83,11 @@ JobStore::JobStore(const std::filesystem::path& db_file) {
       " seq INTEGER PRIMARY KEY AUTOINCREMENT, id TEXT UNIQUE NOT NULL, sweep_id TEXT NOT NULL,"
       " state INTEGER NOT NULL, priority INTEGER NOT NULL, device INTEGER NOT NULL,"
       " job BLOB NOT NULL, spec BLOB NOT NULL)");
+  // `owner` came after the first stores were written: add it to one that lacks it.
+  {
+    Statement cols(db_, "SELECT 1 FROM pragma_table_info('jobs') WHERE name = 'owner'");
+    if (!cols.step()) exec("ALTER TABLE jobs ADD COLUMN owner TEXT NOT NULL DEFAULT ''");
+  }
   exec("CREATE INDEX IF NOT EXISTS jobs_by_state ON jobs(state)");
   exec("CREATE INDEX IF NOT EXISTS jobs_by_sweep ON jobs(sweep_id)");
   exec(
@@ -110,9 +115,11 @@ void JobStore::insert(const std::vector<StoredJob>& jobs, const std::optional<Sw
       st.bind(1, sweep->id).bind(2, sweep->study_error).bind(3, sweep->study_parameter).step();
     }
     for (const auto& j : jobs) {
-      Statement st(db_, "INSERT INTO jobs (id, sweep_id, state, priority, device, job, spec) VALUES (?,?,?,?,?,?,?)");
+      Statement st(db_,
+                   "INSERT INTO jobs (id, sweep_id, state, priority, device, job, spec, owner) VALUES (?,?,?,?,?,?,?,?)");
       st.bind(1, j.job.id()).bind(2, j.job.sweep_id()).bind(3, long(j.job.state())).bind(4, long(j.job.priority()));
       st.bind(5, long(j.device)).bind_blob(6, j.job.SerializeAsString()).bind_blob(7, j.spec.SerializeAsString());
+      st.bind(8, j.job.owner());
       st.step();
     }
     exec("COMMIT");
@@ -137,10 +144,12 @@ std::optional<StoredJob> JobStore::get(const std::string& id) {
   return parse_stored_job(st);
 }
 
-std::vector<v1::Job> JobStore::list(const std::vector<v1::JobState>& states, const std::string& sweep_id, int limit) {
+std::vector<v1::Job> JobStore::list(const std::vector<v1::JobState>& states, const std::string& sweep_id, int limit,
+                                    const std::optional<std::string>& owner) {
   std::lock_guard lock(mu_);
   std::string sql = "SELECT job FROM jobs WHERE 1";
   if (!sweep_id.empty()) sql += " AND sweep_id = ?1";
+  if (owner) sql += " AND owner = ?2";
   if (!states.empty()) {
     sql += " AND state IN (";
     for (std::size_t i = 0; i < states.size(); ++i) sql += (i ? "," : "") + std::to_string(int(states[i]));
@@ -149,17 +158,18 @@ std::vector<v1::Job> JobStore::list(const std::vector<v1::JobState>& states, con
   sql += " ORDER BY seq DESC LIMIT " + std::to_string(limit > 0 ? limit : 100);
   Statement st(db_, sql.c_str());
   if (!sweep_id.empty()) st.bind(1, sweep_id);
+  if (owner) st.bind(2, *owner);
   std::vector<v1::Job> out;
   while (st.step()) out.push_back(parse_job(st.blob(0)));
   return out;
 }
 
-std::vector<StoredJob> JobStore::queued() {
+std::vector<QueuedJob> JobStore::queued() {
   std::lock_guard lock(mu_);
-  Statement st(db_, "SELECT job, spec, device FROM jobs WHERE state = ? ORDER BY priority DESC, seq ASC");
+  Statement st(db_, "SELECT id, device FROM jobs WHERE state = ? ORDER BY priority DESC, seq ASC");
   st.bind(1, long(v1::QUEUED));
-  std::vector<StoredJob> out;
-  while (st.step()) out.push_back(parse_stored_job(st));
+  std::vector<QueuedJob> out;
+  while (st.step()) out.push_back({st.text(0), v1::Device(st.integer(1))});
   return out;
 }
 

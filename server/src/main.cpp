@@ -1,16 +1,19 @@
 // sphd: the simulation daemon. Serves sph.v1.Simulation, grpc.health.v1 and server reflection
 // on one address (127.0.0.1:50051 unless told otherwise), keeps its queue in DATA_DIR/jobs.db
-// and each job's files in DATA_DIR/jobs/ID/. SIGTERM or SIGINT: running jobs write their
+// and each job's files in DATA_DIR/jobs/ID/. SIGTERM, SIGINT or SIGHUP: running jobs write their
 // checkpoints and stay queued, then it exits 0. docs/operations.md describes every setting.
 #include <grpcpp/ext/proto_server_reflection_plugin.h>
 #include <grpcpp/health_check_service_interface.h>
 #include <grpcpp/grpcpp.h>
 #include <pthread.h>
+#include <unistd.h>
+#include <sys/stat.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
 #include <csignal>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -31,13 +34,17 @@ std::string read_file(const std::string& path) {
   return ss.str();
 }
 
-bool is_loopback(const std::string& listen) {
-  return listen.rfind("127.", 0) == 0 || listen.rfind("localhost:", 0) == 0 || listen.rfind("[::1]:", 0) == 0;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
+  // OpenMP's threads spin at every barrier by default: on cores another job or process shares,
+  // a spinning run crawls (two on two cores slow each other about 20x). The runtime reads the
+  // policy once, as it loads, so the daemon restarts itself with it set unless the operator
+  // chose one.
+  if (!std::getenv("OMP_WAIT_POLICY")) {
+    setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+    execv("/proc/self/exe", argv);  // returns only on failure: go on with the runtime's default
+  }
   using sph::server::DaemonConfig;
   DaemonConfig cfg;
   std::string config_file;
@@ -65,7 +72,9 @@ int main(int argc, char** argv) {
   app.add_option("--listen", cfg.listen, "host:port to serve on (port 0: any free port)");
   app.add_option("--data-dir", cfg.data_dir, "Job database and result folders");
   app.add_option("--port-file", cfg.port_file, "Write the bound port here once serving");
-  app.add_option("--token-file", cfg.token_file, "File holding the bearer token clients must send");
+  app.add_option("--token-file", cfg.token_file, "Clients and their bearer tokens: TOKEN USER [ROLE] a line (mode 600)");
+  app.add_flag("--insecure", cfg.insecure, "Allow a non-loopback --listen without tokens");
+  app.add_option("--max-run-time", cfg.max_run_time_s, "Wall seconds a job may run before it fails (0: no limit)");
   app.add_option("--tls-cert", cfg.tls_cert, "PEM certificate chain (TLS)");
   app.add_option("--tls-key", cfg.tls_key, "PEM private key (TLS)");
   app.add_option("--gpus", cfg.gpus, "GPUs to schedule on (-1: all visible, 0: none)");
@@ -99,11 +108,16 @@ int main(int argc, char** argv) {
   sigemptyset(&stop_signals);
   sigaddset(&stop_signals, SIGTERM);
   sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGHUP);  // a closed terminal or a reload request: stop as for SIGTERM
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
 
   try {
+    // The queue, the cases and the results are the daemon's user's alone: folders 0700, files 0600.
+    umask(077);
     const std::filesystem::path data = cfg.data_dir, jobs = data / "jobs";
     std::filesystem::create_directories(jobs);
+    std::filesystem::permissions(data, std::filesystem::perms::owner_all, std::filesystem::perm_options::replace);
+    std::filesystem::permissions(jobs, std::filesystem::perms::owner_all, std::filesystem::perm_options::replace);
     const int visible = sph::cuda_device_count();
     const int gpus = cfg.gpus < 0 ? visible : std::min(cfg.gpus, visible);
     if (cfg.gpus > visible) log->warn("--gpus {} asked, but only {} GPU(s) are visible: using {}", cfg.gpus, visible, gpus);
@@ -111,37 +125,47 @@ int main(int argc, char** argv) {
     sph::server::JobStore store(data / "jobs.db");
     sph::server::JobEventHub hub(jobs);
     sph::server::SchedulerSettings ss{jobs, gpus, cfg.cpu_threads, cfg.cpu_threads_per_job, cfg.checkpoint_interval_s,
-                                      cfg.progress_interval_s};
+                                      cfg.progress_interval_s, cfg.max_run_time_s};
     sph::server::Scheduler scheduler(store, hub, ss, log, {console});
     sph::server::SimulationService service(store, hub, scheduler,
-                                           {jobs, cfg.token, gpus, cfg.max_queued, cfg.max_particles}, log);
+                                           {jobs, cfg.access, gpus, cfg.max_queued, {cfg.max_particles}}, log);
 
     grpc::EnableDefaultHealthCheckService(true);
     grpc::reflection::InitProtoReflectionServerBuilderPlugin();
     std::shared_ptr<grpc::ServerCredentials> creds;
     if (!cfg.tls_cert.empty()) {
       grpc::SslServerCredentialsOptions tls;
-      tls.pem_key_cert_pairs.push_back({read_file(cfg.tls_key), read_file(cfg.tls_cert)});
+      const std::string key = read_file(cfg.tls_key), cert = read_file(cfg.tls_cert);
+      if (key.find("-----BEGIN") == std::string::npos || key.find("PRIVATE KEY-----") == std::string::npos)
+        throw std::runtime_error("tls_key: '" + cfg.tls_key + "' is not a PEM private key");
+      if (cert.find("-----BEGIN CERTIFICATE-----") == std::string::npos)
+        throw std::runtime_error("tls_cert: '" + cfg.tls_cert + "' is not a PEM certificate");
+      tls.pem_key_cert_pairs.push_back({key, cert});
       creds = grpc::SslServerCredentials(tls);
     } else {
       creds = grpc::InsecureServerCredentials();
-      if (!is_loopback(cfg.listen))
+      if (!sph::server::is_loopback(cfg.listen))
         log->warn("serving {} without TLS: tokens and cases cross the network in clear (set tls_cert and tls_key)",
                   cfg.listen);
     }
-    if (!is_loopback(cfg.listen) && cfg.token.empty())
-      log->warn("serving {} without a token: anyone who reaches it can submit and cancel jobs", cfg.listen);
+    if (!sph::server::is_loopback(cfg.listen) && cfg.access.open())
+      log->warn("serving {} without a token (insecure: true): anyone who reaches it can submit and cancel jobs",
+                cfg.listen);
     int port = 0;
     grpc::ServerBuilder builder;
     builder.AddListeningPort(cfg.listen, creds, &port);
     builder.RegisterService(&service);
     builder.SetMaxSendMessageSize(8 << 20);
     std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
-    if (!server || port == 0) throw std::runtime_error("cannot listen on " + cfg.listen + " (in use, or not an address)");
+    if (!server || port == 0)
+      throw std::runtime_error("cannot listen on " + cfg.listen +
+                               (cfg.tls_cert.empty() ? " (in use, or not an address)"
+                                                     : " (in use, not an address, or tls_cert and tls_key are not a "
+                                                       "matching certificate and key)"));
     scheduler.start();
     server->GetHealthCheckService()->SetServingStatus(true);
     log->info("serving on {} (port {}), data in {}, {} GPU(s), {} CPU thread(s) in slots of {}{}{}", cfg.listen, port,
-              data.string(), gpus, cfg.cpu_threads, cfg.cpu_threads_per_job, cfg.token.empty() ? "" : ", token required",
+              data.string(), gpus, cfg.cpu_threads, cfg.cpu_threads_per_job, cfg.access.open() ? "" : ", " + std::to_string(cfg.access.clients()) + " client token(s)",
               cfg.tls_cert.empty() ? "" : ", TLS");
     if (!cfg.port_file.empty()) {
       const std::string tmp = cfg.port_file + ".tmp";
@@ -151,7 +175,8 @@ int main(int argc, char** argv) {
 
     int sig = 0;
     sigwait(&stop_signals, &sig);
-    log->info("{}: stopping; running jobs checkpoint and stay queued", sig == SIGTERM ? "SIGTERM" : "SIGINT");
+    log->info("{}: stopping; running jobs checkpoint and stay queued",
+              sig == SIGTERM ? "SIGTERM" : sig == SIGHUP ? "SIGHUP" : "SIGINT");
     server->GetHealthCheckService()->SetServingStatus(false);
     service.begin_shutdown();
     scheduler.shutdown();

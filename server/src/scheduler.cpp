@@ -4,6 +4,7 @@
 
 #include <spdlog/sinks/basic_file_sink.h>
 
+#include <algorithm>
 #include <chrono>
 
 namespace sph::server {
@@ -59,24 +60,24 @@ void Scheduler::dispatch_loop() {
 
 void Scheduler::place_jobs() {
   const int slots = cpu_slots();
-  for (StoredJob& j : store_.queued()) {
-    if (running_.count(j.job.id())) continue;
-    const bool wants_gpu = j.device == v1::DEVICE_CUDA || (j.device == v1::DEVICE_AUTO && settings_.gpus > 0);
+  // The scan reads ids and devices only; a job's case is read and parsed once, when it is placed.
+  for (const QueuedJob& q : store_.queued()) {
+    if (running_.count(q.id)) continue;
+    const bool wants_gpu = q.device == v1::DEVICE_CUDA || (q.device == v1::DEVICE_AUTO && settings_.gpus > 0);
+    if (wants_gpu ? std::find(gpu_busy_.begin(), gpu_busy_.end(), false) == gpu_busy_.end() : cpu_busy_ >= slots)
+      continue;
+    std::optional<StoredJob> stored = store_.get(q.id);
+    if (!stored || stored->job.state() != v1::QUEUED) continue;
+    StoredJob& j = *stored;
     JobPlacement where;
     int gpu = -1;
     if (wants_gpu) {
-      for (std::size_t g = 0; g < gpu_busy_.size(); ++g)
-        if (!gpu_busy_[g]) {
-          gpu = int(g);
-          break;
-        }
-      if (gpu < 0) continue;
+      gpu = int(std::find(gpu_busy_.begin(), gpu_busy_.end(), false) - gpu_busy_.begin());
       where.device = DeviceChoice::kCuda;
       where.cuda_device = gpu;
       where.threads = 1;  // the GPU does the work; the host thread writes frames
       gpu_busy_[std::size_t(gpu)] = true;
     } else {
-      if (cpu_busy_ >= slots) continue;
       where.device = DeviceChoice::kCpu;
       where.threads = settings_.cpu_threads_per_job;
       ++cpu_busy_;
@@ -114,7 +115,7 @@ void Scheduler::run_one(StoredJob job, JobPlacement where, std::shared_ptr<JobCo
     std::filesystem::create_directories(dir);
     events = hub_.open(record.id());
     auto log = job_logger(record.id(), dir);
-    RunnerSettings rs{dir, settings_.checkpoint_interval_s, settings_.progress_interval_s};
+    RunnerSettings rs{dir, settings_.checkpoint_interval_s, settings_.progress_interval_s, settings_.max_run_time_s};
     auto last_saved = std::chrono::steady_clock::now();
     auto on_progress = [&](double p) {
       {
@@ -149,7 +150,7 @@ void Scheduler::run_one(StoredJob job, JobPlacement where, std::shared_ptr<JobCo
   for (const auto& f : outcome.files) record.add_files(f);
   try {
     store_.update(record);  // before the final event: a watcher that sees it finds the job ended
-    if (events && outcome.end != JobEnd::kInterrupted) events->append_finished(record);
+    if (events && outcome.end != JobEnd::kInterrupted) events->append_finished_once(record);
   } catch (const std::exception& e) {
     log_->error("job {}: recording its end failed: {}", record.id(), e.what());
   }
@@ -181,7 +182,7 @@ Scheduler::CancelResult Scheduler::cancel(const std::string& id) {
   record.mutable_result()->set_status("cancelled");
   store_.update(record);
   lock.unlock();
-  hub_.open(id)->append_finished(record);
+  hub_.open(id)->append_finished_once(record);
   log_->info("job {} cancelled while queued", id);
   return CancelResult::kCancelled;
 }

@@ -18,20 +18,24 @@ namespace {
 using grpc::Status;
 using grpc::StatusCode;
 
-// INVALID_ARGUMENT's message: one line per bad field, "path = 'value': reason".
+// INVALID_ARGUMENT's message: one line per bad field, "path = 'value': reason", the first
+// kMaxErrorLines of them (each already clamped by CaseError), so the reply stays small.
+constexpr std::size_t kMaxErrorLines = 50;
 Status invalid(const spec::CaseError& e, const std::string& where = "") {
   std::ostringstream m;
   m << (where.empty() ? "the case is not valid" : where + ": the case is not valid");
-  for (const auto& f : e.errors()) m << "\n  " << f.to_string();
+  const auto& errors = e.errors();
+  for (std::size_t i = 0; i < errors.size() && i < kMaxErrorLines; ++i) m << "\n  " << errors[i].to_string();
+  if (errors.size() > kMaxErrorLines) m << "\n  ... and " << errors.size() - kMaxErrorLines << " more";
   return Status(StatusCode::INVALID_ARGUMENT, m.str());
 }
 
-bool constant_time_equal(const std::string& a, const std::string& b) {
-  if (a.size() != b.size()) return false;
-  unsigned char diff = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) diff |= static_cast<unsigned char>(a[i] ^ b[i]);
-  return diff == 0;
-}
+// Free text a request carries (labels), bounded so that a list of jobs stays small.
+constexpr std::size_t kMaxLabelBytes = 256;
+// Overrides of one sweep point, and points of one sweep before the queue limit is even asked.
+constexpr int kMaxOverridesPerPoint = 64;
+
+bool ended(v1::JobState s) { return s == v1::COMPLETED || s == v1::FAILED || s == v1::CANCELLED; }
 
 // A job about to be queued (its id and submission time are set under the submission lock).
 StoredJob queued_job(v1::CaseSpec spec, const std::string& name, v1::Device device, const std::string& label,
@@ -81,16 +85,27 @@ void SimulationService::begin_shutdown() {
   hub_.wake_all();
 }
 
-Status SimulationService::admit(grpc::ServerContext* ctx) const {
+Status SimulationService::admit(grpc::ServerContext* ctx, Caller& who) const {
   if (shutting_down_) return Status(StatusCode::UNAVAILABLE, "sphd is shutting down; try again once it is back");
-  if (settings_.token.empty()) return Status::OK;
   const auto& md = ctx->client_metadata();
   const auto it = md.find("authorization");
-  if (it == md.end()) return Status(StatusCode::UNAUTHENTICATED, "this daemon needs a bearer token (authorization metadata)");
-  const std::string got(it->second.data(), it->second.size());
-  if (!constant_time_equal(got, "Bearer " + settings_.token))
-    return Status(StatusCode::UNAUTHENTICATED, "the bearer token is not valid");
+  if (it == md.end() && !settings_.access.open())
+    return Status(StatusCode::UNAUTHENTICATED, "this daemon needs a bearer token (authorization metadata)");
+  const std::string got = it == md.end() ? "" : std::string(it->second.data(), it->second.size());
+  const auto caller = settings_.access.authenticate(got);
+  if (!caller) return Status(StatusCode::UNAUTHENTICATED, "the bearer token is not valid");
+  who = *caller;
   return Status::OK;
+}
+
+std::optional<StoredJob> SimulationService::visible_job(const std::string& id, const Caller& who) {
+  auto j = store_.get(id);
+  if (!j || !who.may_see(j->job.owner())) return std::nullopt;
+  return j;
+}
+
+Status SimulationService::not_found_job(const std::string& id) {
+  return Status(StatusCode::NOT_FOUND, "no job '" + spec::clamp_echo(id, spec::kMaxEchoedChars) + "'");
 }
 
 Status SimulationService::check_device(v1::Device d) const {
@@ -110,22 +125,29 @@ std::string SimulationService::new_id(char prefix) {
 }
 
 Status SimulationService::SubmitCase(grpc::ServerContext* ctx, const v1::SubmitCaseRequest* req, v1::Job* out) {
-  if (auto s = admit(ctx); !s.ok()) return s;
+  Caller who;
+  if (auto s = admit(ctx, who); !s.ok()) return s;
   if (!req->has_spec()) return Status(StatusCode::INVALID_ARGUMENT, "spec: required (the case to run)");
   if (auto s = check_device(req->device()); !s.ok()) return s;
+  if (req->label().size() > kMaxLabelBytes)
+    return Status(StatusCode::INVALID_ARGUMENT, "label: " + std::to_string(req->label().size()) +
+                                                    " bytes; at most " + std::to_string(kMaxLabelBytes));
   AdmittedCase a;
   try {
-    a = admit_case(req->spec(), settings_.max_particles);
+    a = admit_case(req->spec(), settings_.limits);
   } catch (const spec::CaseError& e) {
     return invalid(e);
   } catch (const CaseTooLarge& e) {
     return Status(StatusCode::RESOURCE_EXHAUSTED, e.what());
+  } catch (const std::bad_alloc&) {
+    return Status(StatusCode::RESOURCE_EXHAUSTED, "admitting the case ran out of memory");
   }
   std::lock_guard lock(submit_mu_);
   if (store_.active_count() >= settings_.max_queued)
     return Status(StatusCode::RESOURCE_EXHAUSTED, "the queue is full (" + std::to_string(settings_.max_queued) +
                                                       " jobs queued or running; the daemon's max_queued)");
   StoredJob j = queued_job(req->spec(), a.config.name, req->device(), req->label(), req->priority());
+  j.job.set_owner(who.user);
   j.job.set_id(new_id('j'));
   j.job.set_submitted_unix_s(unix_now());
   store_.insert({j});
@@ -136,9 +158,29 @@ Status SimulationService::SubmitCase(grpc::ServerContext* ctx, const v1::SubmitC
 }
 
 Status SimulationService::SubmitSweep(grpc::ServerContext* ctx, const v1::SubmitSweepRequest* req, v1::Sweep* out) {
-  if (auto s = admit(ctx); !s.ok()) return s;
+  Caller who;
+  if (auto s = admit(ctx, who); !s.ok()) return s;
   if (!req->has_base()) return Status(StatusCode::INVALID_ARGUMENT, "base: required (the case the sweep varies)");
   if (auto s = check_device(req->device()); !s.ok()) return s;
+  if (req->label().size() > kMaxLabelBytes)
+    return Status(StatusCode::INVALID_ARGUMENT, "label: " + std::to_string(req->label().size()) +
+                                                    " bytes; at most " + std::to_string(kMaxLabelBytes));
+  // The number of points, from the request's sizes alone, before any is built.
+  double count = req->has_grid() ? 1 : double(req->list().points_size());
+  if (req->has_grid()) {
+    if (req->grid().axes_size() > kMaxOverridesPerPoint)
+      return Status(StatusCode::INVALID_ARGUMENT, "grid.axes: " + std::to_string(req->grid().axes_size()) +
+                                                      " axes; at most " + std::to_string(kMaxOverridesPerPoint));
+    for (const auto& axis : req->grid().axes()) count *= double(axis.values_size());
+  }
+  for (int k = 0; k < req->list().points_size(); ++k)
+    if (req->list().points(k).overrides_size() > kMaxOverridesPerPoint)
+      return Status(StatusCode::INVALID_ARGUMENT, "list.points[" + std::to_string(k) + "].overrides: at most " +
+                                                      std::to_string(kMaxOverridesPerPoint));
+  if (count > double(settings_.max_queued))
+    return Status(StatusCode::RESOURCE_EXHAUSTED, "the sweep has " + std::to_string(std::llround(std::min(count, 1e18))) +
+                                                      " points; the daemon queues at most " +
+                                                      std::to_string(settings_.max_queued) + " jobs (its max_queued)");
   // The points: a grid's product of axes, or the list as given.
   std::vector<std::vector<v1::Override>> points;
   if (req->has_grid()) {
@@ -194,13 +236,16 @@ Status SimulationService::SubmitSweep(grpc::ServerContext* ctx, const v1::Submit
     std::string name;
     try {
       for (const auto& o : points[k]) spec::set_field(point, o.path(), o.value());
-      name = admit_case(point, settings_.max_particles).config.name;
+      name = admit_case(point, settings_.limits).config.name;
     } catch (const spec::CaseError& e) {
       return invalid(e, where);
     } catch (const CaseTooLarge& e) {
       return Status(StatusCode::RESOURCE_EXHAUSTED, where + ": " + e.what());
+    } catch (const std::bad_alloc&) {
+      return Status(StatusCode::RESOURCE_EXHAUSTED, where + ": admitting the point ran out of memory");
     }
     StoredJob j = queued_job(std::move(point), name, req->device(), req->label(), req->priority());
+    j.job.set_owner(who.user);
     for (const auto& o : points[k]) *j.job.add_overrides() = o;
     jobs.push_back(std::move(j));
   }
@@ -219,7 +264,7 @@ Status SimulationService::SubmitSweep(grpc::ServerContext* ctx, const v1::Submit
   store_.insert(jobs, sw);
   log_->info("sweep {} queued: {} jobs", sw.id, jobs.size());
   scheduler_.wake();
-  return sweep_of(sw.id, out);
+  return sweep_of(sw.id, who, out);
 }
 
 std::optional<v1::Job> SimulationService::job_with_live_progress(const std::string& id) {
@@ -231,18 +276,31 @@ std::optional<v1::Job> SimulationService::job_with_live_progress(const std::stri
 }
 
 Status SimulationService::GetJob(grpc::ServerContext* ctx, const v1::GetJobRequest* req, v1::Job* out) {
-  if (auto s = admit(ctx); !s.ok()) return s;
+  Caller who;
+  if (auto s = admit(ctx, who); !s.ok()) return s;
+  if (!visible_job(req->id(), who)) return not_found_job(req->id());
   auto j = job_with_live_progress(req->id());
-  if (!j) return Status(StatusCode::NOT_FOUND, "no job '" + req->id() + "'");
+  if (!j) return not_found_job(req->id());
   *out = *j;
   return Status::OK;
 }
 
 Status SimulationService::ListJobs(grpc::ServerContext* ctx, const v1::ListJobsRequest* req, v1::ListJobsResponse* out) {
-  if (auto s = admit(ctx); !s.ok()) return s;
+  Caller who;
+  if (auto s = admit(ctx, who); !s.ok()) return s;
   std::vector<v1::JobState> states;
-  for (int s : req->states()) states.push_back(v1::JobState(s));
-  for (auto& j : store_.list(states, req->sweep_id(), req->limit())) {
+  for (int i = 0; i < req->states_size(); ++i) {
+    const int s = req->states(i);
+    if (!v1::JobState_IsValid(s) || s == v1::JOB_STATE_UNSPECIFIED)
+      return Status(StatusCode::INVALID_ARGUMENT, "states[" + std::to_string(i) + "]: " + std::to_string(s) +
+                                                      " is not a job state (QUEUED, RUNNING, COMPLETED, FAILED, CANCELLED)");
+    states.push_back(v1::JobState(s));
+  }
+  if (req->limit() < 0 || req->limit() > 1000)
+    return Status(StatusCode::INVALID_ARGUMENT, "limit: " + std::to_string(req->limit()) + " must be in [0, 1000] (0: 100)");
+  if (req->sweep_id().size() > 64) return Status(StatusCode::INVALID_ARGUMENT, "sweep_id: not a sweep id");
+  const auto owner = who.admin ? std::nullopt : std::optional<std::string>(who.user);
+  for (auto& j : store_.list(states, req->sweep_id(), req->limit(), owner)) {
     if (j.state() == v1::RUNNING)
       if (auto p = scheduler_.live_progress(j.id())) j.set_progress(*p);
     *out->add_jobs() = std::move(j);
@@ -250,14 +308,16 @@ Status SimulationService::ListJobs(grpc::ServerContext* ctx, const v1::ListJobsR
   return Status::OK;
 }
 
-Status SimulationService::sweep_of(const std::string& id, v1::Sweep* out) {
+Status SimulationService::sweep_of(const std::string& id, const Caller& who, v1::Sweep* out) {
   const auto rec = store_.sweep(id);
-  if (!rec) return Status(StatusCode::NOT_FOUND, "no sweep '" + id + "'");
+  const auto not_found = Status(StatusCode::NOT_FOUND, "no sweep '" + spec::clamp_echo(id, spec::kMaxEchoedChars) + "'");
+  if (!rec) return not_found;
+  const auto jobs = store_.sweep_jobs(id);
+  if (!jobs.empty() && !who.may_see(jobs[0].owner())) return not_found;
   out->set_id(id);
   out->set_study_error(rec->study_error);
   int completed = 0, failed = 0, ended = 0;
   std::vector<double> lx, ly;
-  const auto jobs = store_.sweep_jobs(id);
   for (const auto& j : jobs) {
     out->add_job_ids(j.id());
     if (j.state() == v1::COMPLETED) ++completed;
@@ -280,14 +340,17 @@ Status SimulationService::sweep_of(const std::string& id, v1::Sweep* out) {
 }
 
 Status SimulationService::GetSweep(grpc::ServerContext* ctx, const v1::GetSweepRequest* req, v1::Sweep* out) {
-  if (auto s = admit(ctx); !s.ok()) return s;
-  return sweep_of(req->id(), out);
+  Caller who;
+  if (auto s = admit(ctx, who); !s.ok()) return s;
+  return sweep_of(req->id(), who, out);
 }
 
 Status SimulationService::CancelJob(grpc::ServerContext* ctx, const v1::CancelJobRequest* req, v1::Job* out) {
-  if (auto s = admit(ctx); !s.ok()) return s;
+  Caller who;
+  if (auto s = admit(ctx, who); !s.ok()) return s;
+  if (!visible_job(req->id(), who)) return not_found_job(req->id());
   switch (scheduler_.cancel(req->id())) {
-    case Scheduler::CancelResult::kNotFound: return Status(StatusCode::NOT_FOUND, "no job '" + req->id() + "'");
+    case Scheduler::CancelResult::kNotFound: return not_found_job(req->id());
     case Scheduler::CancelResult::kAlreadyEnded: {
       const auto j = store_.get(req->id());
       return Status(StatusCode::FAILED_PRECONDITION,
@@ -310,12 +373,26 @@ Status SimulationService::CancelJob(grpc::ServerContext* ctx, const v1::CancelJo
 
 Status SimulationService::WatchJob(grpc::ServerContext* ctx, const v1::WatchJobRequest* req,
                                    grpc::ServerWriter<v1::JobEvent>* writer) {
-  if (auto s = admit(ctx); !s.ok()) return s;
-  if (!store_.get(req->id())) return Status(StatusCode::NOT_FOUND, "no job '" + req->id() + "'");
+  Caller who;
+  if (auto s = admit(ctx, who); !s.ok()) return s;
+  const auto stored = visible_job(req->id(), who);
+  if (!stored) return not_found_job(req->id());
   if (req->after_sequence() < 0 || req->frame_particle_budget() < 0 || !(req->frame_min_interval_s() >= 0))
     return Status(StatusCode::INVALID_ARGUMENT,
                   "after_sequence, frame_particle_budget and frame_min_interval_s must be ≥ 0");
+  // An ended job whose folder is gone (removed, as docs/operations.md allows) has no log to read:
+  // its final event comes from the store.
+  if (ended(stored->job.state()) && !std::filesystem::exists(settings_.jobs_dir / req->id() / "events.pb")) {
+    v1::JobEvent e;
+    e.set_sequence(req->after_sequence() + 1);
+    *e.mutable_finished() = stored->job;
+    writer->Write(e);
+    return Status::OK;
+  }
   auto log = hub_.open(req->id());
+  // A daemon killed between the store's commit of the end and the final event's write left a
+  // log without it: the store says the job ended, so the event is written now.
+  if (ended(stored->job.state())) log->append_finished_once(stored->job);
   struct WatcherRegistration {
     JobEventLog& log;
     bool frames;
@@ -361,17 +438,26 @@ Status SimulationService::WatchJob(grpc::ServerContext* ctx, const v1::WatchJobR
 
 Status SimulationService::FetchFile(grpc::ServerContext* ctx, const v1::FetchFileRequest* req,
                                     grpc::ServerWriter<v1::FileChunk>* writer) {
-  if (auto s = admit(ctx); !s.ok()) return s;
-  const auto j = store_.get(req->job_id());
-  if (!j) return Status(StatusCode::NOT_FOUND, "no job '" + req->job_id() + "'");
+  Caller who;
+  if (auto s = admit(ctx, who); !s.ok()) return s;
+  const auto j = visible_job(req->job_id(), who);
+  if (!j) return not_found_job(req->job_id());
   const auto dir = settings_.jobs_dir / req->job_id();
   const auto files = result_files(dir);
   if (std::find(files.begin(), files.end(), req->name()) == files.end()) {
     std::string have;
     for (const auto& f : files) have += (have.empty() ? "" : ", ") + f;
-    return Status(StatusCode::NOT_FOUND, "name: job " + req->job_id() + " has no file '" + req->name() +
+    return Status(StatusCode::NOT_FOUND, "name: job " + req->job_id() + " has no file '" +
+                                             spec::clamp_echo(req->name(), spec::kMaxEchoedChars) +
                                              "'; it has: " + (have.empty() ? "none yet" : have));
   }
+  // The engine is still writing these: a copy taken now may be torn. job.log is appended line
+  // by line and is served at any time.
+  if (!ended(j->job.state()) && req->name() != "job.log")
+    return Status(StatusCode::FAILED_PRECONDITION, "name: " + req->name() + " of job " + req->job_id() +
+                                                       " is being written while the job is " +
+                                                       v1::JobState_Name(j->job.state()) +
+                                                       "; fetch it once the job has ended");
   std::ifstream in(dir / req->name(), std::ios::binary);
   const auto size = std::int64_t(std::filesystem::file_size(dir / req->name()));
   if (req->offset() < 0 || req->offset() > size)

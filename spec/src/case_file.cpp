@@ -4,7 +4,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -43,22 +46,54 @@ json scalar_to_json(const YAML::Node& n) {
   return s;
 }
 
-json yaml_to_json(const YAML::Node& n) {
+// A YAML document's aliases share nodes, so a 1 KB file can name 10^9 of them ("billion
+// laughs"), and an alias inside its own anchor (`x: &x {y: *x}`) is a cycle. The expansion into
+// JSON counts what it makes and how deep it goes, and stops at the limits in case_file.hpp.
+struct ExpansionBudget {
+  std::size_t nodes = 0;
+};
+
+json yaml_to_json(const YAML::Node& n, ExpansionBudget& budget, int depth = 0) {
+  if (++budget.nodes > kMaxCaseNodes)
+    throw CaseError({{"", "", "expands to more than " + std::to_string(kMaxCaseNodes) +
+                                  " values (YAML aliases repeated over and over?)"}});
+  if (depth > kMaxCaseDepth)
+    throw CaseError({{"", "", "nests deeper than " + std::to_string(kMaxCaseDepth) +
+                                  " levels (an alias inside its own anchor?)"}});
   switch (n.Type()) {
     case YAML::NodeType::Null: return nullptr;
     case YAML::NodeType::Scalar: return scalar_to_json(n);
     case YAML::NodeType::Sequence: {
       json a = json::array();
-      for (const auto& x : n) a.push_back(yaml_to_json(x));
+      for (const auto& x : n) a.push_back(yaml_to_json(x, budget, depth + 1));
       return a;
     }
     case YAML::NodeType::Map: {
       json o = json::object();
-      for (const auto& kv : n) o[kv.first.as<std::string>()] = yaml_to_json(kv.second);
+      for (const auto& kv : n) {
+        if (!kv.first.IsScalar()) throw CaseError({{"", "", "a map key must be a plain name, not a list or a map"}});
+        o[kv.first.Scalar()] = yaml_to_json(kv.second, budget, depth + 1);
+      }
       return o;
     }
     default: return nullptr;
   }
+}
+
+// YAML or JSON text to JSON, within the limits (parse errors name their line and column).
+json text_to_json(const std::string& text, const std::string& path_for_errors) {
+  if (text.size() > kMaxCaseBytes)
+    throw CaseError({{path_for_errors, "", "is " + std::to_string(text.size()) + " bytes; at most " +
+                                               std::to_string(kMaxCaseBytes) + " are read"}});
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw CaseError({{path_for_errors, "", "not valid YAML or JSON: line " + std::to_string(e.mark.line + 1) +
+                                               ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg}});
+  }
+  ExpansionBudget budget;
+  return yaml_to_json(root, budget);
 }
 
 v1::CaseSpec from_json(const json& j) {
@@ -94,6 +129,29 @@ std::string FieldError::to_string() const {
   return s + ": " + reason;
 }
 
+std::string clamp_echo(std::string s, std::size_t limit) {
+  if (s.size() <= limit) return s;
+  const std::size_t n = s.size();
+  s.resize(limit);
+  // Not in the middle of a UTF-8 sequence.
+  while (!s.empty() && (static_cast<unsigned char>(s.back()) & 0xC0) == 0x80) s.pop_back();
+  if (!s.empty() && (static_cast<unsigned char>(s.back()) & 0x80)) s.pop_back();
+  return s + "... (" + std::to_string(n) + " bytes)";
+}
+
+namespace {
+
+std::vector<FieldError> clamped(std::vector<FieldError> errors) {
+  for (auto& e : errors) {
+    e.path = clamp_echo(std::move(e.path), kMaxEchoedChars);
+    e.value = clamp_echo(std::move(e.value), kMaxEchoedChars);
+    e.reason = clamp_echo(std::move(e.reason), 4 * kMaxEchoedChars);
+  }
+  return errors;
+}
+
+}  // namespace
+
 static std::string join(const std::vector<FieldError>& e) {
   std::string s;
   for (const auto& x : e) s += (s.empty() ? "" : "\n") + x.to_string();
@@ -101,21 +159,20 @@ static std::string join(const std::vector<FieldError>& e) {
 }
 
 CaseError::CaseError(std::vector<FieldError> errors)
-    : std::invalid_argument(join(errors)), errors_(std::move(errors)) {}
+    : std::invalid_argument(join(clamped(errors))), errors_(clamped(std::move(errors))) {}
 
 v1::CaseSpec parse_case(const std::string& text) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw CaseError({{"", "", "not valid YAML or JSON: line " + std::to_string(e.mark.line + 1) + ", column " +
-                                  std::to_string(e.mark.column + 1) + ": " + e.msg}});
-  }
-  if (!root.IsMap()) throw CaseError({{"", "", "a case must be a map of fields (YAML or a JSON object)"}});
-  return from_json(yaml_to_json(root));
+  json root = text_to_json(text, "");
+  if (!root.is_object()) throw CaseError({{"", "", "a case must be a map of fields (YAML or a JSON object)"}});
+  return from_json(root);
 }
 
 v1::CaseSpec load_case_file(const std::string& path) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxCaseBytes)
+    throw CaseError({{"", path, "the case file is " + std::to_string(size) + " bytes; at most " +
+                                    std::to_string(kMaxCaseBytes) + " are read"}});
   std::ifstream in(path);
   if (!in) throw CaseError({{"", path, "cannot open the case file"}});
   std::stringstream ss;
@@ -132,48 +189,94 @@ std::string to_json(const v1::CaseSpec& c) {
   return out;
 }
 
-void set_field(v1::CaseSpec& c, const std::string& path, const std::string& value) {
-  json j = json::parse(to_json(c));
-  json v;
-  try {
-    v = yaml_to_json(YAML::Load(value));
-  } catch (const YAML::Exception&) {
-    throw CaseError({{path, value, "not a YAML/JSON value"}});
-  }
-  // Walk "a.b[2].c", creating objects as needed.
-  json* cur = &j;
+namespace {
+
+// One step of an override's path: a field name, or a list index.
+struct PathStep {
+  std::string key;    // "" for an index
+  std::size_t index = 0;
+};
+
+// "a.b[2].c" → a, b, [2], c. Names are protobuf identifiers (lowerCamelCase or snake_case);
+// indices are plain decimal numbers, so "-1", "1e3" or a 300-million-element list are refused
+// here rather than walked.
+std::vector<PathStep> parse_path(const std::string& path, const std::string& value) {
+  auto bad = [&](const std::string& why) { return CaseError({{path, value, why}}); };
+  if (path.empty()) throw bad("the path is empty");
+  if (path.size() > kMaxPathLength)
+    throw bad("the path is " + std::to_string(path.size()) + " characters; at most " +
+              std::to_string(kMaxPathLength));
+  std::vector<PathStep> steps;
   std::size_t i = 0;
   while (i < path.size()) {
-    std::size_t e = path.find_first_of(".[", i);
-    const std::string key = path.substr(i, e == std::string::npos ? std::string::npos : e - i);
-    if (!key.empty()) {
-      if (cur->is_null()) *cur = json::object();  // a message left at its defaults
-      if (!cur->is_object()) throw CaseError({{path, value, "'" + key + "' is not inside a message"}});
-      // Accept lowerCamelCase too: the proto name is what to_json prints.
-      std::string k = key;
-      if (!cur->contains(k)) {
-        std::string snake;
-        for (char ch : key) {
-          if (std::isupper(static_cast<unsigned char>(ch))) snake += '_', snake += char(std::tolower(ch));
-          else snake += ch;
-        }
-        k = snake;
-      }
-      cur = &(*cur)[k];
-    }
-    if (e == std::string::npos) break;
-    if (path[e] == '[') {
-      const std::size_t close = path.find(']', e);
-      if (close == std::string::npos) throw CaseError({{path, value, "unclosed ["}});
-      const long idx = std::strtol(path.c_str() + e + 1, nullptr, 10);
-      if (!cur->is_array()) *cur = json::array();
-      while (long(cur->size()) <= idx) cur->push_back(json::object());
-      cur = &(*cur)[std::size_t(idx)];
+    if (steps.size() >= kMaxPathSteps) throw bad("more than " + std::to_string(kMaxPathSteps) + " steps");
+    if (path[i] == '[') {
+      const std::size_t close = path.find(']', i);
+      if (close == std::string::npos) throw bad("unclosed [");
+      const std::string digits = path.substr(i + 1, close - i - 1);
+      if (digits.empty() || digits.size() > 6 ||
+          !std::all_of(digits.begin(), digits.end(), [](unsigned char ch) { return std::isdigit(ch); }))
+        throw bad("[" + digits + "]: a list index is a whole number from 0 (at most 6 digits)");
+      if (steps.empty()) throw bad("the path starts with an index; name the list first");
+      steps.push_back({"", std::size_t(std::stoul(digits))});
       i = close + 1;
+      if (i < path.size() && path[i] != '.' && path[i] != '[') throw bad("expected '.' or '[' after ']'");
       if (i < path.size() && path[i] == '.') ++i;
-    } else {
-      i = e + 1;
+      if (i == path.size() && path.back() == '.') throw bad("the path ends with '.'");
+      continue;
     }
+    const std::size_t e = path.find_first_of(".[", i);
+    const std::string key = path.substr(i, e == std::string::npos ? std::string::npos : e - i);
+    const bool ident = !key.empty() && (std::isalpha(static_cast<unsigned char>(key[0])) || key[0] == '_') &&
+                       std::all_of(key.begin(), key.end(),
+                                   [](unsigned char ch) { return std::isalnum(ch) || ch == '_'; });
+    if (!ident) throw bad("'" + key + "' is not a field name (letters, digits and '_')");
+    steps.push_back({key, 0});
+    if (e == std::string::npos) break;
+    i = path[e] == '.' ? e + 1 : e;
+    if (path[e] == '.' && i == path.size()) throw bad("the path ends with '.'");
+  }
+  return steps;
+}
+
+// lowerCamelCase → snake_case: the proto name is what to_json prints.
+std::string snake_case(const std::string& key) {
+  std::string snake;
+  for (char ch : key) {
+    if (std::isupper(static_cast<unsigned char>(ch))) snake += '_', snake += char(std::tolower(ch));
+    else snake += ch;
+  }
+  return snake;
+}
+
+}  // namespace
+
+void set_field(v1::CaseSpec& c, const std::string& path, const std::string& value) {
+  if (value.size() > kMaxOverrideBytes)
+    throw CaseError({{path, "", "the value is " + std::to_string(value.size()) + " bytes; at most " +
+                                    std::to_string(kMaxOverrideBytes)}});
+  const std::vector<PathStep> steps = parse_path(path, value);
+  json j = json::parse(to_json(c));
+  const json v = text_to_json(value, path);
+  // Walk the steps, creating messages left at their defaults; an index may name an existing item
+  // or the one just past the end (which appends it).
+  json* cur = &j;
+  for (const PathStep& s : steps) {
+    if (!s.key.empty()) {
+      if (cur->is_null()) *cur = json::object();
+      if (!cur->is_object()) throw CaseError({{path, value, "'" + s.key + "' is not inside a message"}});
+      const std::string k = cur->contains(s.key) ? s.key : snake_case(s.key);
+      cur = &(*cur)[k];
+      continue;
+    }
+    if (cur->is_null()) *cur = json::array();
+    if (!cur->is_array()) throw CaseError({{path, value, "[" + std::to_string(s.index) + "]: the field is not a list"}});
+    if (s.index > cur->size())
+      throw CaseError({{path, value, "[" + std::to_string(s.index) + "]: the list has " + std::to_string(cur->size()) +
+                                         " items; an index may name one of them or the next (" +
+                                         std::to_string(cur->size()) + ") to add one"}});
+    if (s.index == cur->size()) cur->push_back(json::object());
+    cur = &(*cur)[s.index];
   }
   *cur = v;
   c = from_json(j);

@@ -84,9 +84,14 @@ Cut to_cut(const v1::Cut& c) {
   return {to_vec(c.point()), n};
 }
 
+constexpr int kMaxListItems = 1000;
+constexpr std::size_t kMaxStringBytes = 256;
+
 // Every number of the case, whatever it means, must be finite (NaN slips through comparisons
-// like `v > 0` and would reach the engine silently), and every enum one the proto names. Walked
-// by reflection so that a field added to the proto is covered without a line here.
+// like `v > 0` and would reach the engine silently), every enum one the proto names, every list
+// and string bounded. Walked by reflection so that a field added to the proto is covered
+// without a line here.
+
 void non_finite_numbers(const google::protobuf::Message& m, const std::string& prefix, Checker& k) {
   using google::protobuf::FieldDescriptor;
   const auto* refl = m.GetReflection();
@@ -95,7 +100,17 @@ void non_finite_numbers(const google::protobuf::Message& m, const std::string& p
   for (const FieldDescriptor* f : fields) {
     const std::string path = prefix.empty() ? f->name() : prefix + "." + f->name();
     const auto item = [&](int i) { return path + "[" + std::to_string(i) + "]"; };
+    // Every list is bounded: the pairwise overlap checks and the scene builder cost grows with
+    // the number of blocks (20,000 blocks took 23 s to build, and cancel could not stop it).
+    if (f->is_repeated() && refl->FieldSize(m, f) > kMaxListItems) {
+      k.fail(path, std::to_string(refl->FieldSize(m, f)) + " items", "at most " + std::to_string(kMaxListItems));
+      continue;
+    }
     switch (f->cpp_type()) {
+      case FieldDescriptor::CPPTYPE_STRING:
+        if (!f->is_repeated() && refl->GetString(m, f).size() > kMaxStringBytes)
+          k.fail(path, refl->GetString(m, f), "at most " + std::to_string(kMaxStringBytes) + " bytes");
+        break;
       case FieldDescriptor::CPPTYPE_DOUBLE:
       case FieldDescriptor::CPPTYPE_FLOAT:
         if (f->is_repeated()) {
@@ -141,8 +156,9 @@ std::vector<FieldError> validate(const v1::CaseSpec& c) {
   Checker k;
   non_finite_numbers(c, "", k);
   if (!k.errors.empty()) return k.errors;  // the rules below assume finite numbers
-  if (!c.name().empty() && !std::regex_match(c.name(), std::regex("[A-Za-z0-9_.-]{1,128}")))
-    k.fail("name", c.name(), "use 1-128 letters, digits, '_', '-' or '.'");
+  // The name becomes file and folder names: it starts with a letter, digit or '_' (never "..").
+  if (!c.name().empty() && !std::regex_match(c.name(), std::regex("[A-Za-z0-9_][A-Za-z0-9_.-]{0,127}")))
+    k.fail("name", c.name(), "use 1-128 letters, digits, '_', '-' or '.', starting with a letter, digit or '_'");
   const int dims = c.dimensions();
   if (dims != 2 && dims != 3) k.fail("dimensions", std::to_string(dims), "must be 2 or 3");
   const double dp = c.particle_spacing();

@@ -4,6 +4,7 @@
 #include <grpcpp/grpcpp.h>
 #include <netinet/in.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -35,8 +36,11 @@ inline int free_port() {
 
 class DaemonProcess {
  public:
-  DaemonProcess(std::filesystem::path dir, std::vector<std::string> extra_args)
-      : dir_(std::move(dir)), extra_(std::move(extra_args)), port_(free_port()) {
+  // `address_space`: bytes of virtual memory the daemon may map (RLIMIT_AS); 0: no limit. A
+  // test of hostile requests sets it, so that an unbounded allocation fails that test instead
+  // of taking the machine.
+  DaemonProcess(std::filesystem::path dir, std::vector<std::string> extra_args, rlim_t address_space = 0)
+      : dir_(std::move(dir)), extra_(std::move(extra_args)), port_(free_port()), address_space_(address_space) {
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
     start();
@@ -60,6 +64,10 @@ class DaemonProcess {
       const auto log = (dir_ / "sphd.log").string();
       freopen(log.c_str(), "a", stderr);
       freopen(log.c_str(), "a", stdout);
+      if (address_space_ > 0) {
+        const rlimit lim{address_space_, address_space_};
+        setrlimit(RLIMIT_AS, &lim);
+      }
       std::vector<char*> argv;
       for (auto& a : args) argv.push_back(a.data());
       argv.push_back(nullptr);
@@ -76,9 +84,13 @@ class DaemonProcess {
     }
     if (!std::filesystem::exists(port_file)) throw std::runtime_error("sphd did not start within 20 s");
   }
-  // SIGTERM and wait; returns the exit status.
-  int stop() {
-    kill(pid_, SIGTERM);
+  bool running() const {
+    return pid_ > 0 && waitpid(pid_, nullptr, WNOHANG) == 0;
+  }
+  pid_t pid() const { return pid_; }
+  // SIGTERM (or `sig`) and wait; returns the exit status.
+  int stop(int sig = SIGTERM) {
+    kill(pid_, sig);
     int status = 0;
     waitpid(pid_, &status, 0);
     pid_ = -1;
@@ -100,6 +112,7 @@ class DaemonProcess {
   std::filesystem::path dir_;
   std::vector<std::string> extra_;
   int port_;
+  rlim_t address_space_ = 0;
   pid_t pid_ = -1;
 };
 

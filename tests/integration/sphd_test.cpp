@@ -14,105 +14,12 @@
 #include <thread>
 
 #include "daemon_process.hpp"
+#include "sphd_client.hpp"
 #include "grpc/health/v1/health.grpc.pb.h"
 #include "sph/spec/case_file.hpp"
 
 namespace sph::test {
 namespace {
-
-using namespace std::chrono_literals;
-
-std::filesystem::path work_dir(const std::string& name) {
-  return std::filesystem::path(SPH_TEST_WORK_DIR) / name;
-}
-
-// The quick-start dam break, coarse (about 1,700 particles): ~0.5 s of wall time per 0.1 s.
-v1::CaseSpec demo(double end_time, double dp = 0.04) {
-  auto c = spec::load_case_file(std::string(SPH_CASES_DIR) + "/demo.yaml");
-  c.set_particle_spacing(dp);
-  c.mutable_time()->set_end_time(end_time);
-  c.mutable_time()->set_output_interval(std::min(0.05, end_time));
-  return c;
-}
-
-v1::Job submit(v1::Simulation::Stub& stub, const v1::CaseSpec& spec, grpc::Status* status = nullptr,
-               const std::string& token = "") {
-  grpc::ClientContext ctx;
-  if (!token.empty()) ctx.AddMetadata("authorization", "Bearer " + token);
-  v1::SubmitCaseRequest req;
-  *req.mutable_spec() = spec;
-  req.set_device(v1::DEVICE_CPU);
-  v1::Job job;
-  const auto s = stub.SubmitCase(&ctx, req, &job);
-  if (status) *status = s;
-  else EXPECT_TRUE(s.ok()) << s.error_message();
-  return job;
-}
-
-v1::Job get(v1::Simulation::Stub& stub, const std::string& id) {
-  grpc::ClientContext ctx;
-  v1::GetJobRequest req;
-  req.set_id(id);
-  v1::Job j;
-  const auto s = stub.GetJob(&ctx, req, &j);
-  EXPECT_TRUE(s.ok()) << s.error_message();
-  return j;
-}
-
-bool ended(v1::JobState s) { return s == v1::COMPLETED || s == v1::FAILED || s == v1::CANCELLED; }
-
-// Waits (up to `timeout`) until `pred(job)` holds.
-template <class Pred>
-v1::Job wait_for(v1::Simulation::Stub& stub, const std::string& id, Pred pred, std::chrono::seconds timeout = 120s) {
-  const auto until = std::chrono::steady_clock::now() + timeout;
-  v1::Job j;
-  while (std::chrono::steady_clock::now() < until) {
-    j = get(stub, id);
-    if (pred(j)) return j;
-    std::this_thread::sleep_for(50ms);
-  }
-  ADD_FAILURE() << "job " << id << " did not reach the awaited state; it is " << v1::JobState_Name(j.state());
-  return j;
-}
-
-// Every event of a watch from `after` on, to the final one (or the stream's end).
-std::vector<v1::JobEvent> watch(v1::Simulation::Stub& stub, const std::string& id, std::int64_t after = 0,
-                                long frame_budget = 0, grpc::Status* status = nullptr) {
-  grpc::ClientContext ctx;
-  ctx.set_deadline(std::chrono::system_clock::now() + 180s);
-  v1::WatchJobRequest req;
-  req.set_id(id);
-  req.set_after_sequence(after);
-  req.set_frame_particle_budget(frame_budget);
-  auto stream = stub.WatchJob(&ctx, req);
-  std::vector<v1::JobEvent> out;
-  v1::JobEvent e;
-  while (stream->Read(&e)) out.push_back(e);
-  const auto s = stream->Finish();
-  if (status) *status = s;
-  return out;
-}
-
-std::string fetch(v1::Simulation::Stub& stub, const std::string& id, const std::string& name, std::int64_t offset = 0) {
-  grpc::ClientContext ctx;
-  v1::FetchFileRequest req;
-  req.set_job_id(id);
-  req.set_name(name);
-  req.set_offset(offset);
-  auto stream = stub.FetchFile(&ctx, req);
-  std::string data;
-  v1::FileChunk c;
-  while (stream->Read(&c)) data += c.data();
-  EXPECT_TRUE(stream->Finish().ok());
-  return data;
-}
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
 
 TEST(Sphd, SubmitWatchToTheEndResumeAndFetch) {
   DaemonProcess d(work_dir("submit"), {"--cpu-threads", "1", "--progress-interval", "0.05"});
@@ -496,6 +403,8 @@ TEST(Sphd, TokenRequiredWhenConfigured) {
   std::filesystem::create_directories(dir.parent_path());
   const auto token_file = dir.string() + ".token";
   std::ofstream(token_file) << "s3cret-token\n";
+  std::filesystem::permissions(token_file, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write,
+                               std::filesystem::perm_options::replace);
   DaemonProcess d(dir, {"--cpu-threads", "1", "--token-file", token_file});
   auto stub = d.stub();
   grpc::Status s;

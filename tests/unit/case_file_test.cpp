@@ -356,3 +356,121 @@ TEST(CaseFile, OpenBoundariesAreCheckedAndTranslated) {
 }
 
 }  // namespace
+
+// Overrides and case texts a hostile or careless client may send: each refused with its path and
+// why, within the limits of case_file.hpp, never by crashing, looping or allocating without end.
+sph::spec::CaseError override_error(const std::string& path, const std::string& value) {
+  auto c = sph::spec::parse_case(kGood);
+  try {
+    sph::spec::set_field(c, path, value);
+  } catch (const sph::spec::CaseError& e) {
+    return e;
+  }
+  ADD_FAILURE() << path << " = " << value.substr(0, 40) << " was accepted";
+  return sph::spec::CaseError({});
+}
+
+TEST(CaseFileBounds, ListIndicesAreWholeNumbersUpToTheNextItem) {
+  for (const char* p : {"fluid_blocks[-1]", "fluid_blocks[-1].velocity.x", "fluid_blocks[-2].velocity.x",
+                        "fluid_blocks[1e3].velocity.x", "fluid_blocks[300000000].velocity.x",
+                        "fluid_blocks[2].velocity.x", "fluid_blocks[].velocity.x", "[0]", "fluid_blocks[0"}) {
+    const auto e = override_error(p, "1");
+    ASSERT_EQ(e.errors().size(), 1u) << p;
+    EXPECT_EQ(e.errors()[0].path, p);
+  }
+  // Index 1 of a one-block list adds a block; index 0 changes the one there.
+  auto c = sph::spec::parse_case(kGood);
+  sph::spec::set_field(c, "fluid_blocks[0].velocity.x", "0.5");
+  sph::spec::set_field(c, "fluid_blocks[1].box", "{min: {x: 0, y: 0.6}, max: {x: 0.2, y: 0.8}}");
+  ASSERT_EQ(c.fluid_blocks_size(), 2);
+  EXPECT_EQ(c.fluid_blocks(0).velocity().x(), 0.5);
+}
+
+TEST(CaseFileBounds, PathsAreBoundedInLengthAndSteps) {
+  std::string deep;
+  for (int i = 0; i < 1'000'000; ++i) deep += "a.";
+  deep += "b";
+  EXPECT_NE(std::string(override_error(deep, "1").what()).find("at most 256"), std::string::npos);
+  std::string many;
+  for (int i = 0; i < 20; ++i) many += "a.";
+  many += "b";
+  EXPECT_NE(std::string(override_error(many, "1").what()).find("steps"), std::string::npos);
+  for (const char* p : {"", ".", "time.", "a..b", "time.end time", "x-y"}) override_error(p, "1");
+}
+
+TEST(CaseFileBounds, AliasExpansionIsBounded) {
+  // Nine levels of ten: 10^9 values from 1 KB of text.
+  std::string laughs = "a: &a [x, x, x, x, x, x, x, x, x, x]\n";
+  for (char k = 'b'; k <= 'j'; ++k) {
+    const char prev = char(k - 1);
+    laughs += std::string(1, k) + ": &" + k + " [";
+    for (int i = 0; i < 10; ++i) laughs += std::string(i ? ", " : "") + "*" + prev;
+    laughs += "]\n";
+  }
+  EXPECT_LT(laughs.size(), 1200u);
+  try {
+    (void)sph::spec::parse_case(laughs);
+    ADD_FAILURE() << "billion laughs accepted";
+  } catch (const sph::spec::CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("expands to more than"), std::string::npos) << e.what();
+  }
+  // The same as an override's value.
+  EXPECT_NE(std::string(override_error("name", laughs).what()).find("expands to more than"), std::string::npos);
+  // An alias inside its own anchor is a cycle.
+  try {
+    (void)sph::spec::parse_case("x: &x {y: *x}\n");
+    ADD_FAILURE() << "recursive alias accepted";
+  } catch (const sph::spec::CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("deeper than"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW((void)sph::spec::parse_case("? [a, b]\n: 1\n"), sph::spec::CaseError);  // a list as a key
+}
+
+TEST(CaseFileBounds, ErrorsEchoAtMostAFewHundredBytesOfAValue) {
+  const std::string huge(1 << 20, 'n');
+  auto c = sph::spec::parse_case(kGood);
+  sph::spec::set_field(c, "name", "'" + std::string(1000, 'n') + "'");
+  const auto errors = sph::spec::validate(c);
+  ASSERT_TRUE(has_error(errors, "name"));
+  try {
+    (void)sph::spec::to_config(c);
+    ADD_FAILURE();
+  } catch (const sph::spec::CaseError& e) {
+    EXPECT_LT(std::string(e.what()).size(), 600u);
+  }
+  // An unknown field of a megabyte: protobuf's message names it; the error stays small.
+  try {
+    (void)sph::spec::parse_case(huge + ": 1\n");
+    ADD_FAILURE();
+  } catch (const sph::spec::CaseError& e) {
+    EXPECT_LT(std::string(e.what()).size(), 1000u);
+  }
+}
+
+TEST(CaseFileBounds, ListsAreBounded) {
+  std::string blocks = "[";
+  for (int i = 0; i < 1001; ++i) blocks += std::string(i ? ", " : "") + "{box: {min: {x: 0, y: 0}, max: {x: 0.1, y: 0.1}}}";
+  blocks += "]";
+  auto c = sph::spec::parse_case(kGood);
+  sph::spec::set_field(c, "fluid_blocks", blocks);
+  EXPECT_TRUE(has_error(sph::spec::validate(c), "fluid_blocks"));
+}
+
+// A reference sample at an output time that k · output_interval misses by rounding (3 × 0.1 is
+// 0.30000000000000004): both the frame and the sample are taken, at one stop.
+TEST(CaseFileRun, SampleTimesAndFrameTimesDoNotLoseEachOther) {
+  auto c = sph::spec::load_case_file(std::string(SPH_CASES_DIR) + "/couette_2d.yaml");
+  sph::spec::set_field(c, "particle_spacing", "1e-4");
+  sph::spec::set_field(c, "time.end_time", "0.5");
+  sph::spec::set_field(c, "reference.couette.sample_times", "[0.3, 0.5]");
+  const auto out = std::filesystem::temp_directory_path() / "sph_frame_sample_times";
+  std::filesystem::remove_all(out);
+  sph::RunOptions o;
+  o.out_dir = out.string();
+  o.threads = 1;
+  const sph::RunSummary s = sph::run_case(sph::spec::to_config(c), o);
+  ASSERT_EQ(s.status, "completed");
+  EXPECT_EQ(s.frames, 6) << "frames at 0, 0.1, ..., 0.5";
+  EXPECT_FALSE(s.errors.empty());
+  std::filesystem::remove_all(out);
+}

@@ -52,7 +52,7 @@ TEST(JobStore, QueueRunsByPriorityThenSubmissionOrder) {
   s.insert({job("low2", 0)});
   s.insert({job("done", 9, v1::COMPLETED)});
   std::vector<std::string> ids;
-  for (const auto& j : s.queued()) ids.push_back(j.job.id());
+  for (const auto& j : s.queued()) ids.push_back(j.id);
   EXPECT_EQ(ids, (std::vector<std::string>{"high", "low1", "low2"}));
   EXPECT_EQ(s.active_count(), 3);
   EXPECT_EQ(s.list({v1::COMPLETED}, "", 0).size(), 1u);

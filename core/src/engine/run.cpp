@@ -183,13 +183,19 @@ RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObser
         std::to_string(out) + " outlet and " + std::to_string(parked) + " parked particles");
   }
 
-  // Times at which the run must land exactly: output frames and reference samples.
+  // Times at which the run must land exactly: output frames and reference samples. A sample
+  // that is a frame time up to rounding (0.3 against 3 × 0.1 = 0.30000000000000004) is the same
+  // stop, taken at the frame's time, so that neither is skipped as already passed.
   std::set<double> frame_times, samples, stops;
   if (cfg.output_interval > 0)
     for (long k = 1; k * cfg.output_interval < cfg.end_time * (1 - 1e-12); ++k) frame_times.insert(k * cfg.output_interval);
   frame_times.insert(cfg.end_time);
-  for (double t : cfg.reference.sample_times)
-    if (t > 0 && t <= cfg.end_time) samples.insert(t);
+  auto same_time = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); };
+  for (double t : cfg.reference.sample_times) {
+    if (!(t > 0 && t <= cfg.end_time * (1 + 1e-12))) continue;
+    const auto near = frame_times.lower_bound(t * (1 - 1e-9) - 1e-300);
+    samples.insert(near != frame_times.end() && same_time(*near, t) ? *near : t);
+  }
   stops = frame_times;
   stops.insert(samples.begin(), samples.end());
 
@@ -293,6 +299,16 @@ RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObser
       }
     }
     const double w = wall();
+    if (opt.max_wall_s > 0 && w > opt.max_wall_s && solver->time() < cfg.end_time * (1 - 1e-12)) {
+      s.status = "failed";
+      s.failure = GuardFailure{"wall_time",
+                               "ran " + std::to_string(w) + " s of wall time, over the limit of " +
+                                   std::to_string(opt.max_wall_s) + " s, at t = " + std::to_string(solver->time()) + " s",
+                               -1, w, opt.max_wall_s};
+      s.failure_time = solver->time();
+      s.failure_step = solver->steps();
+      log(s.failure->message);
+    }
     if (opt.checkpoint_interval_s > 0 && w - last_checkpoint >= opt.checkpoint_interval_s) write_cp();
     if (w - last_report >= opt.progress_interval_s || at_stop) {
       const Diagnostics dg = solver->diagnostics();

@@ -1,4 +1,5 @@
 #include "sph/scene/scene_builder.hpp"
+#include "sph/scene/scene_scale.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -341,6 +342,82 @@ InitialParticles build_scene(const SimulationConfig& cfg, double h, const std::v
   if (out.size() > std::numeric_limits<std::uint32_t>::max())
     throw std::invalid_argument("the scene has more than 2^32 particles");
   return out;
+}
+
+namespace {
+
+// Lattice points of a box (for_each_lattice_point's count), as a double.
+double lattice_count(const Box& b, int dims, double dp) {
+  double n = 1;
+  for (int d = 0; d < dims; ++d) {
+    const double len = b.max[d] - b.min[d];
+    n *= len > 0 ? std::floor(len / dp + 1e-6) : 0.0;
+  }
+  return n;
+}
+
+}  // namespace
+
+SceneScale estimate_scale(const SimulationConfig& cfg, double h) {
+  const int dims = cfg.dims;
+  const double dp = cfg.dp;
+  SceneScale s;
+  Box extent;
+  bool any = false;
+  auto grow = [&](const Box& b) {
+    for (int d = 0; d < dims; ++d) {
+      extent.min[d] = any ? std::min(extent.min[d], b.min[d]) : b.min[d];
+      extent.max[d] = any ? std::max(extent.max[d], b.max[d]) : b.max[d];
+    }
+    any = true;
+  };
+  double fluid = 0;
+  for (const auto& f : cfg.fluid) {
+    fluid += lattice_count(f.box, dims, dp);
+    grow(f.box);
+  }
+  // The inlet and outlet buffers each repeat at most the whole duct; the spares a fraction of it.
+  if (cfg.open_boundary.enabled) fluid *= 3 + std::max(0.0, cfg.open_boundary.spares);
+  double walls = 0;
+  for (const auto& w : cfg.walls) {
+    walls += lattice_count(w.box, dims, dp);
+    grow(w.box);
+  }
+  for (const auto& c : cfg.containers) {
+    const int layers = c.layers > 0 ? c.layers : default_wall_layers(h, dp);
+    Box outer = c.inner;
+    for (int d = 0; d < dims; ++d) {
+      if (c.sides[2 * d]) outer.min[d] -= layers * dp;
+      if (c.sides[2 * d + 1]) outer.max[d] += layers * dp;
+    }
+    // The shell: the outer lattice less the inner one, plus a layer of slack for rounding.
+    walls += std::max(0.0, lattice_count(outer, dims, dp) - lattice_count(c.inner, dims, dp));
+    double face = 0;
+    for (int d = 0; d < dims; ++d) {
+      Box f = outer;
+      f.max[d] = f.min[d] + dp;
+      face += 2 * lattice_count(f, dims, dp);
+    }
+    walls += face;
+    grow(outer);
+  }
+  s.particles = fluid + walls;
+  // Cells of side 2h over the domain; with no domain set, the scene's extent widened by half its
+  // size on each side (run.cpp's default).
+  Box dom = cfg.domain;
+  bool dom_set = false;
+  for (int d = 0; d < dims; ++d) dom_set = dom_set || dom.max[d] > dom.min[d];
+  if (!dom_set && any) {
+    dom = extent;
+    for (int d = 0; d < dims; ++d) {
+      const double ext = extent.max[d] - extent.min[d];
+      dom.min[d] -= 0.5 * ext;
+      dom.max[d] += 0.5 * ext;
+    }
+  }
+  s.cells = 1;
+  for (int d = 0; d < dims; ++d) s.cells *= std::floor(std::max(0.0, dom.max[d] - dom.min[d]) / (2 * h)) + 1;
+  return s;
 }
 
 Box bounding_box(const InitialParticles& p, int dims) {

@@ -81,6 +81,8 @@ struct RunOptions {
   // Go on from out_dir/checkpoint.h5 when there is one (frames after it are written again).
   bool resume = false;
   const std::atomic<bool>* cancel = nullptr;
+  // Wall seconds this run may take; past them it stops, failed with limit "wall_time". 0: none.
+  double max_wall_s = 0;
 };
 
 // Derives h, c0, mass, domain and Δt floor from the case. Throws std::invalid_argument.

@@ -3,14 +3,17 @@
 // overriding the one before (docs/operations.md lists every key).
 #include <string>
 
+#include "sph/server/access.hpp"
+
 namespace sph::server {
 
 struct DaemonConfig {
   std::string listen = "127.0.0.1:50051";  // host:port; port 0 picks a free one (see port_file)
   std::string data_dir = "/var/lib/sphd";  // jobs.db and one folder per job
   std::string port_file;                   // written with the bound port once serving; "" none
-  std::string token_file;                  // bearer token; "" (and no SPHD_TOKEN): no token asked
-  std::string token;                       // the token itself (from token_file or SPHD_TOKEN)
+  std::string token_file;                  // clients and their tokens (access.hpp); "" (and no SPHD_TOKEN): none asked
+  AccessTable access;                      // from token_file or SPHD_TOKEN
+  bool insecure = false;                   // allow a non-loopback listen without tokens
   std::string tls_cert, tls_key;           // PEM files; both set: TLS, else plaintext
   int gpus = -1;                           // GPUs to schedule on; -1: all the CUDA runtime sees
   int cpu_threads = 0;                     // CPU threads all CPU jobs share; 0: every core
@@ -19,8 +22,12 @@ struct DaemonConfig {
   double progress_interval_s = 0.5;        // wall seconds between progress events
   int max_queued = 1000;                   // queued + running jobs beyond which submits are refused
   long max_particles = 0;                  // largest case accepted; 0: from the machine's memory
+  double max_run_time_s = 0;               // wall seconds a job may run before it fails; 0: no limit
   std::string log_level = "info";          // trace, debug, info, warn, error
 };
+
+// 127.x.x.x, localhost or [::1].
+bool is_loopback(const std::string& listen);
 
 // Reads a YAML file into `cfg` (keys as the field names above). Throws std::runtime_error
 // naming the key and why.

@@ -34,8 +34,9 @@ class JobEventLog {
 
   // Assigns the next sequence number, persists, wakes the watchers. Returns the number.
   std::int64_t append(v1::JobEvent event);
-  // The last event: the job with its result.
-  std::int64_t append_finished(const v1::Job& job);
+  // The last event: the job with its result. Written once: a second call (the store said the
+  // job ended before its runner wrote the event) returns the first one's number.
+  std::int64_t append_finished_once(const v1::Job& job);
   // Holds `f` as the newest frame (only when someone is watching: copying a large frame that
   // nobody reads would cost the run).
   void publish_frame(const Frame& f);

@@ -28,6 +28,7 @@ struct RunnerSettings {
   std::filesystem::path job_dir;  // frames.h5, frames.xdmf, summary.json, checkpoint.h5, job.log
   double checkpoint_interval_s = 60;
   double progress_interval_s = 0.5;
+  double max_run_time_s = 0;  // wall seconds; 0: no limit
 };
 
 // Why a run is being stopped early.

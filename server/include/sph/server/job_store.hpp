@@ -21,6 +21,12 @@ struct StoredJob {
   v1::Device device = v1::DEVICE_AUTO;
 };
 
+// A queued job as the scheduler scans the queue: no case parsed until the job is placed.
+struct QueuedJob {
+  std::string id;
+  v1::Device device = v1::DEVICE_AUTO;
+};
+
 struct SweepRecord {
   std::string id;
   std::string study_error;
@@ -39,10 +45,11 @@ class JobStore {
   // Rewrites a job's record (state, times, progress, result); the case is never changed.
   void update(const v1::Job& job);
   std::optional<StoredJob> get(const std::string& id);
-  // Newest first.
-  std::vector<v1::Job> list(const std::vector<v1::JobState>& states, const std::string& sweep_id, int limit);
+  // Newest first; `owner` set: only that user's jobs.
+  std::vector<v1::Job> list(const std::vector<v1::JobState>& states, const std::string& sweep_id, int limit,
+                            const std::optional<std::string>& owner = std::nullopt);
   // The queue in the order it runs: priority high to low, then submission order.
-  std::vector<StoredJob> queued();
+  std::vector<QueuedJob> queued();
   // Jobs left RUNNING by a daemon that stopped without finishing them.
   std::vector<v1::Job> running();
   std::optional<SweepRecord> sweep(const std::string& id);

@@ -31,6 +31,7 @@ struct SchedulerSettings {
   int cpu_threads_per_job = 1;
   double checkpoint_interval_s = 60;
   double progress_interval_s = 0.5;
+  double max_run_time_s = 0;  // wall seconds a job may run; 0: no limit
 };
 
 class Scheduler {

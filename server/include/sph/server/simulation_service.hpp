@@ -9,6 +9,8 @@
 #include <memory>
 #include <string>
 
+#include "sph/server/access.hpp"
+#include "sph/server/case_admission.hpp"
 #include "sph/server/job_events.hpp"
 #include "sph/server/job_store.hpp"
 #include "sph/server/scheduler.hpp"
@@ -18,10 +20,10 @@ namespace sph::server {
 
 struct ServiceSettings {
   std::filesystem::path jobs_dir;
-  std::string token;  // "" : no token asked
+  AccessTable access;  // no tokens: every caller an anonymous admin
   int gpus = 0;
   int max_queued = 1000;
-  long max_particles = 10'000'000;
+  AdmissionLimits limits;
 };
 
 class SimulationService final : public v1::Simulation::Service {
@@ -42,11 +44,15 @@ class SimulationService final : public v1::Simulation::Service {
   grpc::Status FetchFile(grpc::ServerContext*, const v1::FetchFileRequest*, grpc::ServerWriter<v1::FileChunk>*) override;
 
  private:
-  grpc::Status admit(grpc::ServerContext* ctx) const;  // token and shutdown
+  // The caller its token names, or why it is refused (no or a wrong token, shutting down).
+  grpc::Status admit(grpc::ServerContext* ctx, Caller& who) const;
   grpc::Status check_device(v1::Device d) const;
   std::string new_id(char prefix);
-  grpc::Status sweep_of(const std::string& id, v1::Sweep* out);
+  grpc::Status sweep_of(const std::string& id, const Caller& who, v1::Sweep* out);
+  static grpc::Status not_found_job(const std::string& id);
   std::optional<v1::Job> job_with_live_progress(const std::string& id);
+  // The stored job when `who` may see it (another user's job is NOT_FOUND, as an unknown one).
+  std::optional<StoredJob> visible_job(const std::string& id, const Caller& who);
 
   JobStore& store_;
   JobEventHub& hub_;

@@ -2,6 +2,7 @@
 // Case files: YAML or JSON text → sph.v1.CaseSpec (protobuf's JSON mapping) → validated →
 // the engine's SimulationConfig. Every rejection names the field's path, the value and why,
 // before anything runs (DESIGN.md). Used by sphctl's local run and by sphd.
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -10,6 +11,21 @@
 #include "sph/v1/case.pb.h"
 
 namespace sph::spec {
+
+// What one case file or one override may hold. A hostile or mistaken input (a file of aliases
+// that expands a billion times, a path of a million steps, a 300-million-element index) is
+// refused by these before it costs sphd or sphctl more than a few hundred MB or its stack.
+inline constexpr std::size_t kMaxCaseBytes = 8u << 20;         // text of a case file
+inline constexpr std::size_t kMaxCaseNodes = 1'000'000;        // values once aliases are expanded
+inline constexpr int kMaxCaseDepth = 64;                       // nesting of maps and lists
+inline constexpr std::size_t kMaxPathLength = 256;             // an override's path, characters
+inline constexpr std::size_t kMaxPathSteps = 16;               // its names and indices
+inline constexpr std::size_t kMaxOverrideBytes = 64u << 10;    // an override's value
+// An error repeats at most this much of a value or a path (then "... (N bytes)"), so that a
+// huge value cannot make the reply itself too large to send.
+inline constexpr std::size_t kMaxEchoedChars = 120;
+// `s` cut to `limit` bytes (at a UTF-8 boundary) with "... (N bytes)" after it, or `s` itself.
+std::string clamp_echo(std::string s, std::size_t limit);
 
 struct FieldError {
   std::string path;    // e.g. "fluid_blocks[0].box.max.y"
