@@ -53,6 +53,15 @@ if(SPH_BUILD_SPEC AND SPH_BUILD_SERVER)
                              SPH_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/sphd_work")
   add_dependencies(sph_sphd_hostile_tests sphd sphctl)
   gtest_discover_tests(sph_sphd_hostile_tests PROPERTIES LABELS integration TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+
+  # The Python client against a real daemon, with Debian's python3 (its grpcio, protobuf, h5py).
+  if(TARGET sph_python)
+    find_program(SPH_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+    add_test(NAME python.client COMMAND ${SPH_SYSTEM_PYTHON} -m unittest -v test_client
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python.client PROPERTIES LABELS integration TIMEOUT 300
+                         ENVIRONMENT "PYTHONPATH=${SPH_PYTHON_DIR};SPHD=$<TARGET_FILE:sphd>;SPH_CASES_DIR=${PROJECT_SOURCE_DIR}/cases;PYTHONDONTWRITEBYTECODE=1")
+  endif()
   add_test(NAME sphctl.remote COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sphctl_remote.sh
            $<TARGET_FILE:sphctl> $<TARGET_FILE:sphd> ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/sphctl_remote)
   set_tests_properties(sphctl.remote PROPERTIES LABELS integration TIMEOUT 600)

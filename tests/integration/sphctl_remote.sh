@@ -133,6 +133,7 @@ stop_daemon
 
 # 10. A daemon with a token refuses a client without it (exit 5) and serves one with it.
 echo "tok-$$" > "$work/token"
+chmod 600 "$work/token"   # tokens are passwords: sphd refuses a file others can read
 start_daemon --token-file "$work/token"
 set +e
 "$sphctl" list > /dev/null 2>&1; rc=$?

@@ -8,6 +8,7 @@
 #include <signal.h>
 
 #include <fstream>
+#include <map>
 #include <set>
 #include <random>
 
@@ -357,6 +358,70 @@ TEST(SphdHostile, ResultFilesOfARunningJobAreNotServed) {
   }
   EXPECT_EQ(stream->Finish().error_code(), grpc::StatusCode::FAILED_PRECONDITION);
   EXPECT_FALSE(fetch(*stub, j.id(), "job.log").empty());
+}
+
+// kill -9 while a sweep is being admitted: after the restart it is there whole or not at all.
+TEST(SphdHostile, KillNineDuringAdmissionLeavesAWholeSweepOrNone) {
+  DaemonProcess d(work_dir("kill9_admission"), {"--cpu-threads", "1", "--gpus", "0"});
+  std::mt19937 rng(7);
+  for (int round = 0; round < 4; ++round) {
+    auto stub = d.stub();
+    v1::SubmitSweepRequest req = one_axis("time.end_time", {});
+    for (int i = 0; i < 40; ++i) req.mutable_grid()->mutable_axes(0)->add_values(std::to_string(20 + i));
+    std::thread client([&] { (void)submit_sweep(*stub, req); });
+    std::this_thread::sleep_for(std::chrono::milliseconds(5 + rng() % 60));
+    d.kill9();
+    client.join();
+    d.start();
+    stub = d.stub();
+    grpc::ClientContext ctx;
+    v1::ListJobsRequest lreq;
+    lreq.set_limit(1000);
+    v1::ListJobsResponse all;
+    ASSERT_TRUE(stub->ListJobs(&ctx, lreq, &all).ok());
+    std::map<std::string, int> per_sweep;
+    for (const auto& j : all.jobs()) ++per_sweep[j.sweep_id()];
+    for (const auto& [id, n] : per_sweep) EXPECT_EQ(n, 40) << "sweep " << id << " after round " << round;
+  }
+}
+
+// kill -9 again and again while a job runs and checkpoints every 0.05 s (so some kills land in
+// a checkpoint's write): after each restart it goes on, and it completes; a watch open across
+// each kill ends (the stream breaks), and one after the last ends with the final event.
+TEST(SphdHostile, KillNineDuringCheckpointWritesLosesNothing) {
+  DaemonProcess d(work_dir("kill9_checkpoints"), {"--cpu-threads", "1", "--checkpoint-interval", "0.05"});
+  auto stub = d.stub();
+  const v1::Job j = submit(*stub, demo(0.4));
+  std::mt19937 rng(11);
+  for (int round = 0; round < 5; ++round) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300 + rng() % 400));
+    grpc::Status ws;
+    std::thread watcher([&] { watch(*stub, j.id(), 0, 0, &ws); });
+    std::this_thread::sleep_for(50ms);
+    d.kill9();
+    watcher.join();  // it ended: a broken stream, not a hang
+    d.start();
+    stub = d.stub();
+  }
+  const v1::Job done = wait_for(*stub, j.id(), [](const v1::Job& x) { return ended(x.state()); }, 300s);
+  EXPECT_EQ(done.state(), v1::COMPLETED);
+  EXPECT_NEAR(done.result().t_end(), 0.4, 1e-9);
+  grpc::Status st;
+  const auto events = watch(*stub, j.id(), 0, 0, &st);
+  ASSERT_TRUE(st.ok()) << st.error_message();
+  ASSERT_TRUE(!events.empty() && events.back().has_finished());
+}
+
+// Beyond loopback without a token the daemon does not start, unless told it may.
+TEST(SphdHostile, NonLoopbackWithoutTokenIsRefusedAtStart) {
+  const auto dir = work_dir("open_listen");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string cmd = std::string(SPHD_PATH) + " --listen 0.0.0.0:0 --data-dir " + (dir / "data").string() +
+                          " 2>" + (dir / "err").string();
+  const int rc = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  EXPECT_NE(slurp(dir / "err").find("insecure"), std::string::npos) << slurp(dir / "err");
 }
 
 // A server that names files outside the fetch folder: sphctl writes none of them.

@@ -1,0 +1,343 @@
+"""The sph.v1.Simulation service from Python: connect, submit, watch, fetch (docs/python.md).
+
+Every failure is one of the exceptions below, with the daemon's message; a bad case is a
+CaseError that lists each field, its value and why, as sphctl prints them.
+"""
+from __future__ import annotations
+
+import json
+import os
+import re
+import time
+from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Sequence, Union
+
+import grpc
+import yaml
+from google.protobuf import json_format
+
+from ._health import health_pb2, health_pb2_grpc
+from .v1 import case_pb2, service_pb2, service_pb2_grpc
+
+DEFAULT_SERVER = "127.0.0.1:50051"
+CaseLike = Union[str, os.PathLike, Mapping[str, Any], case_pb2.CaseSpec]
+
+
+class ServiceError(Exception):
+    """A call sphd refused or could not answer. `code` is the gRPC status code's name."""
+
+    def __init__(self, code: str, message: str):
+        super().__init__(message)
+        self.code = code
+        self.message = message
+
+
+class ConnectionError(ServiceError):  # noqa: A001 (the daemon's side of the builtin's meaning)
+    """sphd cannot be reached (not running, wrong address, TLS mismatch) or is shutting down."""
+
+
+class AuthError(ServiceError):
+    """The daemon needs a token, or the one given is not valid."""
+
+
+class NotFound(ServiceError):
+    """No such job, sweep or file (or one of another user's)."""
+
+
+class FieldViolation:
+    """One bad field of a case: its path, the value as written, and why."""
+
+    def __init__(self, path: str, value: str, reason: str):
+        self.path, self.value, self.reason = path, value, reason
+
+    def __repr__(self) -> str:
+        return f"FieldViolation({self.path!r}, {self.value!r}, {self.reason!r})"
+
+    def __str__(self) -> str:
+        return f"{self.path or 'case'}{' = ' + self.value if self.value else ''}: {self.reason}"
+
+
+class CaseError(ServiceError):
+    """The case is not valid; `violations` lists every bad field."""
+
+    def __init__(self, message: str, violations: List[FieldViolation]):
+        super().__init__("INVALID_ARGUMENT", message)
+        self.violations = violations
+
+
+# "  path = value: reason" or "  path: reason", one per line after the first (docs/api.md).
+_VIOLATION = re.compile(r"^\s+(?P<path>[^=:]*?)(?: = (?P<value>.*?))?: (?P<reason>.*)$")
+
+
+def _violations(message: str) -> List[FieldViolation]:
+    out = []
+    for line in message.splitlines()[1:]:
+        m = _VIOLATION.match(line)
+        if m:
+            out.append(FieldViolation(m["path"].strip(), m["value"] or "", m["reason"]))
+    return out
+
+
+def _error(e: grpc.RpcError, server: str) -> ServiceError:
+    code = e.code()
+    name = code.name if code is not None else "UNKNOWN"
+    message = e.details() or ""
+    if code == grpc.StatusCode.INVALID_ARGUMENT:
+        return CaseError(message, _violations(message))
+    if code == grpc.StatusCode.UNAUTHENTICATED:
+        return AuthError(name, message + " (give token=..., or set SPH_TOKEN)")
+    if code == grpc.StatusCode.NOT_FOUND:
+        return NotFound(name, message)
+    if code in (grpc.StatusCode.UNAVAILABLE, grpc.StatusCode.DEADLINE_EXCEEDED):
+        return ConnectionError(name, f"cannot reach sphd at {server}: {message}")
+    return ServiceError(name, message)
+
+
+_PATH = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(?:\.[A-Za-z_][A-Za-z0-9_]*|\[\d{1,6}\])*")
+
+
+def _set_path(root: Dict[str, Any], path: str, value: Any) -> None:
+    """Sets one field of a case dict by its path, as `sphctl --set` takes it: names with dots,
+    [i] for a list item (an existing one, or the next, which adds it)."""
+    if not _PATH.fullmatch(path):
+        why = "not a field path (names with dots, [i] for a list item)"
+        raise CaseError(f"the case is not valid\n  {path}: {why}", [FieldViolation(path, "", why)])
+    steps = re.findall(r"[A-Za-z_][A-Za-z0-9_]*|\[\d+\]", path)
+    cur: Any = root
+    for k, step in enumerate(steps):
+        last = k == len(steps) - 1
+        if step.startswith("["):
+            i = int(step[1:-1])
+            if not isinstance(cur, list) or i > len(cur):
+                n = len(cur) if isinstance(cur, list) else 0
+                why = f"{step}: the list has {n} items; an index may name one of them or the next ({n})"
+                raise CaseError(f"the case is not valid\n  {path}: {why}", [FieldViolation(path, "", why)])
+            if i == len(cur):
+                cur.append({})
+            if last:
+                cur[i] = value
+            else:
+                if cur[i] is None:
+                    cur[i] = [] if steps[k + 1].startswith("[") else {}
+                cur = cur[i]
+        else:
+            if not isinstance(cur, dict):
+                why = f"'{step}' is not inside a message"
+                raise CaseError(f"the case is not valid\n  {path}: {why}", [FieldViolation(path, "", why)])
+            if last:
+                cur[step] = value
+            else:
+                if cur.get(step) is None:
+                    cur[step] = [] if steps[k + 1].startswith("[") else {}
+                cur = cur[step]
+
+
+def load_case(case: CaseLike, overrides: Optional[Mapping[str, Any]] = None) -> case_pb2.CaseSpec:
+    """A case from a file (YAML or JSON), YAML text, a dict or a CaseSpec, with overrides
+    {path: value} applied (a str value is read as YAML, as `sphctl --set` reads it)."""
+    if isinstance(case, case_pb2.CaseSpec):
+        data: Dict[str, Any] = json_format.MessageToDict(case, preserving_proto_field_name=True)
+    elif isinstance(case, Mapping):
+        data = json.loads(json.dumps(case))  # a deep copy, and only JSON's types
+    else:
+        text = str(case)
+        if isinstance(case, os.PathLike) or (("\n" not in text) and os.path.exists(text)):
+            with open(case, encoding="utf-8") as f:
+                text = f.read()
+        elif "\n" not in text and ":" not in text:
+            raise FileNotFoundError(f"{text}: no such case file")
+        try:
+            data = yaml.safe_load(text)
+        except yaml.YAMLError as e:
+            raise CaseError(f"the case is not valid\n  case: not valid YAML or JSON: {e}",
+                            [FieldViolation("", "", f"not valid YAML or JSON: {e}")]) from None
+        if not isinstance(data, dict):
+            why = "a case must be a map of fields (YAML or a JSON object)"
+            raise CaseError(f"the case is not valid\n  case: {why}", [FieldViolation("", "", why)])
+    for path, value in (overrides or {}).items():
+        _set_path(data, path, yaml.safe_load(value) if isinstance(value, str) else value)
+    try:
+        return json_format.ParseDict(data, case_pb2.CaseSpec())
+    except json_format.ParseError as e:
+        raise CaseError(f"the case is not valid\n  case: {e}", [FieldViolation("", "", str(e))]) from None
+
+
+_DEVICES = {"auto": service_pb2.DEVICE_AUTO, "cpu": service_pb2.DEVICE_CPU, "cuda": service_pb2.DEVICE_CUDA}
+_ENDED = (service_pb2.COMPLETED, service_pb2.FAILED, service_pb2.CANCELLED)
+
+
+def _device(device: str) -> int:
+    if device not in _DEVICES:
+        raise ValueError(f"device: {device!r} is not one of auto, cpu, cuda")
+    return _DEVICES[device]
+
+
+def _plain_file_name(name: str) -> bool:
+    return bool(re.fullmatch(r"[A-Za-z0-9._-]{1,128}", name)) and name not in (".", "..")
+
+
+class Client:
+    """A connection to one sphd. Use connect(); close() (or a with block) ends it."""
+
+    def __init__(self, server: Optional[str] = None, token: Optional[str] = None, tls_ca: Optional[str] = None,
+                 tls: bool = False, timeout: float = 30.0):
+        self.server = server or os.environ.get("SPH_SERVER") or DEFAULT_SERVER
+        token = token if token is not None else os.environ.get("SPH_TOKEN") or None
+        if token is not None and (not token or any(c.isspace() for c in token)):
+            raise ValueError("token: must be a non-empty string without spaces")
+        self.timeout = timeout
+        self._metadata = (("authorization", f"Bearer {token}"),) if token else ()
+        if tls_ca is not None or tls:
+            roots = None
+            if tls_ca is not None:
+                try:
+                    with open(tls_ca, "rb") as f:
+                        roots = f.read()
+                except OSError as e:
+                    raise ValueError(f"tls_ca: cannot read {tls_ca}: {e.strerror}") from None
+                if b"-----BEGIN CERTIFICATE-----" not in roots:
+                    raise ValueError(f"tls_ca: {tls_ca} is not a PEM certificate")
+            self._channel = grpc.secure_channel(self.server, grpc.ssl_channel_credentials(root_certificates=roots))
+        else:
+            self._channel = grpc.insecure_channel(self.server)
+        self._stub = service_pb2_grpc.SimulationStub(self._channel)
+        self._health = health_pb2_grpc.HealthStub(self._channel)
+
+    def close(self) -> None:
+        self._channel.close()
+
+    def __enter__(self) -> "Client":
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        self.close()
+
+    def _call(self, method: Callable, request: Any, timeout: Optional[float] = None) -> Any:
+        try:
+            return method(request, metadata=self._metadata, timeout=timeout or self.timeout)
+        except grpc.RpcError as e:
+            raise _error(e, self.server) from None
+
+    def health(self, service: str = "") -> str:
+        """SERVING or NOT_SERVING (no token needed)."""
+        try:
+            r = self._health.Check(health_pb2.HealthCheckRequest(service=service), timeout=self.timeout)
+        except grpc.RpcError as e:
+            raise _error(e, self.server) from None
+        return health_pb2.HealthCheckResponse.ServingStatus.Name(r.status)
+
+    def submit(self, case: CaseLike, overrides: Optional[Mapping[str, Any]] = None, device: str = "auto",
+               priority: int = 0, label: str = "") -> service_pb2.Job:
+        """Validates and queues one case; returns the queued job (its id is job.id)."""
+        req = service_pb2.SubmitCaseRequest(spec=load_case(case, overrides), device=_device(device),
+                                            priority=priority, label=label)
+        return self._call(self._stub.SubmitCase, req)
+
+    def sweep(self, case: CaseLike, grid: Mapping[str, Sequence[Any]], device: str = "auto", priority: int = 0,
+              label: str = "", study_error: str = "") -> service_pb2.Sweep:
+        """One job per point of the product of `grid` {path: [values]}; returns the sweep."""
+        if not grid:
+            raise ValueError("grid: give at least one {path: [values]}")
+        axes = []
+        for path, values in grid.items():
+            if isinstance(values, (str, bytes)) or not isinstance(values, Iterable):
+                raise ValueError(f"grid[{path!r}]: give a list of values")
+            axes.append(service_pb2.SweepAxis(path=path, values=[v if isinstance(v, str) else json.dumps(v)
+                                                                  for v in values]))
+        req = service_pb2.SubmitSweepRequest(base=load_case(case), grid=service_pb2.SweepGrid(axes=axes),
+                                             device=_device(device), priority=priority, label=label,
+                                             study_error=study_error)
+        return self._call(self._stub.SubmitSweep, req)
+
+    def get(self, job_id: str) -> service_pb2.Job:
+        return self._call(self._stub.GetJob, service_pb2.GetJobRequest(id=job_id))
+
+    def get_sweep(self, sweep_id: str) -> service_pb2.Sweep:
+        return self._call(self._stub.GetSweep, service_pb2.GetSweepRequest(id=sweep_id))
+
+    def list(self, states: Sequence[str] = (), sweep: str = "", limit: int = 0) -> List[service_pb2.Job]:
+        """Jobs newest first; states by name ("running", "COMPLETED", ...)."""
+        codes = []
+        for s in states:
+            if s.upper() not in service_pb2.JobState.keys() or s.upper() == "JOB_STATE_UNSPECIFIED":
+                raise ValueError(f"states: {s!r} is not one of queued, running, completed, failed, cancelled")
+            codes.append(service_pb2.JobState.Value(s.upper()))
+        req = service_pb2.ListJobsRequest(states=codes, sweep_id=sweep, limit=limit)
+        return list(self._call(self._stub.ListJobs, req).jobs)
+
+    def cancel(self, job_id: str) -> service_pb2.Job:
+        return self._call(self._stub.CancelJob, service_pb2.CancelJobRequest(id=job_id))
+
+    def watch(self, job_id: str, on_progress: Optional[Callable[[service_pb2.ProgressEvent], None]] = None,
+              on_log: Optional[Callable[[service_pb2.LogEvent], None]] = None, reconnect_s: float = 60.0,
+              timeout: Optional[float] = None) -> service_pb2.Job:
+        """Follows a job to its end and returns it with its result. A daemon that restarts meanwhile
+        is watched again from the last event seen, for up to `reconnect_s` seconds of absence;
+        `timeout`: wall seconds in all (None: no limit)."""
+        after = 0
+        deadline = time.monotonic() + timeout if timeout else None
+        gone_since: Optional[float] = None
+        while True:
+            remaining = None if deadline is None else max(0.0, deadline - time.monotonic())
+            req = service_pb2.WatchJobRequest(id=job_id, after_sequence=after)
+            try:
+                for e in self._stub.WatchJob(req, metadata=self._metadata, timeout=remaining):
+                    gone_since = None
+                    after = max(after, e.sequence)
+                    kind = e.WhichOneof("event")
+                    if kind == "progress" and on_progress:
+                        on_progress(e.progress)
+                    elif kind == "log" and on_log:
+                        on_log(e.log)
+                    elif kind == "finished":
+                        return e.finished
+            except grpc.RpcError as e:
+                err = _error(e, self.server)
+                if not isinstance(err, ConnectionError) or e.code() == grpc.StatusCode.DEADLINE_EXCEEDED:
+                    raise err from None
+                gone_since = gone_since or time.monotonic()
+                if time.monotonic() - gone_since > reconnect_s:
+                    raise err from None
+                time.sleep(0.5)
+
+    def fetch(self, job_id: str, directory: Union[str, os.PathLike], files: Sequence[str] = ()) -> Dict[str, str]:
+        """Downloads a job's result files (all of Job.files, or those named) into `directory`;
+        returns {name: path}. A broken download resumes from its .part file."""
+        names = list(files) or list(self.get(job_id).files)
+        for n in names:
+            if not _plain_file_name(n):
+                raise ValueError(f"files: {n[:120]!r} is not a plain file name (letters, digits, '.', '_', '-')")
+        os.makedirs(directory, exist_ok=True)
+        out = {}
+        for name in names:
+            final = os.path.join(directory, name)
+            part = final + ".part"
+            offset = os.path.getsize(part) if os.path.exists(part) else 0
+            req = service_pb2.FetchFileRequest(job_id=job_id, name=name, offset=offset)
+            try:
+                with open(part, "ab") as f:
+                    for chunk in self._stub.FetchFile(req, metadata=self._metadata, timeout=3600):
+                        f.write(chunk.data)
+            except grpc.RpcError as e:
+                if e.code() == grpc.StatusCode.OUT_OF_RANGE:
+                    os.remove(part)
+                raise _error(e, self.server) from None
+            os.replace(part, final)
+            out[name] = final
+        return out
+
+    def run(self, case: CaseLike, directory: Union[str, os.PathLike], overrides: Optional[Mapping[str, Any]] = None,
+            **kw: Any) -> service_pb2.Job:
+        """submit, watch to the end, fetch into `directory`: the whole of `sphctl run`."""
+        on_progress = kw.pop("on_progress", None)
+        job = self.submit(case, overrides, **kw)
+        done = self.watch(job.id, on_progress=on_progress)
+        if done.files:
+            self.fetch(done.id, directory)
+        return done
+
+
+def connect(server: Optional[str] = None, token: Optional[str] = None, tls_ca: Optional[str] = None,
+            tls: bool = False, timeout: float = 30.0) -> Client:
+    """A client of the sphd at `server` (default: SPH_SERVER, else 127.0.0.1:50051), with a bearer
+    token (default: SPH_TOKEN) and TLS when `tls_ca` (PEM roots) or `tls` (the system's) is given."""
+    return Client(server, token, tls_ca, tls, timeout)
