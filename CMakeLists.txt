@@ -48,6 +48,8 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(nlohmann_json 3 REQUIRED)
 
+include(GNUInstallDirs)
+include(cmake/version.cmake)
 add_subdirectory(core)
 if(SPH_BUILD_SPEC)
   find_package(Protobuf REQUIRED)

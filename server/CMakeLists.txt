@@ -18,4 +18,19 @@ target_link_libraries(sph_server PUBLIC sph::service_proto sph::spec sph::core S
                       PRIVATE yaml-cpp)
 
 add_executable(sphd src/main.cpp)
-target_link_libraries(sphd PRIVATE sph::server gRPC::grpc++_reflection CLI11::CLI11)
+target_link_libraries(sphd PRIVATE sph::server sph::version gRPC::grpc++_reflection CLI11::CLI11)
+
+# Installed files: the daemon, its man page (help2man, where installed), the systemd unit and the
+# settings file as an example.
+install(TARGETS sphd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/deploy/sphd.service DESTINATION lib/systemd/system)
+install(FILES ${PROJECT_SOURCE_DIR}/deploy/sphd.yaml DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
+find_program(SPH_HELP2MAN help2man)
+if(SPH_HELP2MAN)
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/sphd.8
+                     COMMAND ${SPH_HELP2MAN} --no-info --section 8 --name "the SPH simulation daemon"
+                             --output ${CMAKE_CURRENT_BINARY_DIR}/sphd.8 $<TARGET_FILE:sphd>
+                     DEPENDS sphd)
+  add_custom_target(sphd_man ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/sphd.8)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sphd.8 DESTINATION ${CMAKE_INSTALL_MANDIR}/man8)
+endif()

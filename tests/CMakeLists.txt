@@ -54,6 +54,10 @@ if(SPH_BUILD_SPEC AND SPH_BUILD_SERVER)
   add_dependencies(sph_sphd_hostile_tests sphd sphctl)
   gtest_discover_tests(sph_sphd_hostile_tests PROPERTIES LABELS integration TIMEOUT 600 DISCOVERY_TIMEOUT 60)
 
+  add_test(NAME install.layout COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/install_layout.sh ${CMAKE_BINARY_DIR}
+           ${CMAKE_CURRENT_BINARY_DIR}/install_layout)
+  set_tests_properties(install.layout PROPERTIES LABELS integration)
+
   # The Python client against a real daemon, with Debian's python3 (its grpcio, protobuf, h5py).
   if(TARGET sph_python)
     find_program(SPH_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)

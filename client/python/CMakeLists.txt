@@ -33,3 +33,5 @@ foreach(f ${sources})
   list(APPEND copies ${SPH_PYTHON_DIR}/${f})
 endforeach()
 add_custom_target(sph_python ALL DEPENDS ${stubs} ${copies})
+# Where Debian's python3 finds packages of /usr (and /usr/local) without PYTHONPATH.
+install(DIRECTORY ${pkg} DESTINATION lib/python3/dist-packages PATTERN __pycache__ EXCLUDE)

@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "completion.hpp"
 #include "progress_display.hpp"
 #include "remote_options.hpp"
 #ifdef SPH_HAVE_GRPC_CLIENT
@@ -30,6 +31,7 @@
 #include "sph/io/summary_json.hpp"
 #include "sph/spec/case_file.hpp"
 #include "sph/spec/study.hpp"
+#include "sph/version.hpp"
 
 namespace {
 
@@ -37,12 +39,23 @@ std::atomic<bool> g_cancel{false};  // set by SIGINT/SIGTERM only; read by the r
 extern "C" void on_signal(int) { g_cancel.store(true); }
 
 sph::v1::CaseSpec load_with_overrides(const std::string& path, const std::vector<std::string>& sets) {
-  auto c = sph::spec::load_case_file(path);
+  sph::spec::CaseLocations where;
+  auto c = sph::spec::load_case_file(path, &where);
   for (const auto& s : sets) {
     const auto eq = s.find('=');
     if (eq == std::string::npos)
       throw sph::spec::CaseError({{s, "", "--set takes PATH=VALUE, e.g. particle_spacing=0.02"}});
     sph::spec::set_field(c, s.substr(0, eq), s.substr(eq + 1));
+    // An overridden field's value is not the one in the file: its errors name no line.
+    const std::string p = s.substr(0, eq);
+    for (auto it = where.lower_bound(p); it != where.end() && it->first.compare(0, p.size(), p) == 0;)
+      it = where.erase(it);
+  }
+  // Every problem at once, each at its line in the file (the daemon checks the same rules again).
+  auto errors = sph::spec::validate(c);
+  if (!errors.empty()) {
+    sph::spec::locate(errors, where);
+    throw sph::spec::CaseError(std::move(errors));
   }
   return c;
 }
@@ -52,7 +65,11 @@ void print_case_errors(const sph::spec::CaseError& e, const std::string& file, b
     nlohmann::json j;
     j["status"] = "invalid_case";
     j["file"] = file;
-    for (const auto& f : e.errors()) j["errors"].push_back({{"path", f.path}, {"value", f.value}, {"reason", f.reason}});
+    for (const auto& f : e.errors()) {
+      nlohmann::json x = {{"path", f.path}, {"value", f.value}, {"reason", f.reason}};
+      if (f.line > 0) x["line"] = f.line, x["column"] = f.column;
+      j["errors"].push_back(std::move(x));
+    }
     std::cout << j.dump(2) << "\n";
     return;
   }
@@ -113,6 +130,7 @@ int run_study_command(const std::string& case_path, const std::vector<std::strin
 
 int main(int argc, char** argv) {
   CLI::App app{"sphctl: run and manage SPH simulations"};
+  app.set_version_flag("--version", std::string("sphctl ") + sph::kVersion + " (commit " + sph::kCommit + ")");
   app.require_subcommand(1);
 
   std::string case_path, out_dir;
@@ -242,6 +260,9 @@ int main(int argc, char** argv) {
   fetch->add_option("--out,-o", out_dir, "Folder to write into (default: ./JOB)");
   fetch->add_option("--file", names, "Only this file (repeatable): frames.h5, frames.xdmf, summary.json, job.log");
   remote_flags(fetch);
+  std::string shell;
+  auto* completion = app.add_subcommand("completion", "Print a shell completion script (bash)");
+  completion->add_option("shell", shell, "The shell: bash")->required()->check(CLI::IsMember({"bash"}));
 
   try {
     app.parse(argc, argv);
@@ -250,6 +271,10 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (*completion) {
+      std::cout << sph::cli::bash_completion(app);
+      return 0;
+    }
     if (*val) {
       const auto c = load_with_overrides(case_path, sets);
       const auto cfg = sph::spec::to_config(c);

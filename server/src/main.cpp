@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "sph/engine/solver.hpp"
+#include "sph/version.hpp"
 #include "sph/server/daemon_config.hpp"
 #include "sph/server/job_events.hpp"
 #include "sph/server/job_store.hpp"
@@ -68,6 +69,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   CLI::App app{"sphd: the SPH simulation daemon"};
+  app.set_version_flag("--version", std::string("sphd ") + sph::kVersion + " (commit " + sph::kCommit + ")");
   app.add_option("--config,-c", config_file, "YAML settings file (docs/operations.md)");
   app.add_option("--listen", cfg.listen, "host:port to serve on (port 0: any free port)");
   app.add_option("--data-dir", cfg.data_dir, "Job database and result folders");
@@ -163,7 +165,9 @@ int main(int argc, char** argv) {
                                                      : " (in use, not an address, or tls_cert and tls_key are not a "
                                                        "matching certificate and key)"));
     scheduler.start();
+    // Health by the service's name too, as load balancers and Kubernetes probes ask for it.
     server->GetHealthCheckService()->SetServingStatus(true);
+    server->GetHealthCheckService()->SetServingStatus(sph::v1::Simulation::service_full_name(), true);
     log->info("serving on {} (port {}), data in {}, {} GPU(s), {} CPU thread(s) in slots of {}{}{}", cfg.listen, port,
               data.string(), gpus, cfg.cpu_threads, cfg.cpu_threads_per_job, cfg.access.open() ? "" : ", " + std::to_string(cfg.access.clients()) + " client token(s)",
               cfg.tls_cert.empty() ? "" : ", TLS");
@@ -178,6 +182,7 @@ int main(int argc, char** argv) {
     log->info("{}: stopping; running jobs checkpoint and stay queued",
               sig == SIGTERM ? "SIGTERM" : sig == SIGHUP ? "SIGHUP" : "SIGINT");
     server->GetHealthCheckService()->SetServingStatus(false);
+    server->GetHealthCheckService()->SetServingStatus(sph::v1::Simulation::service_full_name(), false);
     service.begin_shutdown();
     scheduler.shutdown();
     server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(2));

@@ -1,5 +1,7 @@
 #include "sph/spec/case_file.hpp"
 
+#include "yaml_check.hpp"
+
 #include <google/protobuf/util/json_util.h>
 #include <yaml-cpp/yaml.h>
 
@@ -80,18 +82,23 @@ json yaml_to_json(const YAML::Node& n, ExpansionBudget& budget, int depth = 0) {
   }
 }
 
-// YAML or JSON text to JSON, within the limits (parse errors name their line and column).
-json text_to_json(const std::string& text, const std::string& path_for_errors) {
+YAML::Node load_yaml(const std::string& text, const std::string& path_for_errors) {
   if (text.size() > kMaxCaseBytes)
     throw CaseError({{path_for_errors, "", "is " + std::to_string(text.size()) + " bytes; at most " +
                                                std::to_string(kMaxCaseBytes) + " are read"}});
-  YAML::Node root;
   try {
-    root = YAML::Load(text);
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw CaseError({{path_for_errors, "", "not valid YAML or JSON: line " + std::to_string(e.mark.line + 1) +
-                                               ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg}});
+    FieldError f{path_for_errors, "", "not valid YAML or JSON: " + e.msg};
+    f.line = e.mark.line + 1;
+    f.column = e.mark.column + 1;
+    throw CaseError({f});
   }
+}
+
+// YAML or JSON text to JSON, within the limits (parse errors name their line and column).
+json text_to_json(const std::string& text, const std::string& path_for_errors) {
+  const YAML::Node root = load_yaml(text, path_for_errors);
   ExpansionBudget budget;
   return yaml_to_json(root, budget);
 }
@@ -124,7 +131,8 @@ std::string num(double v) {
 }  // namespace
 
 std::string FieldError::to_string() const {
-  std::string s = path.empty() ? "case" : path;
+  std::string s = line > 0 ? "line " + std::to_string(line) + ", column " + std::to_string(column) + ": " : "";
+  s += path.empty() ? "case" : path;
   if (!value.empty()) s += " = " + value;
   return s + ": " + reason;
 }
@@ -161,13 +169,43 @@ static std::string join(const std::vector<FieldError>& e) {
 CaseError::CaseError(std::vector<FieldError> errors)
     : std::invalid_argument(join(clamped(errors))), errors_(clamped(std::move(errors))) {}
 
-v1::CaseSpec parse_case(const std::string& text) {
-  json root = text_to_json(text, "");
+v1::CaseSpec parse_case(const std::string& text, CaseLocations* where) {
+  const YAML::Node yaml = load_yaml(text, "");
+  ExpansionBudget budget;
+  const json root = yaml_to_json(yaml, budget);  // first: it bounds what the check below walks
   if (!root.is_object()) throw CaseError({{"", "", "a case must be a map of fields (YAML or a JSON object)"}});
-  return from_json(root);
+  std::vector<FieldError> errors;
+  CaseLocations places;
+  check_yaml(yaml, v1::CaseSpec::descriptor(), "", errors, places);
+  if (!errors.empty()) throw CaseError(std::move(errors));
+  try {
+    v1::CaseSpec c = from_json(root);
+    if (where) *where = std::move(places);
+    return c;
+  } catch (const CaseError& e) {
+    auto located = e.errors();
+    locate(located, places);
+    throw CaseError(std::move(located));
+  }
 }
 
-v1::CaseSpec load_case_file(const std::string& path) {
+void locate(std::vector<FieldError>& errors, const CaseLocations& where) {
+  for (auto& e : errors) {
+    if (e.line > 0) continue;
+    // "a.b[2].c" → "a.b[2].c", "a.b[2]", "a.b", "a": the first one written in the file.
+    for (std::string p = e.path; !p.empty();) {
+      if (const auto it = where.find(p); it != where.end()) {
+        e.line = it->second.first;
+        e.column = it->second.second;
+        break;
+      }
+      const auto cut = p.find_last_of(".[");
+      p = cut == std::string::npos ? "" : p.substr(0, cut);
+    }
+  }
+}
+
+v1::CaseSpec load_case_file(const std::string& path, CaseLocations* where) {
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
   if (!ec && size > kMaxCaseBytes)
@@ -177,7 +215,7 @@ v1::CaseSpec load_case_file(const std::string& path) {
   if (!in) throw CaseError({{"", path, "cannot open the case file"}});
   std::stringstream ss;
   ss << in.rdbuf();
-  return parse_case(ss.str());
+  return parse_case(ss.str(), where);
 }
 
 std::string to_json(const v1::CaseSpec& c) {

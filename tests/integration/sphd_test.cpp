@@ -426,6 +426,11 @@ TEST(Sphd, TokenRequiredWhenConfigured) {
   grpc::health::v1::HealthCheckResponse h;
   ASSERT_TRUE(health->Check(&ctx, grpc::health::v1::HealthCheckRequest(), &h).ok());
   EXPECT_EQ(h.status(), grpc::health::v1::HealthCheckResponse::SERVING);
+  grpc::ClientContext named;
+  grpc::health::v1::HealthCheckRequest by_name;
+  by_name.set_service("sph.v1.Simulation");
+  ASSERT_TRUE(health->Check(&named, by_name, &h).ok());
+  EXPECT_EQ(h.status(), grpc::health::v1::HealthCheckResponse::SERVING);
 }
 
 TEST(Sphd, RefusalsCarryTheirStatusCodes) {

@@ -474,3 +474,43 @@ TEST(CaseFileRun, SampleTimesAndFrameTimesDoNotLoseEachOther) {
   EXPECT_FALSE(s.errors.empty());
   std::filesystem::remove_all(out);
 }
+
+// Every structural problem of a file at once, each at its line and column, with the nearest
+// field name for a typo and the choices for a bad enum name.
+TEST(CaseFileErrors, EveryProblemAtOnceWithLineColumnAndSuggestion) {
+  const std::string text =
+      "name: t\n"
+      "dimensions: 2\n"
+      "particle_spacng: 0.02\n"
+      "fluid: { density: 1000, viscosity: { artifical: { alpha: 0.05 } } }\n"
+      "smoothing: { kernel: KERNEL_WENDLAND }\n"
+      "time: { end_time: 0.1, integrator: [a] }\n";
+  try {
+    (void)sph::spec::parse_case(text);
+    FAIL() << "accepted";
+  } catch (const sph::spec::CaseError& e) {
+    const auto& x = e.errors();
+    ASSERT_EQ(x.size(), 4u) << e.what();
+    EXPECT_EQ(x[0].path, "particle_spacng");
+    EXPECT_EQ(x[0].line, 3);
+    EXPECT_EQ(x[0].column, 1);
+    EXPECT_NE(x[0].reason.find("did you mean `particle_spacing`?"), std::string::npos);
+    EXPECT_EQ(x[1].path, "fluid.viscosity.artifical");
+    EXPECT_EQ(x[1].line, 4);
+    EXPECT_NE(x[1].reason.find("`artificial`"), std::string::npos);
+    EXPECT_EQ(x[2].path, "smoothing.kernel");
+    EXPECT_NE(x[2].reason.find("KERNEL_WENDLAND_C2"), std::string::npos);
+    EXPECT_EQ(x[3].path, "time.integrator");
+    EXPECT_EQ(x[3].line, 6);
+  }
+  // A rule's error on a field the file writes gets that field's place.
+  sph::spec::CaseLocations where;
+  const auto c = sph::spec::parse_case(std::string(kGood).replace(std::string(kGood).find("density: 1000"), 13,
+                                                                  "density: -1"),
+                                       &where);
+  auto errors = sph::spec::validate(c);
+  sph::spec::locate(errors, where);
+  ASSERT_TRUE(has_error(errors, "fluid.density"));
+  for (const auto& e : errors)
+    if (e.path == "fluid.density") EXPECT_EQ(e.line, 5) << e.to_string();
+}

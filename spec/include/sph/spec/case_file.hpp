@@ -3,6 +3,8 @@
 // the engine's SimulationConfig. Every rejection names the field's path, the value and why,
 // before anything runs (DESIGN.md). Used by sphctl's local run and by sphd.
 #include <cstddef>
+#include <map>
+#include <utility>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -31,8 +33,16 @@ struct FieldError {
   std::string path;    // e.g. "fluid_blocks[0].box.max.y"
   std::string value;   // as written, or "" when missing
   std::string reason;
+  int line = 0, column = 0;  // in the case file, from 1; 0: not from a file, or not found there
   std::string to_string() const;
 };
+
+// Where each field of a case file is written: path → (line, column), from 1.
+using CaseLocations = std::map<std::string, std::pair<int, int>>;
+
+// Gives each error without a place the place of its field in the file, or of the nearest
+// enclosing field that is written there (a missing field: the message that lacks it).
+void locate(std::vector<FieldError>& errors, const CaseLocations& where);
 
 // Thrown for any bad case: parse errors and validation errors alike.
 class CaseError : public std::invalid_argument {
@@ -44,9 +54,11 @@ class CaseError : public std::invalid_argument {
   std::vector<FieldError> errors_;
 };
 
-// Parses YAML or JSON text (JSON is YAML too; both go through protobuf's JSON parser).
-v1::CaseSpec parse_case(const std::string& text);
-v1::CaseSpec load_case_file(const std::string& path);
+// Parses YAML or JSON text (JSON is YAML too; both go through protobuf's JSON parser). Every
+// unknown field (with the nearest known name), bad enum name (with the choices) and wrong kind
+// of value is reported at once, each with its line and column. `where`: the place of every field.
+v1::CaseSpec parse_case(const std::string& text, CaseLocations* where = nullptr);
+v1::CaseSpec load_case_file(const std::string& path, CaseLocations* where = nullptr);
 
 // Sets one field by its path (proto or JSON names, dots between levels, [i] for list items) to a
 // YAML/JSON value, e.g. set_field(c, "particle_spacing", "0.02"). Throws CaseError.

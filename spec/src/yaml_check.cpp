@@ -1,0 +1,144 @@
+#include "yaml_check.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+
+namespace sph::spec {
+namespace {
+
+using google::protobuf::Descriptor;
+using google::protobuf::FieldDescriptor;
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) == std::tolower(static_cast<unsigned char>(b[j - 1]));
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (same ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// The field of `type` nearest to `key` by edits (at most a third of its length, at least 2).
+std::string nearest_field(const Descriptor* type, const std::string& key) {
+  std::string best;
+  std::size_t best_d = std::max<std::size_t>(2, key.size() / 3) + 1;
+  for (int i = 0; i < type->field_count(); ++i) {
+    const std::string& name = type->field(i)->name();
+    const std::size_t d = edit_distance(key, name);
+    if (d < best_d) best_d = d, best = name;
+  }
+  return best;
+}
+
+std::string known_fields(const Descriptor* type) {
+  std::string s;
+  for (int i = 0; i < type->field_count(); ++i) s += (i ? ", " : "") + type->field(i)->name();
+  return s;
+}
+
+std::string kind_of(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map: return "a map";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Scalar: return "a single value";
+    default: return "nothing";
+  }
+}
+
+struct Walker {
+  std::vector<FieldError>& errors;
+  CaseLocations& where;
+  int depth = 0;
+
+  void fail(const YAML::Node& n, const std::string& path, const std::string& value, const std::string& why) {
+    FieldError e{path, value, why};
+    e.line = n.Mark().line + 1;
+    e.column = n.Mark().column + 1;
+    errors.push_back(std::move(e));
+  }
+  void mark(const YAML::Node& n, const std::string& path) {
+    if (n.Mark().line >= 0) where.emplace(path, std::make_pair(n.Mark().line + 1, n.Mark().column + 1));
+  }
+
+  void message(const YAML::Node& n, const Descriptor* type, const std::string& path) {
+    if (++depth > kMaxCaseDepth) return;  // parse_case refuses it by its depth
+    if (!n.IsMap()) {
+      if (!n.IsNull()) fail(n, path, "", "expected a map of fields (" + type->name() + "), not " + kind_of(n));
+      --depth;
+      return;
+    }
+    for (const auto& kv : n) {
+      if (!kv.first.IsScalar()) continue;  // parse_case refuses it
+      const std::string key = kv.first.Scalar();
+      const FieldDescriptor* f = type->FindFieldByName(key);
+      if (!f) f = type->FindFieldByCamelcaseName(key);
+      const std::string p = path.empty() ? (f ? f->name() : key) : path + "." + (f ? f->name() : key);
+      if (!f) {
+        const std::string near = nearest_field(type, key);
+        fail(kv.first, p, "", near.empty() ? "unknown field; " + type->name() + " has: " + known_fields(type)
+                                            : "unknown field; did you mean `" + near + "`?");
+        continue;
+      }
+      mark(kv.first, p);
+      field(kv.second, f, p);
+    }
+    --depth;
+  }
+
+  void field(const YAML::Node& v, const FieldDescriptor* f, const std::string& path) {
+    if (v.IsNull()) return;
+    if (f->is_map()) {
+      if (!v.IsMap()) return fail(v, path, "", "expected a map, not " + kind_of(v));
+      for (const auto& kv : v) single(kv.second, f->message_type()->map_value(), path + "." + kv.first.Scalar());
+      return;
+    }
+    if (f->is_repeated()) {
+      if (!v.IsSequence()) return fail(v, path, "", "expected a list, not " + kind_of(v));
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        const std::string p = path + "[" + std::to_string(i) + "]";
+        mark(v[i], p);
+        single(v[i], f, p);
+      }
+      return;
+    }
+    single(v, f, path);
+  }
+
+  // One value of field f (an item, for a list).
+  void single(const YAML::Node& v, const FieldDescriptor* f, const std::string& path) {
+    if (f->cpp_type() == FieldDescriptor::CPPTYPE_MESSAGE) return message(v, f->message_type(), path);
+    if (!v.IsScalar()) return fail(v, path, "", std::string("expected a single value (") + f->cpp_type_name() + "), not " + kind_of(v));
+    const std::string& s = v.Scalar();
+    if (f->cpp_type() == FieldDescriptor::CPPTYPE_ENUM) {
+      const auto* e = f->enum_type();
+      char* end = nullptr;
+      const long number = std::strtol(s.c_str(), &end, 10);
+      const bool by_number = !s.empty() && end && *end == '\0';
+      if ((by_number && e->FindValueByNumber(int(number))) || (!by_number && e->FindValueByName(s))) return;
+      std::string names;
+      for (int i = 0; i < e->value_count(); ++i) names += (i ? ", " : "") + e->value(i)->name();
+      return fail(v, path, s, "is not one of " + names);
+    }
+    if (f->cpp_type() == FieldDescriptor::CPPTYPE_BOOL && s != "true" && s != "false" && s != "True" && s != "False" &&
+        s != "TRUE" && s != "FALSE")
+      return fail(v, path, s, "expected true or false");
+  }
+};
+
+}  // namespace
+
+void check_yaml(const YAML::Node& node, const Descriptor* type, const std::string& path, std::vector<FieldError>& errors,
+                CaseLocations& where) {
+  Walker w{errors, where};
+  w.message(node, type, path);
+}
+
+}  // namespace sph::spec

@@ -1,0 +1,21 @@
+#pragma once
+// A case file's YAML tree checked against the CaseSpec message before protobuf parses it, so that
+// every unknown field, bad enum name and wrong kind of value is reported at once, each with its
+// line and column (protobuf's JSON parser stops at the first). Unknown names get the nearest
+// known one as a suggestion; bad enum names get the list of choices.
+#include <yaml-cpp/yaml.h>
+
+#include <google/protobuf/descriptor.h>
+
+#include <vector>
+
+#include "sph/spec/case_file.hpp"
+
+namespace sph::spec {
+
+// Checks `node` as a `type`; appends every problem to `errors` and the place of every field it
+// visits to `where` (path → line, column).
+void check_yaml(const YAML::Node& node, const google::protobuf::Descriptor* type, const std::string& path,
+                std::vector<FieldError>& errors, CaseLocations& where);
+
+}  // namespace sph::spec
