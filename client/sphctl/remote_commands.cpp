@@ -174,6 +174,7 @@ grpc::Status follow(v1::Simulation::Stub& stub, const RemoteOptions& r, const st
   ProgressDisplay display(r.json ? stderr : stdout, r.plain);
   std::int64_t after = 0;
   std::int64_t frame_particles = 0;
+  v1::JobState shown_state = v1::JOB_STATE_UNSPECIFIED;
   auto lost_since = std::chrono::steady_clock::now();
   bool lost = false;
   for (;;) {
@@ -189,7 +190,14 @@ grpc::Status follow(v1::Simulation::Stub& stub, const RemoteOptions& r, const st
     while (stream->Read(&e)) {
       if (lost) display.on_log("sphctl: reconnected; going on from event " + std::to_string(after));
       lost = false;
-      if (!e.has_frame()) after = e.sequence();
+      if (!e.has_status()) after = std::max(after, e.sequence());
+      if (e.has_status()) {
+        // Said once per state: a queued job's heartbeats would otherwise repeat it.
+        if (e.status().state() != shown_state && e.status().state() == v1::QUEUED)
+          display.on_log("job " + id + ": queued, waiting for a free GPU or CPU slot");
+        shown_state = e.status().state();
+        continue;
+      }
       if (e.has_frame()) {
         frame_particles += e.frame().pressure_size();
         if (e.frame().last()) {

@@ -5,9 +5,10 @@
 
 namespace sph::server {
 
-// events.pb: records of a 4-byte little-endian length and a serialized JobEvent. Frames are
-// recorded by their sequence number alone (no particles), so numbering survives a restart. A
-// record cut short by a kill is dropped on load.
+// events.pb: records of a 4-byte little-endian length and a serialized JobEvent. A frame is
+// recorded as its marker (number, index and time, no particles), which every watcher is sent,
+// so numbering is contiguous and survives a restart. A record cut short by a kill is dropped
+// on load.
 JobEventLog::JobEventLog(std::filesystem::path file) : file_(std::move(file)) {
   std::filesystem::create_directories(file_.parent_path());
   std::int64_t good_bytes = 0;
@@ -24,10 +25,7 @@ JobEventLog::JobEventLog(std::filesystem::path file) : file_(std::move(file)) {
       if (!e.ParseFromString(buf)) break;
       good_bytes += 4 + n;
       next_sequence_ = std::max(next_sequence_, e.sequence() + 1);
-      if (e.has_frame()) {
-        frames_ = std::max(frames_, e.frame().frame() + 1);
-        continue;
-      }
+      if (e.has_frame()) frames_ = std::max(frames_, e.frame().frame() + 1);
       if (e.has_finished()) finished_ = true;
       events_.push_back(std::move(e));
     }
@@ -91,8 +89,11 @@ void JobEventLog::publish_frame(const Frame& f) {
   marker.mutable_frame()->set_frame(index);
   marker.mutable_frame()->set_time(f.time);
   persist(marker);
+  events_.push_back(std::move(marker));  // every watcher learns of the frame, and numbers stay contiguous
   if (frame_watchers_ == 0) {
     frame_.reset();
+    lock.unlock();
+    cv_.notify_all();
     return;
   }
   lock.unlock();

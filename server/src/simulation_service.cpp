@@ -377,9 +377,10 @@ Status SimulationService::WatchJob(grpc::ServerContext* ctx, const v1::WatchJobR
   if (auto s = admit(ctx, who); !s.ok()) return s;
   const auto stored = visible_job(req->id(), who);
   if (!stored) return not_found_job(req->id());
-  if (req->after_sequence() < 0 || req->frame_particle_budget() < 0 || !(req->frame_min_interval_s() >= 0))
+  if (req->after_sequence() < 0 || req->frame_particle_budget() < 0 || !(req->frame_min_interval_s() >= 0) ||
+      !(req->heartbeat_s() >= 0 && req->heartbeat_s() <= 3600))
     return Status(StatusCode::INVALID_ARGUMENT,
-                  "after_sequence, frame_particle_budget and frame_min_interval_s must be ≥ 0");
+                  "after_sequence, frame_particle_budget and frame_min_interval_s must be ≥ 0, heartbeat_s in [0, 3600]");
   // An ended job whose folder is gone (removed, as docs/operations.md allows) has no log to read:
   // its final event comes from the store.
   if (ended(stored->job.state()) && !std::filesystem::exists(settings_.jobs_dir / req->id() / "events.pb")) {
@@ -403,6 +404,18 @@ Status SimulationService::WatchJob(grpc::ServerContext* ctx, const v1::WatchJobR
   std::int64_t after = req->after_sequence(), frame_after = req->after_sequence();
   const auto budget = std::size_t(req->frame_particle_budget());
   auto last_frame = std::chrono::steady_clock::now() - std::chrono::hours(1);
+  const auto heartbeat = std::chrono::duration<double>(req->heartbeat_s() > 0 ? req->heartbeat_s() : 5.0);
+  auto last_write = std::chrono::steady_clock::now();
+  // The job as it stands, at once (a queued job is otherwise silent until it runs), then as a
+  // heartbeat whenever nothing else has been written for `heartbeat`.
+  auto send_status = [&] {
+    v1::JobEvent e;
+    e.set_sequence(after);
+    *e.mutable_status() = job_with_live_progress(req->id()).value_or(stored->job);
+    last_write = std::chrono::steady_clock::now();
+    return writer->Write(e);
+  };
+  if (!send_status()) return Status(StatusCode::CANCELLED, "the watcher went away");
   for (;;) {
     if (ctx->IsCancelled()) return Status(StatusCode::CANCELLED, "the watcher went away");
     if (shutting_down_)
@@ -412,9 +425,12 @@ Status SimulationService::WatchJob(grpc::ServerContext* ctx, const v1::WatchJobR
     for (auto& e : batch.events) {
       const bool last = e.has_finished();
       if (!writer->Write(e)) return Status(StatusCode::CANCELLED, "the watcher went away");
+      last_write = std::chrono::steady_clock::now();
       after = e.sequence();
       if (last) return Status::OK;
     }
+    if (batch.events.empty() && std::chrono::steady_clock::now() - last_write >= heartbeat && !send_status())
+      return Status(StatusCode::CANCELLED, "the watcher went away");
     if (batch.finished && batch.events.empty()) return Status::OK;  // resumed after the final event
     if (batch.frame) {
       frame_after = batch.frame->sequence;

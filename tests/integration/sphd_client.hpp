@@ -71,19 +71,23 @@ v1::Job wait_for(v1::Simulation::Stub& stub, const std::string& id, Pred pred, s
   return j;
 }
 
-// Every event of a watch from `after` on, to the final one (or the stream's end).
+// Every numbered event of a watch from `after` on, to the final one (or the stream's end); the
+// status events (the job as it stands, and heartbeats) too with `with_status`.
 inline std::vector<v1::JobEvent> watch(v1::Simulation::Stub& stub, const std::string& id, std::int64_t after = 0,
-                                long frame_budget = 0, grpc::Status* status = nullptr) {
+                                long frame_budget = 0, grpc::Status* status = nullptr, bool with_status = false,
+                                double heartbeat_s = 0) {
   grpc::ClientContext ctx;
   ctx.set_deadline(std::chrono::system_clock::now() + 180s);
   v1::WatchJobRequest req;
   req.set_id(id);
   req.set_after_sequence(after);
   req.set_frame_particle_budget(frame_budget);
+  req.set_heartbeat_s(heartbeat_s);
   auto stream = stub.WatchJob(&ctx, req);
   std::vector<v1::JobEvent> out;
   v1::JobEvent e;
-  while (stream->Read(&e)) out.push_back(e);
+  while (stream->Read(&e))
+    if (with_status || !e.has_status()) out.push_back(e);
   const auto s = stream->Finish();
   if (status) *status = s;
   return out;

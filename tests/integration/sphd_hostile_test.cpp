@@ -360,6 +360,48 @@ TEST(SphdHostile, ResultFilesOfARunningJobAreNotServed) {
   EXPECT_FALSE(fetch(*stub, j.id(), "job.log").empty());
 }
 
+// A watch of a queued job says so at once, then beats while the job waits; its numbered events
+// run 1, 2, 3, ... without a gap (no frames asked).
+TEST(SphdHostile, AWatchOfAQueuedJobGetsItsStateAtOnceAndHeartbeats) {
+  DaemonProcess d(work_dir("heartbeat"), {"--cpu-threads", "1", "--progress-interval", "0.05"});
+  auto stub = d.stub();
+  const v1::Job blocker = submit(*stub, demo(20));
+  const v1::Job waiting = submit(*stub, demo(0.05));
+  wait_for(*stub, blocker.id(), [](const v1::Job& j) { return j.state() == v1::RUNNING; });
+  grpc::ClientContext ctx;
+  ctx.set_deadline(std::chrono::system_clock::now() + 3s);
+  v1::WatchJobRequest req;
+  req.set_id(waiting.id());
+  req.set_heartbeat_s(0.3);
+  auto stream = stub->WatchJob(&ctx, req);
+  std::vector<v1::JobEvent> got;
+  v1::JobEvent e;
+  while (stream->Read(&e)) got.push_back(e);
+  ASSERT_GE(got.size(), 5u) << "the state at once, then a beat every 0.3 s for 3 s";
+  for (const auto& x : got) {
+    ASSERT_TRUE(x.has_status());
+    EXPECT_EQ(x.status().state(), v1::QUEUED);
+  }
+  // Cancel the blocker; the waiting job runs; its events are numbered without a gap.
+  {
+    grpc::ClientContext c;
+    v1::CancelJobRequest creq;
+    creq.set_id(blocker.id());
+    v1::Job ignored;
+    ASSERT_TRUE(stub->CancelJob(&c, creq, &ignored).ok());
+  }
+  grpc::Status st;
+  const auto events = watch(*stub, waiting.id(), 0, 0, &st);
+  ASSERT_TRUE(st.ok()) << st.error_message();
+  std::int64_t expect = 1;
+  bool gap_ok = true;
+  for (const auto& x : events) gap_ok = gap_ok && x.sequence() == expect++;
+  EXPECT_TRUE(gap_ok) << "numbers from 1 without a gap, frame markers included";
+  int markers = 0;
+  for (const auto& x : events) markers += x.has_frame() && x.frame().total() == 0;
+  EXPECT_EQ(markers, 2) << "frames at 0 and 0.05 s";
+}
+
 // kill -9 while a sweep is being admitted: after the restart it is there whole or not at all.
 TEST(SphdHostile, KillNineDuringAdmissionLeavesAWholeSweepOrNone) {
   DaemonProcess d(work_dir("kill9_admission"), {"--cpu-threads", "1", "--gpus", "0"});

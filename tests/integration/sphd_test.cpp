@@ -60,7 +60,7 @@ TEST(Sphd, SubmitWatchToTheEndResumeAndFetch) {
   // A watcher that reconnects after event k gets exactly the events after k.
   std::vector<const v1::JobEvent*> plain;
   for (const auto& e : events)
-    if (!e.has_frame()) plain.push_back(&e);
+    if (!e.has_frame() || e.frame().total() == 0) plain.push_back(&e);  // frame markers, not particle chunks
   const std::size_t k = plain.size() / 2;
   const auto resumed = watch(*stub, job.id(), plain[k]->sequence());
   ASSERT_EQ(resumed.size(), plain.size() - k - 1);

@@ -53,15 +53,18 @@ TEST(JobEventLog, ReopenedLogKeepsEventsAndNumbering) {
   {
     JobEventLog log(file);
     log.append(log_event("before"));
-    log.publish_frame(small_frame(0.1));  // nobody watches: only its number is kept
+    log.publish_frame(small_frame(0.1));  // nobody watches: only its marker is kept
     log.append(log_event("after"));
   }
   JobEventLog log(file);
   EXPECT_EQ(log.last_sequence(), 3);
   EXPECT_EQ(log.append(log_event("restarted")), 4);
   const auto b = log.wait_after(0, 0, std::chrono::milliseconds(0));
-  ASSERT_EQ(b.events.size(), 3u);
-  EXPECT_EQ(b.events[2].log().text(), "restarted");
+  ASSERT_EQ(b.events.size(), 4u) << "the frame's marker is an event like the others";
+  EXPECT_EQ(b.events[1].frame().frame(), 0);
+  EXPECT_EQ(b.events[1].frame().time(), 0.1);
+  EXPECT_EQ(b.events[1].frame().total(), 0) << "a marker holds no particles";
+  EXPECT_EQ(b.events[3].log().text(), "restarted");
   EXPECT_FALSE(b.frame);
 }
 

@@ -1,9 +1,10 @@
 #pragma once
-// A job's event stream (WatchJob): progress, log lines and the final result, each with a
-// sequence number that increases by one per event, kept whole and appended to the job's
-// events.pb so a watcher can resume from any number, even after the daemon restarted. Frames
-// are different: only the newest is held (in memory, whole), and each watcher takes from it at
-// its own pace, so a slow or gone watcher loses frames and never slows the run.
+// A job's event stream (WatchJob): progress, log lines, frame markers and the final result, each
+// with a sequence number that increases by one per event, kept whole and appended to the job's
+// events.pb so a watcher can resume from any number, even after the daemon restarted. A frame's
+// particles are different: only the newest frame is held (in memory, whole), and each watcher
+// that asks for particles takes from it at its own pace, so a slow or gone watcher loses frames
+// and never slows the run.
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
