@@ -28,6 +28,14 @@ if(SPH_BUILD_SPEC)
            $<TARGET_FILE:sphctl> ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/sphctl_run)
   set_tests_properties(sphctl.local_run PROPERTIES LABELS integration ENVIRONMENT OMP_NUM_THREADS=1)
   add_subdirectory(validation)
+  # The committed case schema is this build's, and every shipped case validates against it.
+  add_test(NAME schema.up_to_date COMMAND ${CMAKE_COMMAND} -E compare_files ${SPH_CASE_SCHEMA}
+           ${PROJECT_SOURCE_DIR}/spec/schema/case.schema.json)
+  set_tests_properties(schema.up_to_date PROPERTIES LABELS unit)
+  file(GLOB shipped_cases ${PROJECT_SOURCE_DIR}/cases/*.yaml ${PROJECT_SOURCE_DIR}/cases/*/*.yaml)
+  add_test(NAME schema.shipped_cases COMMAND ${SPH_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/spec/schema/check_cases.py
+           ${PROJECT_SOURCE_DIR}/spec/schema/case.schema.json ${shipped_cases})
+  set_tests_properties(schema.shipped_cases PROPERTIES LABELS unit)
 endif()
 if(SPH_BUILD_SPEC AND SPH_BUILD_SERVER)
   # sphd as a client meets it: each test starts a real daemon on 127.0.0.1 (integration/).

@@ -11,7 +11,7 @@ cmake --install "$build" --prefix "$work/usr" > "$work/install.log"
 for f in bin/sphctl bin/sphd share/man/man1/sphctl.1 share/man/man8/sphd.8 \
          share/bash-completion/completions/sphctl lib/systemd/system/sphd.service \
          share/doc/sph/examples/sphd.yaml lib/python3/dist-packages/sph/__init__.py \
-         lib/python3/dist-packages/sph/v1/service_pb2_grpc.py; do
+         lib/python3/dist-packages/sph/v1/service_pb2_grpc.py share/sph/case.schema.json; do
   [ -e "$work/usr/$f" ] || fail "$f is not installed"
 done
 "$work/usr/bin/sphctl" --version | grep -q '^sphctl [0-9.]* (commit ' || fail "sphctl --version"
