@@ -46,6 +46,9 @@ target_include_directories(sph_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(sph_core PUBLIC cxx_std_20)
+# The version and commit frames.h5 records: only the driver includes them (the solvers' flags stay
+# as they are, so a new commit rebuilds one file).
+set_source_files_properties(src/engine/run.cpp PROPERTIES INCLUDE_DIRECTORIES ${CMAKE_BINARY_DIR}/version)
 target_link_libraries(sph_core
   PUBLIC OpenMP::OpenMP_CXX
   PRIVATE ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json)

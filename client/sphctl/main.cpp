@@ -348,6 +348,7 @@ int main(int argc, char** argv) {
     opt.checkpoint_interval_s = checkpoint_every;
     opt.resume = resume;
     opt.device = device_choice;
+    opt.case_json = sph::spec::to_json(spec);
     const sph::RunSummary s = sph::run_case(cfg, opt, &display);
     display.finish();
     if (json) {

@@ -499,7 +499,7 @@ int remote_regime_map(const RemoteOptions& r, const std::string& sweep_id, std::
   spec::write_regime_map_csv(points, axes, csv);
   spec::write_regime_map_svg(points, axes, "Flow-pattern map, sweep " + sweep_id, svg);
   if (r.json) {
-    std::cout << "{\"csv\": " << std::quoted(csv) << ", \"svg\": " << std::quoted(svg) << "}\n";
+    std::cout << nlohmann::json{{"csv", csv}, {"svg", svg}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
   }
   std::printf("%-12s %12s %12s  %-10s %s\n", "JOB", "x", "y", "STATE", "REGIME");

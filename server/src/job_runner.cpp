@@ -140,6 +140,7 @@ JobOutcome run_job(const StoredJob& job, const JobPlacement& where, const Runner
     opt.resume = true;  // a job that ran before (daemon stopped or killed) goes on from its checkpoint
     opt.cancel = &control.stop;
     opt.max_wall_s = settings.max_run_time_s;
+    opt.case_json = spec::to_json(job.spec);
     std::ostringstream where_text;
     where_text << "running on " << (where.device == DeviceChoice::kCuda ? "GPU " + std::to_string(where.cuda_device) : "the CPU")
                << " with " << where.threads << " thread" << (where.threads == 1 ? "" : "s");

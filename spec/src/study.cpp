@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "sph/spec/case_file.hpp"
@@ -34,11 +35,13 @@ StudyResult run_study(const v1::CaseSpec& base, const StudyOptions& opt, RunObse
   if (opt.error.empty()) throw CaseError({{"--error", "", "name the summary error to compare, e.g. velocity_rel_l2"}});
   // Every point is validated before the first one runs: a bad value is refused up front.
   std::vector<SimulationConfig> cfgs;
+  std::vector<std::string> texts;  // each point's case, for its frames.h5
   StudyResult r;
   for (const auto& v : opt.values) {
     v1::CaseSpec c = base;
     set_field(c, opt.parameter, v);
     cfgs.push_back(to_config(c));
+    texts.push_back(to_json(c));
     StudyPoint p;
     p.value = v;
     try {
@@ -56,6 +59,7 @@ StudyResult run_study(const v1::CaseSpec& base, const StudyOptions& opt, RunObse
   for (std::size_t k = 0; k < cfgs.size(); ++k) {
     RunOptions ro = opt.run;
     ro.out_dir = opt.out_dir + "/point_" + std::to_string(k);
+    ro.case_json = texts[k];
     if (obs) obs->on_log(opt.parameter + " = " + opt.values[k] + " (" + std::to_string(k + 1) + " of " +
                          std::to_string(cfgs.size()) + ")");
     r.points[k].summary = run_case(cfgs[k], ro, obs);
@@ -93,8 +97,15 @@ void write_study_csv(const StudyResult& r, const StudyOptions& opt, const std::s
                   p.summary.particles, p.summary.steps, p.summary.wall_s, p.summary.particle_steps_per_s, p.error);
     f << line;
   }
-  f << "# observed order (d log error / d log " << opt.parameter << "): " << r.order << "\n";
-  f << "# d log error / d log wall time: " << r.error_per_wall_slope << "\n";
+  // Rows only, so pandas and spreadsheets read it without options; the fitted slopes go to
+  // study.json beside it.
+  nlohmann::json j = {{"parameter", opt.parameter},
+                      {"error", opt.error},
+                      {"observed_order", r.order},
+                      {"error_per_wall_slope", r.error_per_wall_slope},
+                      {"csv", "study.csv"},
+                      {"svg", "study.svg"}};
+  std::ofstream(std::filesystem::path(path).parent_path() / "study.json") << j.dump(2) << "\n";
 }
 
 namespace {
@@ -140,6 +151,17 @@ void write_study_svg(const StudyResult& r, const StudyOptions& opt, const std::s
     << "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   s << "<text x=\"" << W / 2 << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">" << case_name << ": "
     << opt.error << " against wall time (observed order " << fmt(r.order) << ")</text>\n";
+  // Ticks at 2..9 × 10^d between the decades, so a reader can place a point within one.
+  for (double d = xa; d < xb - 1e-9; d += 1)
+    for (int m = 2; m <= 9; ++m) {
+      const double x = X(m * std::pow(10, d));
+      s << "<line x1=\"" << x << "\" y1=\"" << H - B << "\" x2=\"" << x << "\" y2=\"" << H - B - 5 << "\" stroke=\"black\"/>\n";
+    }
+  for (double d = ya; d < yb - 1e-9; d += 1)
+    for (int m = 2; m <= 9; ++m) {
+      const double y = Y(m * std::pow(10, d));
+      s << "<line x1=\"" << L << "\" y1=\"" << y << "\" x2=\"" << L + 5 << "\" y2=\"" << y << "\" stroke=\"black\"/>\n";
+    }
   for (double d = xa; d <= xb + 1e-9; d += 1) {
     const double x = X(std::pow(10, d));
     s << "<line x1=\"" << x << "\" y1=\"" << T << "\" x2=\"" << x << "\" y2=\"" << H - B
@@ -162,8 +184,11 @@ void write_study_svg(const StudyResult& r, const StudyOptions& opt, const std::s
   s << "<polyline points=\"" << poly << "\" fill=\"none\" stroke=\"#1f77b4\" stroke-width=\"1.5\"/>\n";
   for (const auto* p : pts) {
     const double x = X(p->summary.wall_s), y = Y(p->error);
-    s << "<circle cx=\"" << x << "\" cy=\"" << y << "\" r=\"4\" fill=\"#1f77b4\"/>\n<text x=\"" << x + 7 << "\" y=\""
-      << y - 7 << "\">" << opt.parameter << " " << p->value << "</text>\n";
+    // The label stays inside the picture: to the left of a point near the right edge.
+    const bool left = x > W - R - 160;
+    s << "<circle cx=\"" << x << "\" cy=\"" << y << "\" r=\"4\" fill=\"#1f77b4\"/>\n<text x=\"" << (left ? x - 7 : x + 7)
+      << "\" y=\"" << std::max(T + 12, y - 7) << "\" text-anchor=\"" << (left ? "end" : "start") << "\">" << opt.parameter
+      << " " << p->value << "</text>\n";
   }
   s << "</svg>\n";
   std::ofstream(path) << s.str();

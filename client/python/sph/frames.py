@@ -11,7 +11,7 @@ import numpy as np
 @dataclasses.dataclass
 class Frame:
     """One output frame. Rows are particles, in the initial scene's order (docs/paraview.md)."""
-    index: int                      # k of /Step#k
+    index: int                      # k of /Step#k (zero-padded in the file)
     time: float                     # s
     position: np.ndarray            # N x 3, m (z = 0 in 2D)
     velocity: np.ndarray            # N x 3, m/s

@@ -1,4 +1,5 @@
 #include "sph/engine/run.hpp"
+#include "sph/version.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -159,6 +160,7 @@ RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObser
     std::filesystem::create_directories(opt.out_dir);
     writer = resumed_from ? std::make_unique<FrameWriter>(opt.out_dir, *resumed_from)
                           : std::make_unique<FrameWriter>(opt.out_dir);
+    writer->describe(opt.case_json, std::string("sph ") + kVersion + " (commit " + kCommit + ")");
     s.frames_h5 = writer->h5_path();
     s.frames_xdmf = writer->xdmf_path();
   }

@@ -4,6 +4,7 @@
 
 #include "hdf5_types.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <numeric>
@@ -16,13 +17,30 @@ void check(herr_t e, const char* what) {
   if (e < 0) throw std::runtime_error(std::string("HDF5: ") + what);
 }
 
+// A text attribute of an object (a group, a dataset, the file's root), replaced if there.
+void write_text_attribute(hid_t object, const char* name, const std::string& text) {
+  if (H5Aexists(object, name) > 0) H5Adelete(object, name);
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, std::max<std::size_t>(1, text.size()));
+  H5Tset_strpad(type, H5T_STR_NULLPAD);
+  const hid_t sp = H5Screate(H5S_SCALAR);
+  const hid_t at = H5Acreate2(object, name, type, sp, H5P_DEFAULT, H5P_DEFAULT);
+  check(H5Awrite(at, type, text.empty() ? " " : text.data()), name);
+  H5Aclose(at);
+  H5Sclose(sp);
+  H5Tclose(type);
+}
+
+// Each dataset says its unit (attribute "unit"; "1" for a number without one).
 template <class T>
-void write_dataset(hid_t group, const char* name, const std::vector<T>& v, hsize_t rows, hsize_t cols) {
+void write_dataset(hid_t group, const char* name, const std::vector<T>& v, hsize_t rows, hsize_t cols,
+                   const char* unit) {
   hsize_t dims[2] = {rows, cols};
   const hid_t space = H5Screate_simple(cols > 1 ? 2 : 1, dims, nullptr);
   const hid_t ds = H5Dcreate2(group, name, h5::native<T>(), space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (ds < 0) throw std::runtime_error(std::string("HDF5: cannot create ") + name);
   check(H5Dwrite(ds, h5::native<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), name);
+  write_text_attribute(ds, "unit", unit);
   H5Dclose(ds);
   H5Sclose(space);
 }
@@ -56,6 +74,16 @@ double frame_time(hid_t group) {
   return t;
 }
 
+}  // namespace
+
+std::string frame_group(int k) {
+  char name[32];
+  std::snprintf(name, sizeof name, "/Step#%06d", k);  // zero-padded: listed in time order
+  return name;
+}
+
+namespace {
+
 std::string base_name(const std::string& path) {
   const auto p = path.find_last_of('/');
   return p == std::string::npos ? path : path.substr(p + 1);
@@ -78,7 +106,7 @@ FrameWriter::FrameWriter(const std::string& dir, double keep_until, const std::s
     return;
   }
   for (int k = 0;; ++k) {
-    const std::string gname = "/Step#" + std::to_string(k);
+    const std::string gname = frame_group(k);
     if (H5Lexists(hid_t(file_), gname.c_str(), H5P_DEFAULT) <= 0) break;
     const hid_t g = H5Gopen2(hid_t(file_), gname.c_str(), H5P_DEFAULT);
     const double t = frame_time(g);
@@ -89,7 +117,7 @@ FrameWriter::FrameWriter(const std::string& dir, double keep_until, const std::s
     if (t > keep_until * (1 + 1e-12) + 1e-300) {
       // This and every later frame are written again from the checkpoint on.
       for (int j = k;; ++j) {
-        const std::string gj = "/Step#" + std::to_string(j);
+        const std::string gj = frame_group(j);
         if (H5Lexists(hid_t(file_), gj.c_str(), H5P_DEFAULT) <= 0) break;
         H5Ldelete(hid_t(file_), gj.c_str(), H5P_DEFAULT);
       }
@@ -103,25 +131,34 @@ FrameWriter::FrameWriter(const std::string& dir, double keep_until, const std::s
   write_xdmf();
 }
 
+void FrameWriter::describe(const std::string& case_json, const std::string& software) {
+  const hid_t root = H5Gopen2(hid_t(file_), "/", H5P_DEFAULT);
+  if (!case_json.empty()) write_text_attribute(root, "case", case_json);
+  write_text_attribute(root, "software", software);
+  write_text_attribute(root, "time_unit", "s");
+  write_text_attribute(root, "layout", "one group /Step#NNNNNN per frame, attribute Time (s); datasets say their unit");
+  H5Gclose(root);
+}
+
 FrameWriter::~FrameWriter() {
   if (file_ >= 0) H5Fclose(hid_t(file_));
 }
 
 void FrameWriter::write(const Frame& f) {
   const int k = frames();
-  const std::string gname = "/Step#" + std::to_string(k);
+  const std::string gname = frame_group(k);
   const hid_t g = H5Gcreate2(hid_t(file_), gname.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (g < 0) throw std::runtime_error("HDF5: cannot create group " + gname);
   std::vector<std::int32_t> index(f.n);
   std::iota(index.begin(), index.end(), 0);
-  write_dataset(g, "Index", index, f.n, 1);
-  write_dataset(g, "Position", f.pos, f.n, 3);
-  write_dataset(g, "Velocity", f.vel, f.n, 3);
-  write_dataset(g, "Density", f.rho, f.n, 1);
-  write_dataset(g, "Pressure", f.pressure, f.n, 1);
-  write_dataset(g, "Type", f.kind, f.n, 1);
-  if (!f.phase.empty()) write_dataset(g, "Phase", f.phase, f.n, 1);
-  if (!f.id.empty()) write_dataset(g, "Id", f.id, f.n, 1);
+  write_dataset(g, "Index", index, f.n, 1, "1");
+  write_dataset(g, "Position", f.pos, f.n, 3, "m");
+  write_dataset(g, "Velocity", f.vel, f.n, 3, "m/s");
+  write_dataset(g, "Density", f.rho, f.n, 1, "kg/m^3");
+  write_dataset(g, "Pressure", f.pressure, f.n, 1, "Pa");
+  write_dataset(g, "Type", f.kind, f.n, 1, "1");
+  if (!f.phase.empty()) write_dataset(g, "Phase", f.phase, f.n, 1, "1");
+  if (!f.id.empty()) write_dataset(g, "Id", f.id, f.n, 1, "1");
   // The time as an attribute of the group.
   const hid_t sp = H5Screate(H5S_SCALAR);
   const hid_t at = H5Acreate2(g, "Time", H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, H5P_DEFAULT);
@@ -147,7 +184,7 @@ void FrameWriter::write_xdmf() const {
     char tbuf[64];
     for (std::size_t k = 0; k < times_.size(); ++k) {
       const std::size_t n = counts_[k];
-      const std::string at = h5 + ":/Step#" + std::to_string(k) + "/";
+      const std::string at = h5 + ":" + frame_group(int(k)) + "/";
       std::snprintf(tbuf, sizeof tbuf, "%.9g", times_[k]);
       x << "      <Grid Name=\"step" << k << "\" GridType=\"Uniform\">\n"
         << "        <Time Value=\"" << tbuf << "\"/>\n"
@@ -179,7 +216,7 @@ void FrameWriter::write_xdmf() const {
 Frame read_frame(const std::string& h5_path, int k) {
   const hid_t file = H5Fopen(h5_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (file < 0) throw std::runtime_error("cannot open " + h5_path);
-  const std::string gname = "/Step#" + std::to_string(k);
+  const std::string gname = frame_group(k);
   const hid_t g = H5Gopen2(file, gname.c_str(), H5P_DEFAULT);
   if (g < 0) {
     H5Fclose(file);

@@ -1,5 +1,7 @@
 #include "sph/io/summary_json.hpp"
 
+#include <filesystem>
+
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -37,8 +39,10 @@ std::string summary_json(const RunSummary& s) {
   for (const auto& [k, v] : s.errors) e[k] = num(v);
   j["errors"] = e;
   j["frames"] = s.frames;
-  j["frames_h5"] = s.frames_h5;
-  j["frames_xdmf"] = s.frames_xdmf;
+  // Named relative to the run's folder, where summary.json itself is written: a copy fetched or
+  // moved elsewhere still points at its neighbours, and no daemon path leaks to a client.
+  j["frames_h5"] = std::filesystem::path(s.frames_h5).filename().string();
+  j["frames_xdmf"] = std::filesystem::path(s.frames_xdmf).filename().string();
   if (s.regime_measures) {
     const RegimeMeasures& m = *s.regime_measures;
     json r;
@@ -69,7 +73,7 @@ std::string summary_json(const RunSummary& s) {
     j["regime"] = r;
   }
   if (s.resumed_from) j["resumed_from_t"] = *s.resumed_from;
-  if (!s.checkpoint.empty()) j["checkpoint"] = s.checkpoint;
+  if (!s.checkpoint.empty()) j["checkpoint"] = std::filesystem::path(s.checkpoint).filename().string();
   if (s.failure) {
     j["failure"] = {{"limit", s.failure->limit},
                     {"message", s.failure->message},

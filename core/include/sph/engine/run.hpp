@@ -83,6 +83,8 @@ struct RunOptions {
   const std::atomic<bool>* cancel = nullptr;
   // Wall seconds this run may take; past them it stops, failed with limit "wall_time". 0: none.
   double max_wall_s = 0;
+  // The case as its user wrote it (JSON), kept in frames.h5's root attribute "case"; "" none.
+  std::string case_json;
 };
 
 // Derives h, c0, mass, domain and Δt floor from the case. Throws std::invalid_argument.

@@ -1,6 +1,7 @@
 #pragma once
-// Frames of a run in one HDF5 file (one group /Step#k per frame) with an XDMF sidecar that
-// ParaView opens as a time series (DEPENDENCIES.md traps 4-5). Each frame carries its own index
+// Frames of a run in one HDF5 file (one group /Step#NNNNNN per frame) with an XDMF sidecar that
+// ParaView opens as a time series (an XDMF temporal collection of Polyvertex grids, each with
+// its own index array: ParaView's XDMF reader shows nothing without one). Each frame carries its own index
 // array, so frames with different particle counts (inlets, outlets) stay readable.
 // The sidecar is rewritten after every frame, so a run still going (or stopped) opens too.
 #include <string>
@@ -21,6 +22,9 @@ class FrameWriter {
   FrameWriter(const FrameWriter&) = delete;
   FrameWriter& operator=(const FrameWriter&) = delete;
 
+  // Root attributes: the case as run (JSON, "" for none), the software that ran it, the unit of
+  // the frames' Time.
+  void describe(const std::string& case_json, const std::string& software);
   void write(const Frame& f);
   int frames() const { return int(times_.size()); }
   std::string h5_path() const { return h5_path_; }
@@ -36,6 +40,9 @@ class FrameWriter {
   std::vector<bool> phased_;  // whether frame k has a Phase dataset
   std::vector<bool> ided_;   // frames with an Id dataset (open boundaries)
 };
+
+// The group of frame k: "/Step#000042" (zero-padded, so a listing sorts in time order).
+std::string frame_group(int k);
 
 // Reads frame k back (tests, restarts, analysis scripts).
 Frame read_frame(const std::string& h5_path, int k);
