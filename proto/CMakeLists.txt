@@ -26,4 +26,11 @@ if(SPH_BUILD_SERVER)
   add_library(sph::service_proto ALIAS sph_service_proto)
   sph_grpc_proto_library(sph_health_proto grpc/health/v1/health.proto)
   add_library(sph::health_proto ALIAS sph_health_proto)
+  # google.rpc.Status and the error details sphd attaches to a refused call.
+  add_library(sph_rpc_proto google/rpc/status.proto google/rpc/error_details.proto)
+  add_library(sph::rpc_proto ALIAS sph_rpc_proto)
+  target_link_libraries(sph_rpc_proto PUBLIC protobuf::libprotobuf)
+  target_include_directories(sph_rpc_proto PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+  protobuf_generate(TARGET sph_rpc_proto LANGUAGE cpp IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
+                    PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
 endif()

@@ -11,10 +11,11 @@ add_library(sph_server
   src/job_runner.cpp
   src/scheduler.cpp
   src/simulation_service.cpp
+  src/rpc_errors.cpp
 )
 add_library(sph::server ALIAS sph_server)
 target_include_directories(sph_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(sph_server PUBLIC sph::service_proto sph::spec sph::core SQLite::SQLite3 spdlog::spdlog
+target_link_libraries(sph_server PUBLIC sph::service_proto sph::rpc_proto sph::spec sph::core SQLite::SQLite3 spdlog::spdlog
                       PRIVATE yaml-cpp)
 
 add_executable(sphd src/main.cpp)

@@ -27,7 +27,15 @@ if(SPH_BUILD_SPEC)
   add_test(NAME sphctl.local_run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sphctl_local_run.sh
            $<TARGET_FILE:sphctl> ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/sphctl_run)
   set_tests_properties(sphctl.local_run PROPERTIES LABELS integration ENVIRONMENT OMP_NUM_THREADS=1)
+  add_test(NAME examples.run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/examples_run.sh $<TARGET_FILE:sphctl>
+           ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/examples_run)
+  set_tests_properties(examples.run PROPERTIES LABELS integration ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
   add_subdirectory(validation)
+  # sphctl's own pieces that need no daemon.
+  add_executable(sph_cli_unit_tests unit/progress_line_test.cpp ${PROJECT_SOURCE_DIR}/client/sphctl/progress_display.cpp)
+  target_include_directories(sph_cli_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/client/sphctl)
+  target_link_libraries(sph_cli_unit_tests PRIVATE sph::core GTest::gtest_main)
+  gtest_discover_tests(sph_cli_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
   # The committed case schema is this build's, and every shipped case validates against it.
   add_test(NAME schema.up_to_date COMMAND ${CMAKE_COMMAND} -E compare_files ${SPH_CASE_SCHEMA}
            ${PROJECT_SOURCE_DIR}/spec/schema/case.schema.json)
@@ -55,7 +63,7 @@ if(SPH_BUILD_SPEC AND SPH_BUILD_SERVER)
 
   # Hostile and careless requests, named clients, and the windows a kill -9 leaves.
   add_executable(sph_sphd_hostile_tests integration/sphd_hostile_test.cpp)
-  target_link_libraries(sph_sphd_hostile_tests PRIVATE sph::service_proto sph::spec GTest::gtest_main)
+  target_link_libraries(sph_sphd_hostile_tests PRIVATE sph::service_proto sph::rpc_proto sph::spec GTest::gtest_main)
   target_compile_definitions(sph_sphd_hostile_tests PRIVATE SPHD_PATH="$<TARGET_FILE:sphd>"
                              SPHCTL_PATH="$<TARGET_FILE:sphctl>" SPH_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
                              SPH_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/sphd_work")

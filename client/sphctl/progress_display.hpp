@@ -22,5 +22,8 @@ class ProgressDisplay final : public RunObserver {
 };
 
 std::string format_duration(double s);
+// The bar's line for a terminal of `columns`: at most columns - 1 characters, the bar and the
+// less needed numbers (particle-steps/s, then Δt, then the step) dropped as it narrows.
+std::string fit_progress_line(const Progress& p, int columns);
 
 }  // namespace sph::cli

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "sph/server/case_admission.hpp"
+#include "sph/server/rpc_errors.hpp"
 #include "sph/server/wall_clock.hpp"
 #include "sph/spec/case_file.hpp"
 #include "sph/spec/study.hpp"
@@ -27,7 +28,12 @@ Status invalid(const spec::CaseError& e, const std::string& where = "") {
   const auto& errors = e.errors();
   for (std::size_t i = 0; i < errors.size() && i < kMaxErrorLines; ++i) m << "\n  " << errors[i].to_string();
   if (errors.size() > kMaxErrorLines) m << "\n  ... and " << errors.size() - kMaxErrorLines << " more";
-  return Status(StatusCode::INVALID_ARGUMENT, m.str());
+  std::vector<FieldViolation> v;
+  for (std::size_t i = 0; i < errors.size() && i < kMaxErrorLines; ++i) {
+    const std::string field = where.empty() ? errors[i].path : where + (errors[i].path.empty() ? "" : "." + errors[i].path);
+    v.emplace_back(field, errors[i].reason);
+  }
+  return bad_request(m.str(), v);
 }
 
 // Free text a request carries (labels), bounded so that a list of jobs stays small.
@@ -86,14 +92,14 @@ void SimulationService::begin_shutdown() {
 }
 
 Status SimulationService::admit(grpc::ServerContext* ctx, Caller& who) const {
-  if (shutting_down_) return Status(StatusCode::UNAVAILABLE, "sphd is shutting down; try again once it is back");
+  if (shutting_down_) return refused(StatusCode::UNAVAILABLE, "SHUTTING_DOWN", "sphd is shutting down; try again once it is back");
   const auto& md = ctx->client_metadata();
   const auto it = md.find("authorization");
   if (it == md.end() && !settings_.access.open())
-    return Status(StatusCode::UNAUTHENTICATED, "this daemon needs a bearer token (authorization metadata)");
+    return refused(StatusCode::UNAUTHENTICATED, "TOKEN_MISSING", "this daemon needs a bearer token (authorization metadata)");
   const std::string got = it == md.end() ? "" : std::string(it->second.data(), it->second.size());
   const auto caller = settings_.access.authenticate(got);
-  if (!caller) return Status(StatusCode::UNAUTHENTICATED, "the bearer token is not valid");
+  if (!caller) return refused(StatusCode::UNAUTHENTICATED, "TOKEN_INVALID", "the bearer token is not valid");
   who = *caller;
   return Status::OK;
 }
@@ -105,13 +111,13 @@ std::optional<StoredJob> SimulationService::visible_job(const std::string& id, c
 }
 
 Status SimulationService::not_found_job(const std::string& id) {
-  return Status(StatusCode::NOT_FOUND, "no job '" + spec::clamp_echo(id, spec::kMaxEchoedChars) + "'");
+  return refused(StatusCode::NOT_FOUND, "NOT_FOUND", "no job '" + spec::clamp_echo(id, spec::kMaxEchoedChars) + "'");
 }
 
 Status SimulationService::check_device(v1::Device d) const {
   if (d == v1::DEVICE_CUDA && settings_.gpus == 0)
-    return Status(StatusCode::FAILED_PRECONDITION, "device: DEVICE_CUDA, but this daemon has no GPU to run on");
-  if (!v1::Device_IsValid(d)) return Status(StatusCode::INVALID_ARGUMENT, "device: " + std::to_string(int(d)) + " is not a device");
+    return refused(StatusCode::FAILED_PRECONDITION, "NO_GPU", "device: DEVICE_CUDA, but this daemon has no GPU to run on");
+  if (!v1::Device_IsValid(d)) return bad_field("device: " + std::to_string(int(d)) + " is not a device");
   return Status::OK;
 }
 
@@ -127,10 +133,10 @@ std::string SimulationService::new_id(char prefix) {
 Status SimulationService::SubmitCase(grpc::ServerContext* ctx, const v1::SubmitCaseRequest* req, v1::Job* out) {
   Caller who;
   if (auto s = admit(ctx, who); !s.ok()) return s;
-  if (!req->has_spec()) return Status(StatusCode::INVALID_ARGUMENT, "spec: required (the case to run)");
+  if (!req->has_spec()) return bad_field("spec: required (the case to run)");
   if (auto s = check_device(req->device()); !s.ok()) return s;
   if (req->label().size() > kMaxLabelBytes)
-    return Status(StatusCode::INVALID_ARGUMENT, "label: " + std::to_string(req->label().size()) +
+    return bad_field("label: " + std::to_string(req->label().size()) +
                                                     " bytes; at most " + std::to_string(kMaxLabelBytes));
   AdmittedCase a;
   try {
@@ -138,13 +144,13 @@ Status SimulationService::SubmitCase(grpc::ServerContext* ctx, const v1::SubmitC
   } catch (const spec::CaseError& e) {
     return invalid(e);
   } catch (const CaseTooLarge& e) {
-    return Status(StatusCode::RESOURCE_EXHAUSTED, e.what());
+    return refused(StatusCode::RESOURCE_EXHAUSTED, "CASE_TOO_LARGE", e.what());
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::RESOURCE_EXHAUSTED, "admitting the case ran out of memory");
+    return refused(StatusCode::RESOURCE_EXHAUSTED, "OUT_OF_MEMORY", "admitting the case ran out of memory");
   }
   std::lock_guard lock(submit_mu_);
   if (store_.active_count() >= settings_.max_queued)
-    return Status(StatusCode::RESOURCE_EXHAUSTED, "the queue is full (" + std::to_string(settings_.max_queued) +
+    return refused(StatusCode::RESOURCE_EXHAUSTED, "QUEUE_FULL", "the queue is full (" + std::to_string(settings_.max_queued) +
                                                       " jobs queued or running; the daemon's max_queued)");
   StoredJob j = queued_job(req->spec(), a.config.name, req->device(), req->label(), req->priority());
   j.job.set_owner(who.user);
@@ -160,36 +166,36 @@ Status SimulationService::SubmitCase(grpc::ServerContext* ctx, const v1::SubmitC
 Status SimulationService::SubmitSweep(grpc::ServerContext* ctx, const v1::SubmitSweepRequest* req, v1::Sweep* out) {
   Caller who;
   if (auto s = admit(ctx, who); !s.ok()) return s;
-  if (!req->has_base()) return Status(StatusCode::INVALID_ARGUMENT, "base: required (the case the sweep varies)");
+  if (!req->has_base()) return bad_field("base: required (the case the sweep varies)");
   if (auto s = check_device(req->device()); !s.ok()) return s;
   if (req->label().size() > kMaxLabelBytes)
-    return Status(StatusCode::INVALID_ARGUMENT, "label: " + std::to_string(req->label().size()) +
+    return bad_field("label: " + std::to_string(req->label().size()) +
                                                     " bytes; at most " + std::to_string(kMaxLabelBytes));
   // The number of points, from the request's sizes alone, before any is built.
   double count = req->has_grid() ? 1 : double(req->list().points_size());
   if (req->has_grid()) {
     if (req->grid().axes_size() > kMaxOverridesPerPoint)
-      return Status(StatusCode::INVALID_ARGUMENT, "grid.axes: " + std::to_string(req->grid().axes_size()) +
+      return bad_field("grid.axes: " + std::to_string(req->grid().axes_size()) +
                                                       " axes; at most " + std::to_string(kMaxOverridesPerPoint));
     for (const auto& axis : req->grid().axes()) count *= double(axis.values_size());
   }
   for (int k = 0; k < req->list().points_size(); ++k)
     if (req->list().points(k).overrides_size() > kMaxOverridesPerPoint)
-      return Status(StatusCode::INVALID_ARGUMENT, "list.points[" + std::to_string(k) + "].overrides: at most " +
+      return bad_field("list.points[" + std::to_string(k) + "].overrides: at most " +
                                                       std::to_string(kMaxOverridesPerPoint));
   if (count > double(settings_.max_queued))
-    return Status(StatusCode::RESOURCE_EXHAUSTED, "the sweep has " + std::to_string(std::llround(std::min(count, 1e18))) +
+    return refused(StatusCode::RESOURCE_EXHAUSTED, "SWEEP_TOO_LARGE", "the sweep has " + std::to_string(std::llround(std::min(count, 1e18))) +
                                                       " points; the daemon queues at most " +
                                                       std::to_string(settings_.max_queued) + " jobs (its max_queued)");
   // The points: a grid's product of axes, or the list as given.
   std::vector<std::vector<v1::Override>> points;
   if (req->has_grid()) {
-    if (req->grid().axes_size() == 0) return Status(StatusCode::INVALID_ARGUMENT, "grid.axes: give at least one axis");
+    if (req->grid().axes_size() == 0) return bad_field("grid.axes: give at least one axis");
     points.push_back({});
     for (int a = 0; a < req->grid().axes_size(); ++a) {
       const auto& axis = req->grid().axes(a);
       if (axis.path().empty() || axis.values_size() == 0)
-        return Status(StatusCode::INVALID_ARGUMENT,
+        return bad_field(
                       "grid.axes[" + std::to_string(a) + "]: needs a path and at least one value");
       std::vector<std::vector<v1::Override>> next;
       for (const auto& p : points)
@@ -207,9 +213,9 @@ Status SimulationService::SubmitSweep(grpc::ServerContext* ctx, const v1::Submit
   } else if (req->has_list()) {
     for (const auto& p : req->list().points()) points.emplace_back(p.overrides().begin(), p.overrides().end());
   }
-  if (points.empty()) return Status(StatusCode::INVALID_ARGUMENT, "points: give a grid or a list of at least one point");
+  if (points.empty()) return bad_field("points: give a grid or a list of at least one point");
   if (points.size() > std::size_t(settings_.max_queued))
-    return Status(StatusCode::RESOURCE_EXHAUSTED, "the sweep has " + std::to_string(points.size()) +
+    return refused(StatusCode::RESOURCE_EXHAUSTED, "SWEEP_TOO_LARGE", "the sweep has " + std::to_string(points.size()) +
                                                       " points; the daemon queues at most " +
                                                       std::to_string(settings_.max_queued));
   // A study compares one error across values of one field.
@@ -217,13 +223,13 @@ Status SimulationService::SubmitSweep(grpc::ServerContext* ctx, const v1::Submit
   if (!req->study_error().empty()) {
     for (const auto& p : points) {
       if (p.size() != 1 || (!study_parameter.empty() && p[0].path() != study_parameter))
-        return Status(StatusCode::INVALID_ARGUMENT,
+        return bad_field(
                       "study_error: a study varies exactly one field; these points vary several");
       study_parameter = p[0].path();
       try {
         (void)std::stod(p[0].value());
       } catch (const std::exception&) {
-        return Status(StatusCode::INVALID_ARGUMENT,
+        return bad_field(
                       "study_error: the varied field's values must be numbers; '" + p[0].value() + "' is not");
       }
     }
@@ -240,9 +246,9 @@ Status SimulationService::SubmitSweep(grpc::ServerContext* ctx, const v1::Submit
     } catch (const spec::CaseError& e) {
       return invalid(e, where);
     } catch (const CaseTooLarge& e) {
-      return Status(StatusCode::RESOURCE_EXHAUSTED, where + ": " + e.what());
+      return refused(StatusCode::RESOURCE_EXHAUSTED, "CASE_TOO_LARGE", where + ": " + e.what());
     } catch (const std::bad_alloc&) {
-      return Status(StatusCode::RESOURCE_EXHAUSTED, where + ": admitting the point ran out of memory");
+      return refused(StatusCode::RESOURCE_EXHAUSTED, "OUT_OF_MEMORY", where + ": admitting the point ran out of memory");
     }
     StoredJob j = queued_job(std::move(point), name, req->device(), req->label(), req->priority());
     j.job.set_owner(who.user);
@@ -251,7 +257,7 @@ Status SimulationService::SubmitSweep(grpc::ServerContext* ctx, const v1::Submit
   }
   std::lock_guard lock(submit_mu_);
   if (store_.active_count() + long(jobs.size()) > settings_.max_queued)
-    return Status(StatusCode::RESOURCE_EXHAUSTED, "the queue cannot take " + std::to_string(jobs.size()) +
+    return refused(StatusCode::RESOURCE_EXHAUSTED, "QUEUE_FULL", "the queue cannot take " + std::to_string(jobs.size()) +
                                                       " more jobs (max_queued " +
                                                       std::to_string(settings_.max_queued) + ")");
   SweepRecord sw{new_id('s'), req->study_error(), study_parameter};
@@ -292,13 +298,13 @@ Status SimulationService::ListJobs(grpc::ServerContext* ctx, const v1::ListJobsR
   for (int i = 0; i < req->states_size(); ++i) {
     const int s = req->states(i);
     if (!v1::JobState_IsValid(s) || s == v1::JOB_STATE_UNSPECIFIED)
-      return Status(StatusCode::INVALID_ARGUMENT, "states[" + std::to_string(i) + "]: " + std::to_string(s) +
+      return bad_field("states[" + std::to_string(i) + "]: " + std::to_string(s) +
                                                       " is not a job state (QUEUED, RUNNING, COMPLETED, FAILED, CANCELLED)");
     states.push_back(v1::JobState(s));
   }
   if (req->limit() < 0 || req->limit() > 1000)
-    return Status(StatusCode::INVALID_ARGUMENT, "limit: " + std::to_string(req->limit()) + " must be in [0, 1000] (0: 100)");
-  if (req->sweep_id().size() > 64) return Status(StatusCode::INVALID_ARGUMENT, "sweep_id: not a sweep id");
+    return bad_field("limit: " + std::to_string(req->limit()) + " must be in [0, 1000] (0: 100)");
+  if (req->sweep_id().size() > 64) return bad_field("sweep_id: not a sweep id");
   const auto owner = who.admin ? std::nullopt : std::optional<std::string>(who.user);
   for (auto& j : store_.list(states, req->sweep_id(), req->limit(), owner)) {
     if (j.state() == v1::RUNNING)
@@ -310,7 +316,7 @@ Status SimulationService::ListJobs(grpc::ServerContext* ctx, const v1::ListJobsR
 
 Status SimulationService::sweep_of(const std::string& id, const Caller& who, v1::Sweep* out) {
   const auto rec = store_.sweep(id);
-  const auto not_found = Status(StatusCode::NOT_FOUND, "no sweep '" + spec::clamp_echo(id, spec::kMaxEchoedChars) + "'");
+  const auto not_found = refused(StatusCode::NOT_FOUND, "NOT_FOUND", "no sweep '" + spec::clamp_echo(id, spec::kMaxEchoedChars) + "'");
   if (!rec) return not_found;
   const auto jobs = store_.sweep_jobs(id);
   if (!jobs.empty() && !who.may_see(jobs[0].owner())) return not_found;
@@ -353,7 +359,7 @@ Status SimulationService::CancelJob(grpc::ServerContext* ctx, const v1::CancelJo
     case Scheduler::CancelResult::kNotFound: return not_found_job(req->id());
     case Scheduler::CancelResult::kAlreadyEnded: {
       const auto j = store_.get(req->id());
-      return Status(StatusCode::FAILED_PRECONDITION,
+      return refused(StatusCode::FAILED_PRECONDITION, "JOB_ENDED",
                     "job " + req->id() + " has already ended (" + (j ? v1::JobState_Name(j->job.state()) : "?") + ")");
     }
     case Scheduler::CancelResult::kStopping:
@@ -379,7 +385,7 @@ Status SimulationService::WatchJob(grpc::ServerContext* ctx, const v1::WatchJobR
   if (!stored) return not_found_job(req->id());
   if (req->after_sequence() < 0 || req->frame_particle_budget() < 0 || !(req->frame_min_interval_s() >= 0) ||
       !(req->heartbeat_s() >= 0 && req->heartbeat_s() <= 3600))
-    return Status(StatusCode::INVALID_ARGUMENT,
+    return bad_field(
                   "after_sequence, frame_particle_budget and frame_min_interval_s must be ≥ 0, heartbeat_s in [0, 3600]");
   // An ended job whose folder is gone (removed, as docs/operations.md allows) has no log to read:
   // its final event comes from the store.
@@ -415,22 +421,22 @@ Status SimulationService::WatchJob(grpc::ServerContext* ctx, const v1::WatchJobR
     last_write = std::chrono::steady_clock::now();
     return writer->Write(e);
   };
-  if (!send_status()) return Status(StatusCode::CANCELLED, "the watcher went away");
+  if (!send_status()) return refused(StatusCode::CANCELLED, "CLIENT_GONE", "the watcher went away");
   for (;;) {
-    if (ctx->IsCancelled()) return Status(StatusCode::CANCELLED, "the watcher went away");
+    if (ctx->IsCancelled()) return refused(StatusCode::CANCELLED, "CLIENT_GONE", "the watcher went away");
     if (shutting_down_)
-      return Status(StatusCode::UNAVAILABLE, "sphd is shutting down; watch again with after_sequence = " +
+      return refused(StatusCode::UNAVAILABLE, "SHUTTING_DOWN", "sphd is shutting down; watch again with after_sequence = " +
                                                  std::to_string(after) + " once it is back");
     auto batch = log->wait_after(after, frame_after, std::chrono::milliseconds(250));
     for (auto& e : batch.events) {
       const bool last = e.has_finished();
-      if (!writer->Write(e)) return Status(StatusCode::CANCELLED, "the watcher went away");
+      if (!writer->Write(e)) return refused(StatusCode::CANCELLED, "CLIENT_GONE", "the watcher went away");
       last_write = std::chrono::steady_clock::now();
       after = e.sequence();
       if (last) return Status::OK;
     }
     if (batch.events.empty() && std::chrono::steady_clock::now() - last_write >= heartbeat && !send_status())
-      return Status(StatusCode::CANCELLED, "the watcher went away");
+      return refused(StatusCode::CANCELLED, "CLIENT_GONE", "the watcher went away");
     if (batch.finished && batch.events.empty()) return Status::OK;  // resumed after the final event
     if (batch.frame) {
       frame_after = batch.frame->sequence;
@@ -445,7 +451,7 @@ Status SimulationService::WatchJob(grpc::ServerContext* ctx, const v1::WatchJobR
           e.set_sequence(batch.frame->sequence);
           *e.mutable_frame() = frame_chunk(f, stride, first, std::min(kParticlesPerChunk, total - first), total);
           e.mutable_frame()->set_frame(batch.frame->index);
-          if (!writer->Write(e)) return Status(StatusCode::CANCELLED, "the watcher went away");
+          if (!writer->Write(e)) return refused(StatusCode::CANCELLED, "CLIENT_GONE", "the watcher went away");
         }
       }
     }
@@ -463,21 +469,21 @@ Status SimulationService::FetchFile(grpc::ServerContext* ctx, const v1::FetchFil
   if (std::find(files.begin(), files.end(), req->name()) == files.end()) {
     std::string have;
     for (const auto& f : files) have += (have.empty() ? "" : ", ") + f;
-    return Status(StatusCode::NOT_FOUND, "name: job " + req->job_id() + " has no file '" +
+    return refused(StatusCode::NOT_FOUND, "NOT_FOUND", "name: job " + req->job_id() + " has no file '" +
                                              spec::clamp_echo(req->name(), spec::kMaxEchoedChars) +
                                              "'; it has: " + (have.empty() ? "none yet" : have));
   }
   // The engine is still writing these: a copy taken now may be torn. job.log is appended line
   // by line and is served at any time.
   if (!ended(j->job.state()) && req->name() != "job.log")
-    return Status(StatusCode::FAILED_PRECONDITION, "name: " + req->name() + " of job " + req->job_id() +
+    return refused(StatusCode::FAILED_PRECONDITION, "JOB_NOT_ENDED", "name: " + req->name() + " of job " + req->job_id() +
                                                        " is being written while the job is " +
                                                        v1::JobState_Name(j->job.state()) +
                                                        "; fetch it once the job has ended");
   std::ifstream in(dir / req->name(), std::ios::binary);
   const auto size = std::int64_t(std::filesystem::file_size(dir / req->name()));
   if (req->offset() < 0 || req->offset() > size)
-    return Status(StatusCode::OUT_OF_RANGE, "offset: " + std::to_string(req->offset()) + " is outside the file (" +
+    return refused(StatusCode::OUT_OF_RANGE, "OFFSET_OUT_OF_RANGE", "offset: " + std::to_string(req->offset()) + " is outside the file (" +
                                                 std::to_string(size) + " bytes)");
   in.seekg(req->offset());
   std::string buf(kFileChunkBytes, '\0');
@@ -491,7 +497,7 @@ Status SimulationService::FetchFile(grpc::ServerContext* ctx, const v1::FetchFil
     c.set_total_size(size);
     offset += got;
     c.set_last(offset >= size || got == 0);
-    if (!writer->Write(c)) return Status(StatusCode::CANCELLED, "the client went away");
+    if (!writer->Write(c)) return refused(StatusCode::CANCELLED, "CLIENT_GONE", "the client went away");
     if (c.last()) break;
   } while (!ctx->IsCancelled());
   return Status::OK;

@@ -13,6 +13,8 @@
 #include <random>
 
 #include "daemon_process.hpp"
+#include "google/rpc/error_details.pb.h"
+#include "google/rpc/status.pb.h"
 #include "sphd_client.hpp"
 
 namespace sph::test {
@@ -221,6 +223,37 @@ TEST(SphdHostile, EveryKnownCrashIsRefusedAndTheDaemonKeepsServing) {
   EXPECT_GT(rss, 0);
   EXPECT_LT(rss, 1'500'000) << "peak RSS " << rss << " KiB";
   std::printf("hostile requests: %d named, %d fuzzed overrides; crashes 0; peak RSS %ld KiB\n", tried, fuzzed, rss);
+}
+
+// A refusal carries google.rpc details a client reads without parsing text: BadRequest with
+// every bad field for INVALID_ARGUMENT, ErrorInfo with a reason otherwise.
+TEST(SphdHostile, RefusalsCarryStructuredDetails) {
+  DaemonProcess d(work_dir("details"), {"--cpu-threads", "1", "--max-queued", "1"});
+  auto stub = d.stub();
+  auto c = demo(0.02);
+  c.set_particle_spacing(-1);
+  c.mutable_fluid()->set_density(0);
+  grpc::Status s;
+  submit(*stub, c, &s);
+  ASSERT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  google::rpc::Status details;
+  ASSERT_TRUE(details.ParseFromString(s.error_details()));
+  ASSERT_EQ(details.details_size(), 1);
+  google::rpc::BadRequest bad;
+  ASSERT_TRUE(details.details(0).UnpackTo(&bad));
+  std::set<std::string> fields;
+  for (const auto& v : bad.field_violations()) fields.insert(v.field());
+  EXPECT_TRUE(fields.count("particle_spacing")) << bad.DebugString();
+  EXPECT_TRUE(fields.count("fluid.density")) << bad.DebugString();
+  // The queue of one is full once a job waits in it.
+  submit(*stub, demo(20));
+  submit(*stub, demo(20), &s);
+  ASSERT_EQ(s.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED);
+  ASSERT_TRUE(details.ParseFromString(s.error_details()));
+  google::rpc::ErrorInfo info;
+  ASSERT_TRUE(details.details(0).UnpackTo(&info));
+  EXPECT_EQ(info.reason(), "QUEUE_FULL");
+  EXPECT_EQ(info.domain(), "sph.v1");
 }
 
 // Two users and an admin from one token file: a user sees and cancels only their own jobs.

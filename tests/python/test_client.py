@@ -88,6 +88,8 @@ class ClientAgainstSphd(unittest.TestCase):
             paths = {v.path for v in e.exception.violations}
             self.assertIn("particle_spacing", paths)
             self.assertIn("fluid.density", paths)
+            values = {v.path: v.value for v in e.exception.violations}
+            self.assertEqual(values["particle_spacing"], "-1")
             with self.assertRaises(sph.CaseError):
                 sph.load_case({"particle_spacng": 0.01})  # an unknown field
             with self.assertRaises(sph.CaseError):
@@ -119,6 +121,16 @@ class ClientAgainstSphd(unittest.TestCase):
             self.assertIn(f"127.0.0.1:{closed}", str(e.exception))
         with self.assertRaises(ValueError):
             sph.connect(self.server, tls_ca=os.path.join(CASES, "demo.yaml"))
+
+    def test_a_refusal_names_its_reason(self):
+        with sph.connect(self.server, token=ALICE) as c:
+            with self.assertRaises(sph.NotFound) as e:
+                c.get("j0000000000")
+            self.assertEqual(e.exception.reason, "NOT_FOUND")
+        with sph.connect(self.server, token="wrong-token-0123456789") as c:
+            with self.assertRaises(sph.AuthError) as e:
+                c.list()
+            self.assertEqual(e.exception.reason, "TOKEN_INVALID")
 
     def test_the_health_stubs_live_beside_grpcio(self):
         import grpc

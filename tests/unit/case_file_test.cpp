@@ -201,15 +201,17 @@ TEST(CaseFile, ToConfigThrowsWithAllErrors) {
 }
 
 TEST(CaseFile, EveryShippedCaseIsValid) {
-  int n = 0;
-  for (const auto& f : std::filesystem::directory_iterator(SPH_CASES_DIR)) {
-    if (f.path().extension() != ".yaml") continue;
+  int n = 0, examples = 0;
+  for (const auto& f : std::filesystem::recursive_directory_iterator(SPH_CASES_DIR)) {
+    if (f.path().extension() != ".yaml" || f.path().parent_path().filename() == "sweeps") continue;
+    examples += f.path().parent_path().filename() == "examples";
     const auto c = sph::spec::load_case_file(f.path().string());
     const auto e = sph::spec::validate(c);
     EXPECT_TRUE(e.empty()) << f.path() << ": " << (e.empty() ? "" : e[0].to_string());
     ++n;
   }
-  EXPECT_GE(n, 15);
+  EXPECT_GE(n, 25);
+  EXPECT_GE(examples, 8) << "cases/examples: one case per feature no reference case shows";
 }
 
 // Turned or cut blocks are checked on their particles only when the scene is built: every

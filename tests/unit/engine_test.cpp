@@ -280,7 +280,7 @@ TEST(Engine, FramesRoundTripAndXdmf) {
   std::ifstream x(s.frames_xdmf);
   std::string text((std::istreambuf_iterator<char>(x)), {});
   EXPECT_NE(text.find("CollectionType=\"Temporal\""), std::string::npos);
-  EXPECT_NE(text.find("frames.h5:/Step#2/Position"), std::string::npos);
+  EXPECT_NE(text.find("frames.h5:/Step#000002/Position"), std::string::npos);
   EXPECT_NE(text.find("<Time Value=\"0.004\"/>"), std::string::npos);
 }
 

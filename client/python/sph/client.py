@@ -16,6 +16,7 @@ import yaml
 from google.protobuf import json_format
 
 from ._health import health_pb2, health_pb2_grpc
+from ._rpc import error_details_pb2, status_pb2
 from .v1 import case_pb2, service_pb2, service_pb2_grpc
 
 DEFAULT_SERVER = "127.0.0.1:50051"
@@ -23,12 +24,14 @@ CaseLike = Union[str, os.PathLike, Mapping[str, Any], case_pb2.CaseSpec]
 
 
 class ServiceError(Exception):
-    """A call sphd refused or could not answer. `code` is the gRPC status code's name."""
+    """A call sphd refused or could not answer. `code` is the gRPC status code's name; `reason`
+    the daemon's machine-readable reason (QUEUE_FULL, CASE_TOO_LARGE, ...; docs/api.md), or ""."""
 
-    def __init__(self, code: str, message: str):
+    def __init__(self, code: str, message: str, reason: str = ""):
         super().__init__(message)
         self.code = code
         self.message = message
+        self.reason = reason
 
 
 class ConnectionError(ServiceError):  # noqa: A001 (the daemon's side of the builtin's meaning)
@@ -77,19 +80,42 @@ def _violations(message: str) -> List[FieldViolation]:
     return out
 
 
+def _details(e: grpc.RpcError):
+    """The google.rpc error details of a refused call: (field violations, ErrorInfo reason)."""
+    violations, reason = None, ""
+    for key, value in (e.trailing_metadata() or ()):
+        if key != "grpc-status-details-bin":
+            continue
+        status = status_pb2.Status.FromString(value)
+        for any_detail in status.details:
+            if any_detail.Is(error_details_pb2.BadRequest.DESCRIPTOR):
+                b = error_details_pb2.BadRequest()
+                any_detail.Unpack(b)
+                # The value is in the message's line for the field ("path = value: reason").
+                values = {x.path: x.value for x in _violations(e.details() or "")}
+                violations = [FieldViolation(v.field, values.get(v.field, ""), v.description)
+                              for v in b.field_violations]
+            elif any_detail.Is(error_details_pb2.ErrorInfo.DESCRIPTOR):
+                info = error_details_pb2.ErrorInfo()
+                any_detail.Unpack(info)
+                reason = info.reason
+    return violations, reason
+
+
 def _error(e: grpc.RpcError, server: str) -> ServiceError:
     code = e.code()
     name = code.name if code is not None else "UNKNOWN"
     message = e.details() or ""
+    violations, reason = _details(e) if hasattr(e, "trailing_metadata") else (None, "")
     if code == grpc.StatusCode.INVALID_ARGUMENT:
-        return CaseError(message, _violations(message))
+        return CaseError(message, violations if violations is not None else _violations(message))
     if code == grpc.StatusCode.UNAUTHENTICATED:
-        return AuthError(name, message + " (give token=..., or set SPH_TOKEN)")
+        return AuthError(name, message + " (give token=..., or set SPH_TOKEN)", reason)
     if code == grpc.StatusCode.NOT_FOUND:
-        return NotFound(name, message)
+        return NotFound(name, message, reason)
     if code in (grpc.StatusCode.UNAVAILABLE, grpc.StatusCode.DEADLINE_EXCEEDED):
-        return ConnectionError(name, f"cannot reach sphd at {server}: {message}")
-    return ServiceError(name, message)
+        return ConnectionError(name, f"cannot reach sphd at {server}: {message}", reason)
+    return ServiceError(name, message, reason)
 
 
 _PATH = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(?:\.[A-Za-z_][A-Za-z0-9_]*|\[\d{1,6}\])*")
