@@ -253,6 +253,9 @@ int main(int argc, char** argv) {
   regime_map->add_option("--y", map_y, "The field on the y axis (default: its second)");
   regime_map->add_option("--out,-o", out_dir, "Folder to write into (default: ./SWEEP)");
   regime_map->add_flag("--linear", linear, "Linear axes (default: log-log)");
+  std::string map_x_label, map_y_label;
+  regime_map->add_option("--x-label", map_x_label, "The x axis' name, e.g. 'oil velocity (m/s)' (default: FIELD (m/s))");
+  regime_map->add_option("--y-label", map_y_label, "The y axis' name (default: FIELD (m/s))");
   remote_flags(regime_map);
   std::vector<std::string> names;
   auto* fetch = app.add_subcommand("fetch", "Download a job's result files");
@@ -328,7 +331,8 @@ int main(int argc, char** argv) {
       if (*show) return sph::cli::remote_show(remote, job_id);
       if (*cancel) return sph::cli::remote_cancel(remote, job_id);
       if (*regime_map)
-        return sph::cli::remote_regime_map(remote, sweep_id, map_x, map_y, out_dir.empty() ? sweep_id : out_dir, linear);
+        return sph::cli::remote_regime_map(
+            remote, {sweep_id, map_x, map_y, map_x_label, map_y_label, out_dir.empty() ? sweep_id : out_dir, linear});
       if (*fetch) return sph::cli::remote_fetch(remote, job_id, out_dir.empty() ? job_id : out_dir, names);
 #else
       std::fprintf(stderr, "sphctl: this build has no daemon client (configure with gRPC); use run --local\n");

@@ -43,6 +43,8 @@ std::unique_ptr<v1::Simulation::Stub> connect(const RemoteOptions& r) {
       std::stringstream ss;
       ss << f.rdbuf();
       o.pem_root_certs = ss.str();
+      if (o.pem_root_certs.find("-----BEGIN CERTIFICATE-----") == std::string::npos)
+        throw spec::CaseError({{"--tls-ca", r.tls_ca, "is not a PEM certificate (-----BEGIN CERTIFICATE-----)"}});
     }
     creds = grpc::SslCredentials(o);
   } else {
@@ -453,8 +455,11 @@ int remote_fetch(const RemoteOptions& r, const std::string& job_id, const std::s
   return 0;
 }
 
-int remote_regime_map(const RemoteOptions& r, const std::string& sweep_id, std::string x_path, std::string y_path,
-                      const std::string& dir, bool linear) {
+int remote_regime_map(const RemoteOptions& r, RegimeMapRequest m) {
+  const std::string& sweep_id = m.sweep_id;
+  std::string& x_path = m.x_path;
+  std::string& y_path = m.y_path;
+  const std::string& dir = m.dir;
   auto stub = connect(r);
   v1::Sweep sweep;
   {
@@ -493,7 +498,8 @@ int remote_regime_map(const RemoteOptions& r, const std::string& sweep_id, std::
     points.push_back(p);
   }
   std::filesystem::create_directories(dir);
-  spec::RegimeMapAxes axes{x_path, y_path, x_path + " (m/s)", y_path + " (m/s)", !linear};
+  spec::RegimeMapAxes axes{x_path, y_path, m.x_label.empty() ? x_path + " (m/s)" : m.x_label,
+                           m.y_label.empty() ? y_path + " (m/s)" : m.y_label, !m.linear};
   const auto csv = (std::filesystem::path(dir) / "regime_map.csv").string();
   const auto svg = (std::filesystem::path(dir) / "regime_map.svg").string();
   spec::write_regime_map_csv(points, axes, csv);

@@ -39,9 +39,13 @@ int remote_fetch(const RemoteOptions& r, const std::string& job_id, const std::s
                  const std::vector<std::string>& names);
 
 // A flow-pattern map of a sweep (regime_map.csv, regime_map.svg in `dir`): one point per job at
-// its values of the fields `x_path` and `y_path` (default: the sweep's first two overrides).
-int remote_regime_map(const RemoteOptions& r, const std::string& sweep_id, std::string x_path, std::string y_path,
-                      const std::string& dir, bool linear);
+// its values of the fields `x_path` and `y_path` (default: the sweep's first two overrides),
+// its axes named `x_label` and `y_label` (default: "PATH (m/s)").
+struct RegimeMapRequest {
+  std::string sweep_id, x_path, y_path, x_label, y_label, dir;
+  bool linear = false;
+};
+int remote_regime_map(const RemoteOptions& r, RegimeMapRequest m);
 
 // A sweep file (docs/cli.md): `case:` (path, relative to the file), `grid:` or `points:`,
 // optional `label`, `priority`, `device`, `study_error`. Throws spec::CaseError.

@@ -161,10 +161,19 @@ if command -v openssl > /dev/null; then
   start_daemon --tls-cert "$work/cert.pem" --tls-key "$work/key.pem"
   "$sphctl" list --tls-ca "$work/cert.pem" > /dev/null || fail "TLS client"
   set +e
-  "$sphctl" list > /dev/null 2>&1; rc=$?
+  out=$("$sphctl" list 2>&1); rc=$?
   set -e
   [ $rc -eq 4 ] || fail "plaintext client against a TLS daemon: expected exit 4, got $rc"
+  grep -q "TLS" <<< "$out" || fail "plaintext client against a TLS daemon is not told of TLS: $out"
   stop_daemon
+  # A key file that is not a key: refused at start, naming the setting (not "address in use").
+  echo "not a key" > "$work/garbage.pem"
+  set +e
+  "$sphd" --listen 127.0.0.1:0 --data-dir "$work/data" --tls-cert "$work/cert.pem" --tls-key "$work/garbage.pem" \
+    > "$work/tls.out" 2>&1; rc=$?
+  set -e
+  [ $rc -ne 0 ] || fail "a garbage TLS key was accepted"
+  grep -q "tls_key: .* is not a PEM private key" "$work/tls.out" || fail "garbage TLS key message: $(cat "$work/tls.out")"
 else
   echo "sphctl remote: no openssl here, TLS not checked"
 fi

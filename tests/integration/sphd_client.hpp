@@ -55,6 +55,24 @@ inline v1::Job get(v1::Simulation::Stub& stub, const std::string& id) {
   return j;
 }
 
+// CancelJob, and GetJob when its answer's status is what matters, as the holder of `token`.
+inline grpc::Status cancel(v1::Simulation::Stub& stub, const std::string& id, const std::string& token = "") {
+  grpc::ClientContext ctx;
+  if (!token.empty()) ctx.AddMetadata("authorization", "Bearer " + token);
+  v1::CancelJobRequest req;
+  req.set_id(id);
+  v1::Job ignored;
+  return stub.CancelJob(&ctx, req, &ignored);
+}
+inline grpc::Status get_status(v1::Simulation::Stub& stub, const std::string& id, const std::string& token = "") {
+  grpc::ClientContext ctx;
+  if (!token.empty()) ctx.AddMetadata("authorization", "Bearer " + token);
+  v1::GetJobRequest req;
+  req.set_id(id);
+  v1::Job ignored;
+  return stub.GetJob(&ctx, req, &ignored);
+}
+
 inline bool ended(v1::JobState s) { return s == v1::COMPLETED || s == v1::FAILED || s == v1::CANCELLED; }
 
 // Waits (up to `timeout`) until `pred(job)` holds.
@@ -93,17 +111,24 @@ inline std::vector<v1::JobEvent> watch(v1::Simulation::Stub& stub, const std::st
   return out;
 }
 
-inline std::string fetch(v1::Simulation::Stub& stub, const std::string& id, const std::string& name, std::int64_t offset = 0) {
+// One FetchFile call: the file's bytes from `offset` into `data` (when given), and its status.
+inline grpc::Status fetch_file(v1::Simulation::Stub& stub, const std::string& id, const std::string& name,
+                               std::string* data = nullptr, std::int64_t offset = 0) {
   grpc::ClientContext ctx;
   v1::FetchFileRequest req;
   req.set_job_id(id);
   req.set_name(name);
   req.set_offset(offset);
   auto stream = stub.FetchFile(&ctx, req);
-  std::string data;
   v1::FileChunk c;
-  while (stream->Read(&c)) data += c.data();
-  EXPECT_TRUE(stream->Finish().ok());
+  while (stream->Read(&c))
+    if (data) *data += c.data();
+  return stream->Finish();
+}
+
+inline std::string fetch(v1::Simulation::Stub& stub, const std::string& id, const std::string& name, std::int64_t offset = 0) {
+  std::string data;
+  EXPECT_TRUE(fetch_file(stub, id, name, &data, offset).ok());
   return data;
 }
 

@@ -177,14 +177,9 @@ TEST(SphdHostile, EveryKnownCrashIsRefusedAndTheDaemonKeepsServing) {
   {
     const v1::Job j = submit(*stub, demo(0.02));
     wait_for(*stub, j.id(), [](const v1::Job& x) { return ended(x.state()); });
-    grpc::ClientContext ctx;
-    v1::FetchFileRequest req;
-    req.set_job_id(j.id());
-    req.set_name("../../jobs.db");
-    auto stream = stub->FetchFile(&ctx, req);
-    v1::FileChunk c;
-    while (stream->Read(&c)) ADD_FAILURE() << "a file outside the job's folder was served";
-    check(stream->Finish(), C::NOT_FOUND, "", "fetch ../../jobs.db");
+    std::string served;
+    check(fetch_file(*stub, j.id(), "../../jobs.db", &served), C::NOT_FOUND, "", "fetch ../../jobs.db");
+    EXPECT_TRUE(served.empty()) << "a file outside the job's folder was served";
   }
   // A bounded fuzz of overrides (fixed seed): random paths and values through SubmitSweep.
   std::mt19937 rng(20261217);
@@ -208,13 +203,7 @@ TEST(SphdHostile, EveryKnownCrashIsRefusedAndTheDaemonKeepsServing) {
     EXPECT_TRUE(s.ok() || s.error_code() == C::INVALID_ARGUMENT || s.error_code() == C::RESOURCE_EXHAUSTED)
         << p << ": " << s.error_message();
     ASSERT_TRUE(d.running()) << "sphd died on the override " << p << " = " << o->value();
-    for (const auto& id : sw.job_ids()) {  // a random override that happened to be valid need not run
-      grpc::ClientContext ctx;
-      v1::CancelJobRequest creq;
-      creq.set_id(id);
-      v1::Job ignored;
-      stub->CancelJob(&ctx, creq, &ignored);
-    }
+    for (const auto& id : sw.job_ids()) (void)cancel(*stub, id);  // a valid random override need not run
   }
   // Still serving, a valid case still runs, and the daemon stayed small.
   const v1::Job ok = submit(*stub, demo(0.02));
@@ -292,31 +281,10 @@ TEST(SphdHostile, NamedClientsSeeOnlyTheirOwnJobs) {
   EXPECT_EQ(list("bob-0123456789abcdef-x"), std::set<std::string>{b.id()});
   EXPECT_EQ(list("root-0123456789abcdef0"), (std::set<std::string>{a.id(), b.id()}));
   // Bob can neither see nor cancel Alice's job: to him it does not exist.
-  {
-    grpc::ClientContext ctx;
-    ctx.AddMetadata("authorization", "Bearer bob-0123456789abcdef-x");
-    v1::CancelJobRequest req;
-    req.set_id(a.id());
-    v1::Job j;
-    EXPECT_EQ(stub->CancelJob(&ctx, req, &j).error_code(), grpc::StatusCode::NOT_FOUND);
-  }
-  {
-    grpc::ClientContext ctx;
-    ctx.AddMetadata("authorization", "Bearer bob-0123456789abcdef-x");
-    v1::GetJobRequest req;
-    req.set_id(a.id());
-    v1::Job j;
-    EXPECT_EQ(stub->GetJob(&ctx, req, &j).error_code(), grpc::StatusCode::NOT_FOUND);
-  }
+  EXPECT_EQ(cancel(*stub, a.id(), "bob-0123456789abcdef-x").error_code(), grpc::StatusCode::NOT_FOUND);
+  EXPECT_EQ(get_status(*stub, a.id(), "bob-0123456789abcdef-x").error_code(), grpc::StatusCode::NOT_FOUND);
   // The admin may cancel both.
-  for (const auto& id : {a.id(), b.id()}) {
-    grpc::ClientContext ctx;
-    ctx.AddMetadata("authorization", "Bearer root-0123456789abcdef0");
-    v1::CancelJobRequest req;
-    req.set_id(id);
-    v1::Job j;
-    EXPECT_TRUE(stub->CancelJob(&ctx, req, &j).ok());
-  }
+  for (const auto& id : {a.id(), b.id()}) EXPECT_TRUE(cancel(*stub, id, "root-0123456789abcdef0").ok());
   // The data folder is the daemon's alone.
   const auto mode = std::filesystem::status(d.dir() / "data").permissions();
   EXPECT_EQ(mode & (std::filesystem::perms::group_all | std::filesystem::perms::others_all), std::filesystem::perms::none);
@@ -375,21 +343,27 @@ TEST(SphdHostile, SighupCheckpointsLikeSigterm) {
   (void)mid;
 }
 
+// The daemon's max_run_time_s: a job that runs longer ends FAILED with limit wall_time, its
+// results kept, and the next job runs.
+TEST(SphdHostile, AJobPastTheWallTimeLimitFails) {
+  DaemonProcess d(work_dir("wall_time"), {"--cpu-threads", "1", "--max-run-time", "1"});
+  auto stub = d.stub();
+  const v1::Job j = submit(*stub, demo(50));
+  const v1::Job next = submit(*stub, demo(0.02));
+  const v1::Job done = wait_for(*stub, j.id(), [](const v1::Job& x) { return ended(x.state()); }, 60s);
+  EXPECT_EQ(done.state(), v1::FAILED);
+  EXPECT_EQ(done.result().failure().limit(), "wall_time") << done.result().DebugString();
+  EXPECT_LT(done.result().t_end(), 50);
+  EXPECT_EQ(wait_for(*stub, next.id(), [](const v1::Job& x) { return ended(x.state()); }).state(), v1::COMPLETED);
+}
+
 // A result file being written is not served (a copy could be torn); job.log is.
 TEST(SphdHostile, ResultFilesOfARunningJobAreNotServed) {
   DaemonProcess d(work_dir("fetch_running"), {"--cpu-threads", "1", "--progress-interval", "0.05"});
   auto stub = d.stub();
   const v1::Job j = submit(*stub, demo(20));
   wait_for(*stub, j.id(), [](const v1::Job& x) { return x.progress() > 0.002; });
-  grpc::ClientContext ctx;
-  v1::FetchFileRequest req;
-  req.set_job_id(j.id());
-  req.set_name("frames.h5");
-  auto stream = stub->FetchFile(&ctx, req);
-  v1::FileChunk c;
-  while (stream->Read(&c)) {
-  }
-  EXPECT_EQ(stream->Finish().error_code(), grpc::StatusCode::FAILED_PRECONDITION);
+  EXPECT_EQ(fetch_file(*stub, j.id(), "frames.h5").error_code(), grpc::StatusCode::FAILED_PRECONDITION);
   EXPECT_FALSE(fetch(*stub, j.id(), "job.log").empty());
 }
 
@@ -416,13 +390,7 @@ TEST(SphdHostile, AWatchOfAQueuedJobGetsItsStateAtOnceAndHeartbeats) {
     EXPECT_EQ(x.status().state(), v1::QUEUED);
   }
   // Cancel the blocker; the waiting job runs; its events are numbered without a gap.
-  {
-    grpc::ClientContext c;
-    v1::CancelJobRequest creq;
-    creq.set_id(blocker.id());
-    v1::Job ignored;
-    ASSERT_TRUE(stub->CancelJob(&c, creq, &ignored).ok());
-  }
+  ASSERT_TRUE(cancel(*stub, blocker.id()).ok());
   grpc::Status st;
   const auto events = watch(*stub, waiting.id(), 0, 0, &st);
   ASSERT_TRUE(st.ok()) << st.error_message();

@@ -177,6 +177,17 @@ Spares add_open_boundary_buffers(const SimulationConfig& cfg, double h, const st
   return sp;
 }
 
+// A tank's box with its walls: the inner box grown by the wall layers on each side that has one.
+Box container_outer(const Container& c, int dims, double h, double dp) {
+  const int layers = c.layers > 0 ? c.layers : default_wall_layers(h, dp);
+  Box outer = c.inner;
+  for (int d = 0; d < dims; ++d) {
+    if (c.sides[2 * d]) outer.min[d] -= layers * dp;
+    if (c.sides[2 * d + 1]) outer.max[d] += layers * dp;
+  }
+  return outer;
+}
+
 }  // namespace
 
 Vec3d Rotation::apply_vector(const Vec3d& v) const {
@@ -321,12 +332,7 @@ InitialParticles build_scene(const SimulationConfig& cfg, double h, const std::v
     });
   }
   for (const auto& c : cfg.containers) {
-    const int layers = c.layers > 0 ? c.layers : default_wall_layers(h, dp);
-    Box outer = c.inner;
-    for (int d = 0; d < dims; ++d) {
-      if (c.sides[2 * d]) outer.min[d] -= layers * dp;
-      if (c.sides[2 * d + 1]) outer.max[d] += layers * dp;
-    }
+    const Box outer = container_outer(c, dims, h, dp);
     // Lattice aligned with the inner box, so fluid filling it continues the same lattice.
     for_each_lattice_point(outer, dims, dp, [&](const Vec3d& p) {
       if (inside(c.inner, p, dims)) return;
@@ -384,12 +390,7 @@ SceneScale estimate_scale(const SimulationConfig& cfg, double h) {
     grow(w.box);
   }
   for (const auto& c : cfg.containers) {
-    const int layers = c.layers > 0 ? c.layers : default_wall_layers(h, dp);
-    Box outer = c.inner;
-    for (int d = 0; d < dims; ++d) {
-      if (c.sides[2 * d]) outer.min[d] -= layers * dp;
-      if (c.sides[2 * d + 1]) outer.max[d] += layers * dp;
-    }
+    const Box outer = container_outer(c, dims, h, dp);
     // The shell: the outer lattice less the inner one, plus a layer of slack for rounding.
     walls += std::max(0.0, lattice_count(outer, dims, dp) - lattice_count(c.inner, dims, dp));
     double face = 0;
