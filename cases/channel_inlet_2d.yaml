@@ -12,13 +12,13 @@ fluid:
   density: 1000
   sound_speed: 3                # m/s: 20 × the peak velocity (0.15 m/s)
   viscosity: { laminar: { kinematic_viscosity: 1.0e-4 } }
-density_diffusion: { kind: DENSITY_DIFFUSION_FOURTAKAS, delta: 0.1 }
+density_diffusion: { kind: DENSITY_DIFFUSION_KIND_FOURTAKAS, delta: 0.1 }
 fluid_blocks:
   - box: { min: { x: 0, y: 0 }, max: { x: 0.04, y: 0.01 } }
     velocity: { x: 0.1 }
 containers:                     # the plates run past both buffers (2 mm deep here)
   - inner: { min: { x: -0.004, y: 0 }, max: { x: 0.044, y: 0.01 } }
-    walls: [Y_MIN, Y_MAX]
+    walls: [SIDE_Y_MIN, SIDE_Y_MAX]
 domain:
   box: { min: { x: -0.005, y: -0.003 }, max: { x: 0.045, y: 0.013 } }
 open_boundaries:

@@ -21,7 +21,7 @@ fluid_blocks:
     phase: 1
 containers:
   - inner: { min: { x: 0, y: 0 }, max: { x: 1.2e-3, y: 1.0e-3 } }
-    walls: [Y_MIN]
+    walls: [SIDE_Y_MIN]
 walls:
   - box: { min: { x: 0, y: 1.0e-3 }, max: { x: 1.2e-3, y: 1.4e-3 } }   # the sliding plate
     motion: { velocity: { x: 1.0e-3 } }

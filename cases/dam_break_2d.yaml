@@ -10,13 +10,13 @@ fluid:
   density: 1000                 # kg/m³
   sound_speed_factor: 20        # c0 = 20·sqrt(g·2 m) = 88.6 m/s
   viscosity: { artificial: { alpha: 0.02 } }
-density_diffusion: { kind: DENSITY_DIFFUSION_FOURTAKAS, delta: 0.1 }
+density_diffusion: { kind: DENSITY_DIFFUSION_KIND_FOURTAKAS, delta: 0.1 }
 gravity: { y: -9.81 }
 fluid_blocks:
   - box: { min: { x: 0, y: 0 }, max: { x: 1, y: 2 } }
 containers:
   - inner: { min: { x: 0, y: 0 }, max: { x: 4, y: 3 } }
-    walls: [X_MIN, X_MAX, Y_MIN]
+    walls: [SIDE_X_MIN, SIDE_X_MAX, SIDE_Y_MIN]
     layers: 1                   # as the DualSPHysics comparison case
 domain: { box: { min: { x: -0.1, y: -0.1 }, max: { x: 4.1, y: 6 } } }
 time:

@@ -10,13 +10,13 @@ fluid:
   density: 1000
   sound_speed_factor: 20        # c0 = 20·sqrt(g·0.3 m)
   viscosity: { artificial: { alpha: 0.1 } }
-density_diffusion: { kind: DENSITY_DIFFUSION_FOURTAKAS, delta: 0.1 }
+density_diffusion: { kind: DENSITY_DIFFUSION_KIND_FOURTAKAS, delta: 0.1 }
 gravity: { z: -9.81 }
 fluid_blocks:
   - box: { min: { x: 0, y: 0, z: 0 }, max: { x: 0.4, y: 0.67, z: 0.3 } }
 containers:
   - inner: { min: { x: 0, y: 0, z: 0 }, max: { x: 1.6, y: 0.67, z: 0.4 } }
-    walls: [X_MIN, X_MAX, Y_MIN, Y_MAX, Z_MIN]
+    walls: [SIDE_X_MIN, SIDE_X_MAX, SIDE_Y_MIN, SIDE_Y_MAX, SIDE_Z_MIN]
     # layers left at the default (a full kernel support). With DualSPHysics' single layer a
     # particle passes the side wall at t ≈ 0.13 s and the stability guard stops the run.
 walls:

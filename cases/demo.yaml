@@ -9,13 +9,13 @@ fluid:
   density: 1000
   sound_speed_factor: 20
   viscosity: { artificial: { alpha: 0.02 } }
-density_diffusion: { kind: DENSITY_DIFFUSION_FOURTAKAS, delta: 0.1 }
+density_diffusion: { kind: DENSITY_DIFFUSION_KIND_FOURTAKAS, delta: 0.1 }
 gravity: { y: -9.81 }
 fluid_blocks:
   - box: { min: { x: 0, y: 0 }, max: { x: 1, y: 2 } }
 containers:
   - inner: { min: { x: 0, y: 0 }, max: { x: 4, y: 3 } }
-    walls: [X_MIN, X_MAX, Y_MIN]
+    walls: [SIDE_X_MIN, SIDE_X_MAX, SIDE_Y_MIN]
 domain: { box: { min: { x: -0.2, y: -0.2 }, max: { x: 4.2, y: 6 } } }
 time: { end_time: 1.0, output_interval: 0.05 }
 stability: { max_density_error: 0.2 }

@@ -21,8 +21,8 @@ phases:
     density: 840
     sound_speed: 4
     viscosity: { artificial: { alpha: 0.045 } }
-density_diffusion: { kind: DENSITY_DIFFUSION_FOURTAKAS, delta: 0.1 }
-shifting: { mode: SHIFTING_FULL }
+density_diffusion: { kind: DENSITY_DIFFUSION_KIND_FOURTAKAS, delta: 0.1 }
+shifting: { mode: SHIFTING_MODE_FULL }
 gravity: { y: -9.81 }
 fluid_blocks:
   - box: { min: { x: 0, y: 0 }, max: { x: 0.3, y: 0.005 } }
@@ -33,7 +33,7 @@ fluid_blocks:
     velocity: { x: 0.085 }
 containers:                     # the walls run 5 mm past both planes (the buffers are 4 dp deep)
   - inner: { min: { x: -0.005, y: 0 }, max: { x: 0.305, y: 0.010 } }
-    walls: [Y_MIN, Y_MAX]
+    walls: [SIDE_Y_MIN, SIDE_Y_MAX]
 domain:
   box: { min: { x: -0.006, y: -0.003 }, max: { x: 0.306, y: 0.013 } }
 open_boundaries:

@@ -19,8 +19,8 @@ phases:
     density: 840
     sound_speed: 12
     viscosity: { artificial: { alpha: 0.045 } }
-density_diffusion: { kind: DENSITY_DIFFUSION_FOURTAKAS, delta: 0.1 }
-shifting: { mode: SHIFTING_FULL }
+density_diffusion: { kind: DENSITY_DIFFUSION_KIND_FOURTAKAS, delta: 0.1 }
+shifting: { mode: SHIFTING_MODE_FULL }
 gravity: { y: -9.81 }
 fluid_blocks:
   - box: { min: { x: 0, y: 0 }, max: { x: 0.9999, y: 0.005 } }
@@ -31,7 +31,7 @@ fluid_blocks:
     velocity: { x: 0.085 }
 containers:
   - inner: { min: { x: 0, y: 0 }, max: { x: 0.9999, y: 0.010 } }
-    walls: [Y_MIN, Y_MAX]
+    walls: [SIDE_Y_MIN, SIDE_Y_MAX]
 domain:
   box: { min: { x: 0, y: -0.001 }, max: { x: 0.9999, y: 0.011 } }
   periodic_x: true

@@ -7,12 +7,12 @@ fluid:
   density: 1000
   sound_speed_factor: 10        # c0 = 10·sqrt(g·0.5 m) = 22 m/s
   viscosity: { artificial: { alpha: 0.1 } }
-density_diffusion: { kind: DENSITY_DIFFUSION_FOURTAKAS, delta: 0.1 }
+density_diffusion: { kind: DENSITY_DIFFUSION_KIND_FOURTAKAS, delta: 0.1 }
 gravity: { y: -9.81 }
 fluid_blocks:
   - box: { min: { x: 0, y: 0 }, max: { x: 1, y: 0.5 } }
 containers:
   - inner: { min: { x: 0, y: 0 }, max: { x: 1, y: 0.8 } }
-    walls: [X_MIN, X_MAX, Y_MIN]
+    walls: [SIDE_X_MIN, SIDE_X_MAX, SIDE_Y_MIN]
 time: { end_time: 1.5, output_interval: 0.25, integrator: INTEGRATOR_SYMPLECTIC }
 reference: { hydrostatic: { sample_times: [0.5, 1.0, 1.5] } }

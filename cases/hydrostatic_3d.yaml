@@ -7,12 +7,12 @@ fluid:
   density: 1000
   sound_speed_factor: 10
   viscosity: { artificial: { alpha: 0.1 } }
-density_diffusion: { kind: DENSITY_DIFFUSION_FOURTAKAS, delta: 0.1 }
+density_diffusion: { kind: DENSITY_DIFFUSION_KIND_FOURTAKAS, delta: 0.1 }
 gravity: { z: -9.81 }
 fluid_blocks:
   - box: { min: { x: 0, y: 0, z: 0 }, max: { x: 0.3, y: 0.3, z: 0.3 } }
 containers:
   - inner: { min: { x: 0, y: 0, z: 0 }, max: { x: 0.3, y: 0.3, z: 0.45 } }
-    walls: [X_MIN, X_MAX, Y_MIN, Y_MAX, Z_MIN]
+    walls: [SIDE_X_MIN, SIDE_X_MAX, SIDE_Y_MIN, SIDE_Y_MAX, SIDE_Z_MIN]
 time: { end_time: 1.0, output_interval: 0.25, integrator: INTEGRATOR_SYMPLECTIC }
 reference: { hydrostatic: { sample_times: [0.5, 1.0] } }

@@ -8,12 +8,12 @@ fluid:
   density: 1000
   sound_speed: 150
   viscosity: { artificial: { alpha: 0.1 } }
-density_diffusion: { kind: DENSITY_DIFFUSION_FOURTAKAS, delta: 0.1 }
+density_diffusion: { kind: DENSITY_DIFFUSION_KIND_FOURTAKAS, delta: 0.1 }
 fluid_blocks:
   - box: { min: { x: 0.02, y: 0.08 }, max: { x: 0.12, y: 0.12 } }
     velocity: { x: 10 }
 containers:
   - inner: { min: { x: 0, y: 0 }, max: { x: 0.32, y: 0.2 } }
-    walls: [X_MIN, X_MAX, Y_MIN, Y_MAX]
+    walls: [SIDE_X_MIN, SIDE_X_MAX, SIDE_Y_MIN, SIDE_Y_MAX]
 time: { end_time: 0.04, output_interval: 0.005, integrator: INTEGRATOR_SYMPLECTIC }
 stability: { max_density_error: 0.2 }

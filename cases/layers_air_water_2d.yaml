@@ -18,7 +18,7 @@ phases:
     sound_speed: 200
     viscosity: { artificial: { alpha: 0.1 } }
 multiphase: { background_pressure: 1000 }
-density_diffusion: { kind: DENSITY_DIFFUSION_FOURTAKAS, delta: 0.1 }
+density_diffusion: { kind: DENSITY_DIFFUSION_KIND_FOURTAKAS, delta: 0.1 }
 gravity: { y: -9.81 }
 fluid_blocks:
   - box: { min: { x: 0, y: 0 }, max: { x: 0.4, y: 0.2 } }
@@ -27,6 +27,6 @@ fluid_blocks:
     phase: 1
 containers:
   - inner: { min: { x: 0, y: 0 }, max: { x: 0.4, y: 0.4 } }
-    walls: [X_MIN, X_MAX, Y_MIN, Y_MAX]
+    walls: [SIDE_X_MIN, SIDE_X_MAX, SIDE_Y_MIN, SIDE_Y_MAX]
 time: { end_time: 1.0, output_interval: 0.25, integrator: INTEGRATOR_SYMPLECTIC }
 reference: { hydrostatic: { sample_times: [0.5, 1.0] } }

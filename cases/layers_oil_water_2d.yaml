@@ -13,7 +13,7 @@ phases:
     density: 840
     sound_speed_factor: 10
     viscosity: { artificial: { alpha: 0.1 } }
-density_diffusion: { kind: DENSITY_DIFFUSION_FOURTAKAS, delta: 0.1 }
+density_diffusion: { kind: DENSITY_DIFFUSION_KIND_FOURTAKAS, delta: 0.1 }
 gravity: { y: -9.81 }
 fluid_blocks:
   - box: { min: { x: 0, y: 0 }, max: { x: 0.4, y: 0.2 } }
@@ -22,6 +22,6 @@ fluid_blocks:
     phase: 1
 containers:
   - inner: { min: { x: 0, y: 0 }, max: { x: 0.4, y: 0.6 } }
-    walls: [X_MIN, X_MAX, Y_MIN]
+    walls: [SIDE_X_MIN, SIDE_X_MAX, SIDE_Y_MIN]
 time: { end_time: 1.5, output_interval: 0.25, integrator: INTEGRATOR_SYMPLECTIC }
 reference: { hydrostatic: { sample_times: [0.5, 1.0, 1.5] } }

@@ -23,7 +23,7 @@ fluid_blocks:
     phase: 1
 containers:
   - inner: { min: { x: 0, y: 0 }, max: { x: 1.2e-3, y: 1.0e-3 } }
-    walls: [Y_MIN, Y_MAX]
+    walls: [SIDE_Y_MIN, SIDE_Y_MAX]
 domain:
   box: { min: { x: 0, y: -0.5e-3 }, max: { x: 1.2e-3, y: 1.5e-3 } }
   periodic_x: true

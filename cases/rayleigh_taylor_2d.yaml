@@ -26,7 +26,7 @@ fluid_blocks:
     phase: 1
 containers:
   - inner: { min: { x: 0, y: 0 }, max: { x: 0.1, y: 0.2 } }
-    walls: [Y_MIN, Y_MAX]
+    walls: [SIDE_Y_MIN, SIDE_Y_MAX]
 domain:
   box: { min: { x: 0, y: -0.02 }, max: { x: 0.1, y: 0.22 } }
   periodic_x: true

@@ -38,8 +38,8 @@ phases:
     density: 840
     sound_speed: 15
     viscosity: { artificial: { alpha: 0.045 } }
-density_diffusion: { kind: DENSITY_DIFFUSION_FOURTAKAS, delta: 0.1 }
-shifting: { mode: SHIFTING_FULL }
+density_diffusion: { kind: DENSITY_DIFFUSION_KIND_FOURTAKAS, delta: 0.1 }
+shifting: { mode: SHIFTING_MODE_FULL }
 gravity: { y: -9.81 }
 fluid_blocks:
   # Oil: the reservoir (y from 72.2 to 82.2 mm), then the 45° leg turned -45° about the duct's

@@ -36,6 +36,10 @@ if(SPH_BUILD_SPEC)
   target_include_directories(sph_cli_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/client/sphctl)
   target_link_libraries(sph_cli_unit_tests PRIVATE sph::core GTest::gtest_main)
   gtest_discover_tests(sph_cli_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+  # The API keeps to buf's STANDARD lint rules (proto/buf.yaml); buf comes from tools/ (npm).
+  add_test(NAME proto.buf_lint COMMAND ${PROJECT_SOURCE_DIR}/tools/node_modules/.bin/buf lint
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/proto)
+  set_tests_properties(proto.buf_lint PROPERTIES LABELS unit)
   # The committed case schema is this build's, and every shipped case validates against it.
   add_test(NAME schema.up_to_date COMMAND ${CMAKE_COMMAND} -E compare_files ${SPH_CASE_SCHEMA}
            ${PROJECT_SOURCE_DIR}/spec/schema/case.schema.json)

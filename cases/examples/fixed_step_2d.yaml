@@ -10,13 +10,13 @@ fluid:
   sound_speed_factor: 20
   gamma: 7
   viscosity: { artificial: { alpha: 0.05 } }
-density_diffusion: { kind: DENSITY_DIFFUSION_MOLTENI, delta: 0.1 }
+density_diffusion: { kind: DENSITY_DIFFUSION_KIND_MOLTENI, delta: 0.1 }
 gravity: { y: -9.81 }
 fluid_blocks:
   - box: { min: { x: 0, y: 0 }, max: { x: 0.5, y: 1.0 } }
     hydrostatic: false
 containers:
   - inner: { min: { x: 0, y: 0 }, max: { x: 2.0, y: 1.5 } }
-    walls: [X_MIN, X_MAX, Y_MIN]
+    walls: [SIDE_X_MIN, SIDE_X_MAX, SIDE_Y_MIN]
 time: { end_time: 0.5, output_interval: 0.05, fixed_dt: 1.0e-4, min_dt: 1.0e-6, max_steps: 20000,
         integrator: INTEGRATOR_VERLET }

@@ -16,7 +16,7 @@ phases:
     sound_speed: 10
     viscosity: { laminar: { kinematic_viscosity: 5.0e-5 } }
 multiphase: { background_pressure: 100 }
-density_diffusion: { kind: DENSITY_DIFFUSION_FOURTAKAS, delta: 0.1 }
+density_diffusion: { kind: DENSITY_DIFFUSION_KIND_FOURTAKAS, delta: 0.1 }
 gravity: { y: -9.81 }
 fluid_blocks:
   - box: { min: { x: 0, y: 0 }, max: { x: 0.2, y: 0.02 } }
@@ -25,7 +25,7 @@ fluid_blocks:
     phase: 1
 containers:
   - inner: { min: { x: 0, y: 0 }, max: { x: 0.2, y: 0.04 } }
-    walls: [Y_MIN, Y_MAX]
+    walls: [SIDE_Y_MIN, SIDE_Y_MAX]
 domain:
   box: { min: { x: 0, y: -0.01 }, max: { x: 0.2, y: 0.05 } }
   periodic_x: true

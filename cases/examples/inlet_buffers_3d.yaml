@@ -9,13 +9,13 @@ fluid:
   density: 1000
   sound_speed: 3
   viscosity: { laminar: { kinematic_viscosity: 1.0e-4 } }
-density_diffusion: { kind: DENSITY_DIFFUSION_FOURTAKAS, delta: 0.1 }
+density_diffusion: { kind: DENSITY_DIFFUSION_KIND_FOURTAKAS, delta: 0.1 }
 fluid_blocks:
   - box: { min: { x: 0, y: 0, z: 0 }, max: { x: 0.03, y: 0.01, z: 0.01 } }
     velocity: { x: 0.05 }
 containers:
   - inner: { min: { x: -0.005, y: 0, z: 0 }, max: { x: 0.035, y: 0.01, z: 0.01 } }
-    walls: [Y_MIN, Y_MAX, Z_MIN, Z_MAX]
+    walls: [SIDE_Y_MIN, SIDE_Y_MAX, SIDE_Z_MIN, SIDE_Z_MAX]
 domain:
   box: { min: { x: -0.006, y: -0.004, z: -0.004 }, max: { x: 0.036, y: 0.014, z: 0.014 } }
 open_boundaries:

@@ -15,7 +15,7 @@ phases:
     sound_speed_factor: 10
     viscosity: { artificial: { alpha: 0.1 } }
 multiphase: { cohesion_length: 0.1, boundary_phase: 1 }
-density_diffusion: { kind: DENSITY_DIFFUSION_FOURTAKAS, delta: 0.1 }
+density_diffusion: { kind: DENSITY_DIFFUSION_KIND_FOURTAKAS, delta: 0.1 }
 gravity: { y: -9.81 }
 fluid_blocks:
   - box: { min: { x: 0, y: 0 }, max: { x: 0.2, y: 0.05 } }
@@ -24,5 +24,5 @@ fluid_blocks:
     phase: 1
 containers:
   - inner: { min: { x: 0, y: 0 }, max: { x: 0.2, y: 0.2 } }
-    walls: [X_MIN, X_MAX, Y_MIN]
+    walls: [SIDE_X_MIN, SIDE_X_MAX, SIDE_Y_MIN]
 time: { end_time: 0.5, output_interval: 0.05, integrator: INTEGRATOR_SYMPLECTIC }

@@ -8,13 +8,13 @@ fluid:
   density: 1000
   sound_speed_factor: 20
   viscosity: { artificial: { alpha: 0.05 } }
-density_diffusion: { kind: DENSITY_DIFFUSION_MOLTENI, delta: 0.1 }
+density_diffusion: { kind: DENSITY_DIFFUSION_KIND_MOLTENI, delta: 0.1 }
 gravity: { y: -9.81 }
 fluid_blocks:
   - box: { min: { x: 0.04, y: 0 }, max: { x: 1.0, y: 0.3 } }
 containers:
   - inner: { min: { x: -0.2, y: 0 }, max: { x: 1.0, y: 0.8 } }
-    walls: [X_MAX, Y_MIN]
+    walls: [SIDE_X_MAX, SIDE_Y_MIN]
 walls:
   - box: { min: { x: 0.0, y: 0 }, max: { x: 0.04, y: 0.6 } }    # the piston, 4 layers
     motion: { velocity: { x: 0.2 }, start_time: 0.2, stop_time: 0.7 }

@@ -15,7 +15,7 @@ fluid_blocks:
   - box: { min: { x: 0, y: 0 }, max: { x: 0.02, y: 0.01 } }
 containers:
   - inner: { min: { x: 0, y: 0 }, max: { x: 0.02, y: 0.01 } }
-    walls: [Y_MIN, Y_MAX]
+    walls: [SIDE_Y_MIN, SIDE_Y_MAX]
 domain:
   box: { min: { x: 0, y: -0.003 }, max: { x: 0.02, y: 0.013 } }
   periodic_x: true

@@ -33,7 +33,7 @@ std::string to_json(const google::protobuf::Message& m) {
   return out;
 }
 
-std::unique_ptr<v1::Simulation::Stub> connect(const RemoteOptions& r) {
+std::unique_ptr<v1::SimulationService::Stub> connect(const RemoteOptions& r) {
   std::shared_ptr<grpc::ChannelCredentials> creds;
   if (!r.tls_ca.empty() || r.tls) {
     grpc::SslCredentialsOptions o;
@@ -52,7 +52,7 @@ std::unique_ptr<v1::Simulation::Stub> connect(const RemoteOptions& r) {
   }
   grpc::ChannelArguments args;
   args.SetMaxReceiveMessageSize(16 << 20);
-  return v1::Simulation::NewStub(grpc::CreateCustomChannel(r.server, creds, args));
+  return v1::SimulationService::NewStub(grpc::CreateCustomChannel(r.server, creds, args));
 }
 
 void prepare(grpc::ClientContext& ctx, const RemoteOptions& r, double deadline_s = 0) {
@@ -113,27 +113,42 @@ int report(const grpc::Status& s, const RemoteOptions& r, const std::string& wha
 
 std::string state_name(v1::JobState s) {
   std::string n = v1::JobState_Name(s);
+  if (n.rfind("JOB_STATE_", 0) == 0) n = n.substr(10);
   for (auto& c : n) c = char(std::tolower(c));
   return n;
 }
 
-std::string when(double unix_s) {
-  if (unix_s <= 0) return "-";
-  const std::time_t t = std::time_t(unix_s);
+std::string when(const google::protobuf::Timestamp& at) {
+  if (at.seconds() <= 0) return "-";
+  const std::time_t t = std::time_t(at.seconds());
   char b[32];
   std::strftime(b, sizeof b, "%Y-%m-%d %H:%M:%S", std::localtime(&t));
   return b;
 }
 
-grpc::Status get_job(v1::Simulation::Stub& stub, const RemoteOptions& r, const std::string& id, v1::Job* out) {
+grpc::Status get_job(v1::SimulationService::Stub& stub, const RemoteOptions& r, const std::string& id, v1::Job* out) {
   grpc::ClientContext ctx;
   prepare(ctx, r, 30);
   v1::GetJobRequest req;
   req.set_id(id);
-  return stub.GetJob(&ctx, req, out);
+  v1::GetJobResponse resp;
+  const auto s = stub.GetJob(&ctx, req, &resp);
+  *out = resp.job();
+  return s;
 }
 
-int exit_code_of(const v1::Job& j) { return j.state() == v1::COMPLETED ? 0 : 1; }
+grpc::Status get_sweep(v1::SimulationService::Stub& stub, const RemoteOptions& r, const std::string& id, v1::Sweep* out) {
+  grpc::ClientContext ctx;
+  prepare(ctx, r, 30);
+  v1::GetSweepRequest req;
+  req.set_id(id);
+  v1::GetSweepResponse resp;
+  const auto s = stub.GetSweep(&ctx, req, &resp);
+  *out = resp.sweep();
+  return s;
+}
+
+int exit_code_of(const v1::Job& j) { return j.state() == v1::JOB_STATE_COMPLETED ? 0 : 1; }
 
 void print_result(const v1::Job& j) {
   const auto& r = j.result();
@@ -171,7 +186,7 @@ Progress from_event(const v1::ProgressEvent& e) {
 
 // Follows a job to its end, reconnecting (from the last sequence seen) while the daemon is away.
 // Returns the final job, or the status that ended the watch.
-grpc::Status follow(v1::Simulation::Stub& stub, const RemoteOptions& r, const std::string& id, const WatchOptions& w,
+grpc::Status follow(v1::SimulationService::Stub& stub, const RemoteOptions& r, const std::string& id, const WatchOptions& w,
                     v1::Job* final_job) {
   ProgressDisplay display(r.json ? stderr : stdout, r.plain);
   std::int64_t after = 0;
@@ -188,14 +203,15 @@ grpc::Status follow(v1::Simulation::Stub& stub, const RemoteOptions& r, const st
     req.set_frame_particle_budget(w.frame_budget);
     req.set_frame_min_interval_s(w.frame_interval_s);
     auto stream = stub.WatchJob(&ctx, req);
-    v1::JobEvent e;
-    while (stream->Read(&e)) {
+    v1::WatchJobResponse response;
+    while (stream->Read(&response)) {
+      const v1::JobEvent& e = response.event();
       if (lost) display.on_log("sphctl: reconnected; going on from event " + std::to_string(after));
       lost = false;
       if (!e.has_status()) after = std::max(after, e.sequence());
       if (e.has_status()) {
         // Said once per state: a queued job's heartbeats would otherwise repeat it.
-        if (e.status().state() != shown_state && e.status().state() == v1::QUEUED)
+        if (e.status().state() != shown_state && e.status().state() == v1::JOB_STATE_QUEUED)
           display.on_log("job " + id + ": queued, waiting for a free GPU or CPU slot");
         shown_state = e.status().state();
         continue;
@@ -236,7 +252,7 @@ grpc::Status follow(v1::Simulation::Stub& stub, const RemoteOptions& r, const st
   }
 }
 
-int finish_watch(v1::Simulation::Stub& stub, const RemoteOptions& r, const std::string& id, const WatchOptions& w,
+int finish_watch(v1::SimulationService::Stub& stub, const RemoteOptions& r, const std::string& id, const WatchOptions& w,
                  const std::string& fetch_dir) {
   v1::Job job;
   const auto s = follow(stub, r, id, w, &job);
@@ -267,8 +283,9 @@ int remote_submit(const RemoteOptions& r, const v1::CaseSpec& spec, const Submit
   req.set_label(s.label);
   grpc::ClientContext ctx;
   prepare(ctx, r, 60);
-  v1::Job job;
-  const auto st = stub->SubmitCase(&ctx, req, &job);
+  v1::SubmitCaseResponse resp;
+  const auto st = stub->SubmitCase(&ctx, req, &resp);
+  const v1::Job& job = resp.job();
   if (!st.ok()) return report(st, r, "submit");
   if (!s.watch) {
     if (r.json) std::cout << to_json(job);
@@ -283,8 +300,9 @@ int remote_sweep(const RemoteOptions& r, v1::SubmitSweepRequest req, bool watch)
   auto stub = connect(r);
   grpc::ClientContext ctx;
   prepare(ctx, r, 300);
-  v1::Sweep sweep;
-  const auto st = stub->SubmitSweep(&ctx, req, &sweep);
+  v1::SubmitSweepResponse resp;
+  const auto st = stub->SubmitSweep(&ctx, req, &resp);
+  v1::Sweep sweep = resp.sweep();
   if (!st.ok()) return report(st, r, "sweep");
   if (!watch) {
     if (r.json) std::cout << to_json(sweep);
@@ -307,11 +325,7 @@ int remote_sweep(const RemoteOptions& r, v1::SubmitSweepRequest req, bool watch)
     worst = std::max(worst, exit_code_of(job));
     if (!r.json) std::printf("%s %s\n", id.c_str(), state_name(job.state()).c_str());
   }
-  grpc::ClientContext c2;
-  prepare(c2, r, 30);
-  v1::GetSweepRequest g;
-  g.set_id(sweep.id());
-  if (const auto s = stub->GetSweep(&c2, g, &sweep); !s.ok()) return report(s, r, "sweep");
+  if (const auto s = get_sweep(*stub, r, sweep.id(), &sweep); !s.ok()) return report(s, r, "sweep");
   if (r.json) std::cout << to_json(sweep);
   else {
     std::printf("sweep %s: %d completed, %d failed or cancelled, of %d\n", sweep.id().c_str(), sweep.completed(),
@@ -331,7 +345,7 @@ int remote_list(const RemoteOptions& r, const std::vector<std::string>& states, 
   auto stub = connect(r);
   v1::ListJobsRequest req;
   for (const auto& s : states) {
-    std::string up = s;
+    std::string up = "JOB_STATE_" + s;
     for (auto& c : up) c = char(std::toupper(c));
     v1::JobState st;
     if (!v1::JobState_Parse(up, &st) || st == v1::JOB_STATE_UNSPECIFIED) {
@@ -356,19 +370,15 @@ int remote_list(const RemoteOptions& r, const std::vector<std::string>& states, 
   for (const auto& j : resp.jobs())
     std::printf("%-12s %-10s %5.1f%%  %-24s %-12s %-10s %-20s %s\n", j.id().c_str(), state_name(j.state()).c_str(),
                 100 * j.progress(), j.name().c_str(), j.sweep_id().empty() ? "-" : j.sweep_id().c_str(),
-                j.owner().empty() ? "-" : j.owner().c_str(), when(j.submitted_unix_s()).c_str(), j.label().c_str());
+                j.owner().empty() ? "-" : j.owner().c_str(), when(j.submit_time()).c_str(), j.label().c_str());
   return 0;
 }
 
 int remote_show(const RemoteOptions& r, const std::string& id) {
   auto stub = connect(r);
-  grpc::ClientContext ctx;
-  prepare(ctx, r, 30);
   if (!id.empty() && id[0] == 's') {
-    v1::GetSweepRequest req;
-    req.set_id(id);
     v1::Sweep sw;
-    if (const auto s = stub->GetSweep(&ctx, req, &sw); !s.ok()) return report(s, r, "show");
+    if (const auto s = get_sweep(*stub, r, id, &sw); !s.ok()) return report(s, r, "show");
     std::cout << to_json(sw);
     return 0;
   }
@@ -382,8 +392,8 @@ int remote_show(const RemoteOptions& r, const std::string& id) {
               state_name(j.state()).c_str(), 100 * j.progress(), j.name().c_str(), j.label().c_str(), j.priority(),
               j.sweep_id().empty() ? "-" : j.sweep_id().c_str(), j.owner().empty() ? "-" : j.owner().c_str());
   for (const auto& o : j.overrides()) std::printf("override: %s = %s\n", o.path().c_str(), o.value().c_str());
-  std::printf("submitted: %s  started: %s  finished: %s\n", when(j.submitted_unix_s()).c_str(),
-              when(j.started_unix_s()).c_str(), when(j.finished_unix_s()).c_str());
+  std::printf("submitted: %s  started: %s  finished: %s\n", when(j.submit_time()).c_str(),
+              when(j.start_time()).c_str(), when(j.end_time()).c_str());
   if (j.has_result()) print_result(j);
   return 0;
 }
@@ -394,11 +404,12 @@ int remote_cancel(const RemoteOptions& r, const std::string& job_id) {
   prepare(ctx, r, 30);
   v1::CancelJobRequest req;
   req.set_id(job_id);
-  v1::Job j;
-  if (const auto s = stub->CancelJob(&ctx, req, &j); !s.ok()) return report(s, r, "cancel");
+  v1::CancelJobResponse resp;
+  if (const auto s = stub->CancelJob(&ctx, req, &resp); !s.ok()) return report(s, r, "cancel");
+  const v1::Job& j = resp.job();
   if (r.json) std::cout << to_json(j);
   else std::printf("job %s: %s\n", j.id().c_str(),
-                   j.state() == v1::RUNNING ? "stopping (it ends at its next step)" : state_name(j.state()).c_str());
+                   j.state() == v1::JOB_STATE_RUNNING ? "stopping (it ends at its next step)" : state_name(j.state()).c_str());
   return 0;
 }
 
@@ -436,7 +447,7 @@ int remote_fetch(const RemoteOptions& r, const std::string& job_id, const std::s
     req.set_name(name);
     req.set_offset(offset);
     auto stream = stub->FetchFile(&ctx, req);
-    v1::FileChunk c;
+    v1::FetchFileResponse c;
     while (stream->Read(&c)) {
       out.write(c.data().data(), std::streamsize(c.data().size()));
       offset += std::int64_t(c.data().size());
@@ -462,13 +473,7 @@ int remote_regime_map(const RemoteOptions& r, RegimeMapRequest m) {
   const std::string& dir = m.dir;
   auto stub = connect(r);
   v1::Sweep sweep;
-  {
-    grpc::ClientContext ctx;
-    prepare(ctx, r, 30);
-    v1::GetSweepRequest req;
-    req.set_id(sweep_id);
-    if (const auto s = stub->GetSweep(&ctx, req, &sweep); !s.ok()) return report(s, r, "regime-map");
-  }
+  if (const auto s = get_sweep(*stub, r, sweep_id, &sweep); !s.ok()) return report(s, r, "regime-map");
   std::vector<spec::RegimePoint> points;
   for (const auto& id : sweep.job_ids()) {
     v1::Job j;

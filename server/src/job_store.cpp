@@ -167,13 +167,13 @@ std::vector<v1::Job> JobStore::list(const std::vector<v1::JobState>& states, con
 std::vector<QueuedJob> JobStore::queued() {
   std::lock_guard lock(mu_);
   Statement st(db_, "SELECT id, device FROM jobs WHERE state = ? ORDER BY priority DESC, seq ASC");
-  st.bind(1, long(v1::QUEUED));
+  st.bind(1, long(v1::JOB_STATE_QUEUED));
   std::vector<QueuedJob> out;
   while (st.step()) out.push_back({st.text(0), v1::Device(st.integer(1))});
   return out;
 }
 
-std::vector<v1::Job> JobStore::running() { return list({v1::RUNNING}, "", 1 << 30); }
+std::vector<v1::Job> JobStore::running() { return list({v1::JOB_STATE_RUNNING}, "", 1 << 30); }
 
 std::optional<SweepRecord> JobStore::sweep(const std::string& id) {
   std::lock_guard lock(mu_);
@@ -195,7 +195,7 @@ std::vector<v1::Job> JobStore::sweep_jobs(const std::string& sweep_id) {
 long JobStore::active_count() {
   std::lock_guard lock(mu_);
   Statement st(db_, "SELECT COUNT(*) FROM jobs WHERE state IN (?, ?)");
-  st.bind(1, long(v1::QUEUED)).bind(2, long(v1::RUNNING));
+  st.bind(1, long(v1::JOB_STATE_QUEUED)).bind(2, long(v1::JOB_STATE_RUNNING));
   st.step();
   return st.integer(0);
 }

@@ -1,4 +1,4 @@
-// sphd: the simulation daemon. Serves sph.v1.Simulation, grpc.health.v1 and server reflection
+// sphd: the simulation daemon. Serves sph.v1.SimulationService, grpc.health.v1 and server reflection
 // on one address (127.0.0.1:50051 unless told otherwise), keeps its queue in DATA_DIR/jobs.db
 // and each job's files in DATA_DIR/jobs/ID/. SIGTERM, SIGINT or SIGHUP: running jobs write their
 // checkpoints and stay queued, then it exits 0. docs/operations.md describes every setting.
@@ -167,7 +167,7 @@ int main(int argc, char** argv) {
     scheduler.start();
     // Health by the service's name too, as load balancers and Kubernetes probes ask for it.
     server->GetHealthCheckService()->SetServingStatus(true);
-    server->GetHealthCheckService()->SetServingStatus(sph::v1::Simulation::service_full_name(), true);
+    server->GetHealthCheckService()->SetServingStatus(sph::v1::SimulationService::service_full_name(), true);
     log->info("serving on {} (port {}), data in {}, {} GPU(s), {} CPU thread(s) in slots of {}{}{}", cfg.listen, port,
               data.string(), gpus, cfg.cpu_threads, cfg.cpu_threads_per_job, cfg.access.open() ? "" : ", " + std::to_string(cfg.access.clients()) + " client token(s)",
               cfg.tls_cert.empty() ? "" : ", TLS");
@@ -182,7 +182,7 @@ int main(int argc, char** argv) {
     log->info("{}: stopping; running jobs checkpoint and stay queued",
               sig == SIGTERM ? "SIGTERM" : sig == SIGHUP ? "SIGHUP" : "SIGINT");
     server->GetHealthCheckService()->SetServingStatus(false);
-    server->GetHealthCheckService()->SetServingStatus(sph::v1::Simulation::service_full_name(), false);
+    server->GetHealthCheckService()->SetServingStatus(sph::v1::SimulationService::service_full_name(), false);
     service.begin_shutdown();
     scheduler.shutdown();
     server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(2));

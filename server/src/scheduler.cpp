@@ -22,7 +22,7 @@ Scheduler::~Scheduler() { shutdown(); }
 void Scheduler::start() {
   for (v1::Job j : store_.running()) {
     // Its run was cut short (kill -9, power): it goes on from its last checkpoint.
-    j.set_state(v1::QUEUED);
+    j.set_state(v1::JOB_STATE_QUEUED);
     store_.update(j);
     log_->info("job {} was running when the daemon stopped: queued again, it resumes from its checkpoint", j.id());
   }
@@ -63,11 +63,12 @@ void Scheduler::place_jobs() {
   // The scan reads ids and devices only; a job's case is read and parsed once, when it is placed.
   for (const QueuedJob& q : store_.queued()) {
     if (running_.count(q.id)) continue;
-    const bool wants_gpu = q.device == v1::DEVICE_CUDA || (q.device == v1::DEVICE_AUTO && settings_.gpus > 0);
+    const bool automatic = q.device == v1::DEVICE_AUTO || q.device == v1::DEVICE_UNSPECIFIED;
+    const bool wants_gpu = q.device == v1::DEVICE_CUDA || (automatic && settings_.gpus > 0);
     if (wants_gpu ? std::find(gpu_busy_.begin(), gpu_busy_.end(), false) == gpu_busy_.end() : cpu_busy_ >= slots)
       continue;
     std::optional<StoredJob> stored = store_.get(q.id);
-    if (!stored || stored->job.state() != v1::QUEUED) continue;
+    if (!stored || stored->job.state() != v1::JOB_STATE_QUEUED) continue;
     StoredJob& j = *stored;
     JobPlacement where;
     int gpu = -1;
@@ -82,8 +83,8 @@ void Scheduler::place_jobs() {
       where.threads = settings_.cpu_threads_per_job;
       ++cpu_busy_;
     }
-    j.job.set_state(v1::RUNNING);
-    if (j.job.started_unix_s() == 0) j.job.set_started_unix_s(unix_now());
+    j.job.set_state(v1::JOB_STATE_RUNNING);
+    if (!j.job.has_start_time()) *j.job.mutable_start_time() = timestamp_now();
     store_.update(j.job);
     auto control = std::make_shared<JobControl>();
     Running& r = running_[j.job.id()];
@@ -136,13 +137,13 @@ void Scheduler::run_one(StoredJob job, JobPlacement where, std::shared_ptr<JobCo
   }
 
   switch (outcome.end) {
-    case JobEnd::kCompleted: record.set_state(v1::COMPLETED); break;
-    case JobEnd::kFailed: record.set_state(v1::FAILED); break;
-    case JobEnd::kCancelled: record.set_state(v1::CANCELLED); break;
-    case JobEnd::kInterrupted: record.set_state(v1::QUEUED); break;
+    case JobEnd::kCompleted: record.set_state(v1::JOB_STATE_COMPLETED); break;
+    case JobEnd::kFailed: record.set_state(v1::JOB_STATE_FAILED); break;
+    case JobEnd::kCancelled: record.set_state(v1::JOB_STATE_CANCELLED); break;
+    case JobEnd::kInterrupted: record.set_state(v1::JOB_STATE_QUEUED); break;
   }
   if (outcome.end != JobEnd::kInterrupted) {
-    record.set_finished_unix_s(unix_now());
+    *record.mutable_end_time() = timestamp_now();
     *record.mutable_result() = outcome.result;
     if (outcome.end == JobEnd::kCompleted) record.set_progress(1);
   }
@@ -175,10 +176,10 @@ Scheduler::CancelResult Scheduler::cancel(const std::string& id) {
   }
   auto j = store_.get(id);
   if (!j) return CancelResult::kNotFound;
-  if (j->job.state() != v1::QUEUED) return CancelResult::kAlreadyEnded;
+  if (j->job.state() != v1::JOB_STATE_QUEUED) return CancelResult::kAlreadyEnded;
   v1::Job record = j->job;
-  record.set_state(v1::CANCELLED);
-  record.set_finished_unix_s(unix_now());
+  record.set_state(v1::JOB_STATE_CANCELLED);
+  *record.mutable_end_time() = timestamp_now();
   record.mutable_result()->set_status("cancelled");
   store_.update(record);
   lock.unlock();

@@ -41,7 +41,7 @@ constexpr std::size_t kMaxLabelBytes = 256;
 // Overrides of one sweep point, and points of one sweep before the queue limit is even asked.
 constexpr int kMaxOverridesPerPoint = 64;
 
-bool ended(v1::JobState s) { return s == v1::COMPLETED || s == v1::FAILED || s == v1::CANCELLED; }
+bool ended(v1::JobState s) { return s == v1::JOB_STATE_COMPLETED || s == v1::JOB_STATE_FAILED || s == v1::JOB_STATE_CANCELLED; }
 
 // A job about to be queued (its id and submission time are set under the submission lock).
 StoredJob queued_job(v1::CaseSpec spec, const std::string& name, v1::Device device, const std::string& label,
@@ -49,7 +49,7 @@ StoredJob queued_job(v1::CaseSpec spec, const std::string& name, v1::Device devi
   StoredJob j;
   j.spec = std::move(spec);
   j.device = device;
-  j.job.set_state(v1::QUEUED);
+  j.job.set_state(v1::JOB_STATE_QUEUED);
   j.job.set_name(name);
   j.job.set_label(label);
   j.job.set_priority(priority);
@@ -130,7 +130,8 @@ std::string SimulationService::new_id(char prefix) {
   }
 }
 
-Status SimulationService::SubmitCase(grpc::ServerContext* ctx, const v1::SubmitCaseRequest* req, v1::Job* out) {
+Status SimulationService::SubmitCase(grpc::ServerContext* ctx, const v1::SubmitCaseRequest* req,
+                                     v1::SubmitCaseResponse* out) {
   Caller who;
   if (auto s = admit(ctx, who); !s.ok()) return s;
   if (!req->has_spec()) return bad_field("spec: required (the case to run)");
@@ -155,15 +156,16 @@ Status SimulationService::SubmitCase(grpc::ServerContext* ctx, const v1::SubmitC
   StoredJob j = queued_job(req->spec(), a.config.name, req->device(), req->label(), req->priority());
   j.job.set_owner(who.user);
   j.job.set_id(new_id('j'));
-  j.job.set_submitted_unix_s(unix_now());
+  *j.job.mutable_submit_time() = timestamp_now();
   store_.insert({j});
   log_->info("job {} queued: {} ({} particles, priority {})", j.job.id(), a.config.name, a.particles, req->priority());
   scheduler_.wake();
-  *out = j.job;
+  *out->mutable_job() = j.job;
   return Status::OK;
 }
 
-Status SimulationService::SubmitSweep(grpc::ServerContext* ctx, const v1::SubmitSweepRequest* req, v1::Sweep* out) {
+Status SimulationService::SubmitSweep(grpc::ServerContext* ctx, const v1::SubmitSweepRequest* req,
+                                      v1::SubmitSweepResponse* out) {
   Caller who;
   if (auto s = admit(ctx, who); !s.ok()) return s;
   if (!req->has_base()) return bad_field("base: required (the case the sweep varies)");
@@ -261,33 +263,33 @@ Status SimulationService::SubmitSweep(grpc::ServerContext* ctx, const v1::Submit
                                                       " more jobs (max_queued " +
                                                       std::to_string(settings_.max_queued) + ")");
   SweepRecord sw{new_id('s'), req->study_error(), study_parameter};
-  const double now = unix_now();
+  const auto now = timestamp_now();
   for (auto& j : jobs) {
     j.job.set_id(new_id('j'));
     j.job.set_sweep_id(sw.id);
-    j.job.set_submitted_unix_s(now);
+    *j.job.mutable_submit_time() = now;
   }
   store_.insert(jobs, sw);
   log_->info("sweep {} queued: {} jobs", sw.id, jobs.size());
   scheduler_.wake();
-  return sweep_of(sw.id, who, out);
+  return sweep_of(sw.id, who, out->mutable_sweep());
 }
 
 std::optional<v1::Job> SimulationService::job_with_live_progress(const std::string& id) {
   auto j = store_.get(id);
   if (!j) return std::nullopt;
-  if (j->job.state() == v1::RUNNING)
+  if (j->job.state() == v1::JOB_STATE_RUNNING)
     if (auto p = scheduler_.live_progress(id)) j->job.set_progress(*p);
   return j->job;
 }
 
-Status SimulationService::GetJob(grpc::ServerContext* ctx, const v1::GetJobRequest* req, v1::Job* out) {
+Status SimulationService::GetJob(grpc::ServerContext* ctx, const v1::GetJobRequest* req, v1::GetJobResponse* out) {
   Caller who;
   if (auto s = admit(ctx, who); !s.ok()) return s;
   if (!visible_job(req->id(), who)) return not_found_job(req->id());
   auto j = job_with_live_progress(req->id());
   if (!j) return not_found_job(req->id());
-  *out = *j;
+  *out->mutable_job() = *j;
   return Status::OK;
 }
 
@@ -307,7 +309,7 @@ Status SimulationService::ListJobs(grpc::ServerContext* ctx, const v1::ListJobsR
   if (req->sweep_id().size() > 64) return bad_field("sweep_id: not a sweep id");
   const auto owner = who.admin ? std::nullopt : std::optional<std::string>(who.user);
   for (auto& j : store_.list(states, req->sweep_id(), req->limit(), owner)) {
-    if (j.state() == v1::RUNNING)
+    if (j.state() == v1::JOB_STATE_RUNNING)
       if (auto p = scheduler_.live_progress(j.id())) j.set_progress(*p);
     *out->add_jobs() = std::move(j);
   }
@@ -326,10 +328,10 @@ Status SimulationService::sweep_of(const std::string& id, const Caller& who, v1:
   std::vector<double> lx, ly;
   for (const auto& j : jobs) {
     out->add_job_ids(j.id());
-    if (j.state() == v1::COMPLETED) ++completed;
-    if (j.state() == v1::FAILED || j.state() == v1::CANCELLED) ++failed;
-    if (j.state() == v1::COMPLETED || j.state() == v1::FAILED || j.state() == v1::CANCELLED) ++ended;
-    if (!rec->study_error.empty() && j.state() == v1::COMPLETED && j.overrides_size() == 1) {
+    if (j.state() == v1::JOB_STATE_COMPLETED) ++completed;
+    if (j.state() == v1::JOB_STATE_FAILED || j.state() == v1::JOB_STATE_CANCELLED) ++failed;
+    if (j.state() == v1::JOB_STATE_COMPLETED || j.state() == v1::JOB_STATE_FAILED || j.state() == v1::JOB_STATE_CANCELLED) ++ended;
+    if (!rec->study_error.empty() && j.state() == v1::JOB_STATE_COMPLETED && j.overrides_size() == 1) {
       const auto it = j.result().errors().find(rec->study_error);
       const double x = std::stod(j.overrides(0).value());
       if (it != j.result().errors().end() && it->second > 0 && x > 0) {
@@ -345,13 +347,15 @@ Status SimulationService::sweep_of(const std::string& id, const Caller& who, v1:
   return Status::OK;
 }
 
-Status SimulationService::GetSweep(grpc::ServerContext* ctx, const v1::GetSweepRequest* req, v1::Sweep* out) {
+Status SimulationService::GetSweep(grpc::ServerContext* ctx, const v1::GetSweepRequest* req,
+                                   v1::GetSweepResponse* out) {
   Caller who;
   if (auto s = admit(ctx, who); !s.ok()) return s;
-  return sweep_of(req->id(), who, out);
+  return sweep_of(req->id(), who, out->mutable_sweep());
 }
 
-Status SimulationService::CancelJob(grpc::ServerContext* ctx, const v1::CancelJobRequest* req, v1::Job* out) {
+Status SimulationService::CancelJob(grpc::ServerContext* ctx, const v1::CancelJobRequest* req,
+                                    v1::CancelJobResponse* out) {
   Caller who;
   if (auto s = admit(ctx, who); !s.ok()) return s;
   if (!visible_job(req->id(), who)) return not_found_job(req->id());
@@ -366,19 +370,24 @@ Status SimulationService::CancelJob(grpc::ServerContext* ctx, const v1::CancelJo
       // A running job stops at its next step: wait a little so the answer usually says CANCELLED.
       for (int i = 0; i < 100; ++i) {
         const auto j = store_.get(req->id());
-        if (j && j->job.state() != v1::RUNNING) break;
+        if (j && j->job.state() != v1::JOB_STATE_RUNNING) break;
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
       }
       break;
     case Scheduler::CancelResult::kCancelled: break;
   }
   log_->info("job {}: cancel asked", req->id());
-  *out = job_with_live_progress(req->id()).value_or(v1::Job{});
+  *out->mutable_job() = job_with_live_progress(req->id()).value_or(v1::Job{});
   return Status::OK;
 }
 
 Status SimulationService::WatchJob(grpc::ServerContext* ctx, const v1::WatchJobRequest* req,
-                                   grpc::ServerWriter<v1::JobEvent>* writer) {
+                                   grpc::ServerWriter<v1::WatchJobResponse>* writer) {
+  auto write = [writer](const v1::JobEvent& e) {
+    v1::WatchJobResponse r;
+    *r.mutable_event() = e;
+    return writer->Write(r);
+  };
   Caller who;
   if (auto s = admit(ctx, who); !s.ok()) return s;
   const auto stored = visible_job(req->id(), who);
@@ -393,7 +402,7 @@ Status SimulationService::WatchJob(grpc::ServerContext* ctx, const v1::WatchJobR
     v1::JobEvent e;
     e.set_sequence(req->after_sequence() + 1);
     *e.mutable_finished() = stored->job;
-    writer->Write(e);
+    write(e);
     return Status::OK;
   }
   auto log = hub_.open(req->id());
@@ -419,7 +428,7 @@ Status SimulationService::WatchJob(grpc::ServerContext* ctx, const v1::WatchJobR
     e.set_sequence(after);
     *e.mutable_status() = job_with_live_progress(req->id()).value_or(stored->job);
     last_write = std::chrono::steady_clock::now();
-    return writer->Write(e);
+    return write(e);
   };
   if (!send_status()) return refused(StatusCode::CANCELLED, "CLIENT_GONE", "the watcher went away");
   for (;;) {
@@ -430,7 +439,7 @@ Status SimulationService::WatchJob(grpc::ServerContext* ctx, const v1::WatchJobR
     auto batch = log->wait_after(after, frame_after, std::chrono::milliseconds(250));
     for (auto& e : batch.events) {
       const bool last = e.has_finished();
-      if (!writer->Write(e)) return refused(StatusCode::CANCELLED, "CLIENT_GONE", "the watcher went away");
+      if (!write(e)) return refused(StatusCode::CANCELLED, "CLIENT_GONE", "the watcher went away");
       last_write = std::chrono::steady_clock::now();
       after = e.sequence();
       if (last) return Status::OK;
@@ -451,7 +460,7 @@ Status SimulationService::WatchJob(grpc::ServerContext* ctx, const v1::WatchJobR
           e.set_sequence(batch.frame->sequence);
           *e.mutable_frame() = frame_chunk(f, stride, first, std::min(kParticlesPerChunk, total - first), total);
           e.mutable_frame()->set_frame(batch.frame->index);
-          if (!writer->Write(e)) return refused(StatusCode::CANCELLED, "CLIENT_GONE", "the watcher went away");
+          if (!write(e)) return refused(StatusCode::CANCELLED, "CLIENT_GONE", "the watcher went away");
         }
       }
     }
@@ -459,7 +468,7 @@ Status SimulationService::WatchJob(grpc::ServerContext* ctx, const v1::WatchJobR
 }
 
 Status SimulationService::FetchFile(grpc::ServerContext* ctx, const v1::FetchFileRequest* req,
-                                    grpc::ServerWriter<v1::FileChunk>* writer) {
+                                    grpc::ServerWriter<v1::FetchFileResponse>* writer) {
   Caller who;
   if (auto s = admit(ctx, who); !s.ok()) return s;
   const auto j = visible_job(req->job_id(), who);
@@ -491,7 +500,7 @@ Status SimulationService::FetchFile(grpc::ServerContext* ctx, const v1::FetchFil
   do {
     in.read(buf.data(), std::streamsize(buf.size()));
     const auto got = std::int64_t(in.gcount());
-    v1::FileChunk c;
+    v1::FetchFileResponse c;
     c.set_offset(offset);
     c.set_data(buf.data(), std::size_t(got));
     c.set_total_size(size);

@@ -204,9 +204,9 @@ std::vector<FieldError> validate(const v1::CaseSpec& c) {
       k.fail("multiphase.surface_tension", num(m.surface_tension()), "must be ≥ 0");
     if (m.boundary_phase() < 0 || m.boundary_phase() > 1)
       k.fail("multiphase.boundary_phase", std::to_string(m.boundary_phase()), "must be 0 or 1");
-    if (c.density_diffusion().kind() == v1::DENSITY_DIFFUSION_MOLTENI)
-      k.fail("density_diffusion.kind", "DENSITY_DIFFUSION_MOLTENI",
-             "not available with two phases (no hydrostatic correction); use DENSITY_DIFFUSION_FOURTAKAS");
+    if (c.density_diffusion().kind() == v1::DENSITY_DIFFUSION_KIND_MOLTENI)
+      k.fail("density_diffusion.kind", "DENSITY_DIFFUSION_KIND_MOLTENI",
+             "not available with two phases (no hydrostatic correction); use DENSITY_DIFFUSION_KIND_FOURTAKAS");
   } else if (!c.has_fluid()) {
     k.fail("fluid", "", "required: density and viscosity of the fluid (or phases, for two)");
   } else {
@@ -222,7 +222,7 @@ std::vector<FieldError> validate(const v1::CaseSpec& c) {
   if (c.has_density_diffusion()) {
     const auto& d = c.density_diffusion();
     if (d.delta() != 0) k.range("density_diffusion.delta", d.delta(), 0, 1, true);
-    if (d.kind() == v1::DENSITY_DIFFUSION_FOURTAKAS) {
+    if (d.kind() == v1::DENSITY_DIFFUSION_KIND_FOURTAKAS) {
       const double g2 = c.gravity().x() * c.gravity().x() + c.gravity().y() * c.gravity().y() + c.gravity().z() * c.gravity().z();
       (void)g2;  // Fourtakas without gravity is Molteni; allowed.
     }
@@ -281,11 +281,11 @@ std::vector<FieldError> validate(const v1::CaseSpec& c) {
     const std::string p = "containers[" + std::to_string(i) + "]";
     const auto& t = c.containers(i);
     k.box(p + ".inner", t.has_inner(), t.inner(), ndim, dpv);
-    if (t.walls_size() == 0) k.fail(p + ".walls", "", "list at least one side (X_MIN, X_MAX, Y_MIN, ...)");
+    if (t.walls_size() == 0) k.fail(p + ".walls", "", "list at least one side (SIDE_X_MIN, SIDE_X_MAX, SIDE_Y_MIN, ...)");
     for (int j = 0; j < t.walls_size(); ++j) {
       const int s = t.walls(j);
       if (s == v1::SIDE_UNSPECIFIED) k.fail(p + ".walls[" + std::to_string(j) + "]", "SIDE_UNSPECIFIED", "name a side");
-      if (dims == 2 && (s == v1::Z_MIN || s == v1::Z_MAX))
+      if (dims == 2 && (s == v1::SIDE_Z_MIN || s == v1::SIDE_Z_MAX))
         k.fail(p + ".walls[" + std::to_string(j) + "]", v1::Side_Name(v1::Side(s)), "a 2D case has no z sides");
     }
     if (t.layers() < 0 || t.layers() > 20) k.range(p + ".layers", t.layers(), 0, 20);
@@ -320,7 +320,7 @@ std::vector<FieldError> validate(const v1::CaseSpec& c) {
       const char* ax[3] = {"x", "y", "z"};
       if (!overlap(fb, in)) continue;
       for (int side : c.containers(j).walls()) {
-        if (side < v1::X_MIN || side > v1::Z_MAX) continue;
+        if (side < v1::SIDE_X_MIN || side > v1::SIDE_Z_MAX) continue;
         const int d = (side - 1) / 2;
         if (d >= ndim) continue;
         const bool low = (side - 1) % 2 == 0;
@@ -528,15 +528,15 @@ SimulationConfig to_config(const v1::CaseSpec& c) {
     s.multiphase.boundary_phase = c.multiphase().boundary_phase();
   }
   switch (c.shifting().mode()) {
-    case v1::SHIFTING_IGNORE_BOUNDARIES: s.shifting.mode = ShiftingMode::kIgnoreBoundaries; break;
-    case v1::SHIFTING_FULL: s.shifting.mode = ShiftingMode::kFull; break;
+    case v1::SHIFTING_MODE_IGNORE_BOUNDARIES: s.shifting.mode = ShiftingMode::kIgnoreBoundaries; break;
+    case v1::SHIFTING_MODE_FULL: s.shifting.mode = ShiftingMode::kFull; break;
     default: s.shifting.mode = ShiftingMode::kNone;
   }
   s.shifting.coefficient = c.shifting().coefficient() > 0 ? c.shifting().coefficient() : 2.0;
   s.shifting.free_surface_threshold = c.shifting().free_surface_threshold();
   switch (c.density_diffusion().kind()) {
-    case v1::DENSITY_DIFFUSION_MOLTENI: s.diffusion = DensityDiffusionType::kMolteni; break;
-    case v1::DENSITY_DIFFUSION_FOURTAKAS: s.diffusion = DensityDiffusionType::kFourtakas; break;
+    case v1::DENSITY_DIFFUSION_KIND_MOLTENI: s.diffusion = DensityDiffusionType::kMolteni; break;
+    case v1::DENSITY_DIFFUSION_KIND_FOURTAKAS: s.diffusion = DensityDiffusionType::kFourtakas; break;
     default: s.diffusion = DensityDiffusionType::kNone;
   }
   s.delta = c.density_diffusion().delta() > 0 ? c.density_diffusion().delta() : 0.1;
@@ -585,7 +585,7 @@ SimulationConfig to_config(const v1::CaseSpec& c) {
     Container ct;
     ct.inner = to_box(t.inner());
     for (int side : t.walls())
-      if (side >= v1::X_MIN && side <= v1::Z_MAX) ct.sides[side - 1] = true;
+      if (side >= v1::SIDE_X_MIN && side <= v1::SIDE_Z_MAX) ct.sides[side - 1] = true;
     ct.layers = t.layers();
     s.containers.push_back(ct);
   }

@@ -106,7 +106,7 @@ class DaemonProcess {
   std::shared_ptr<grpc::Channel> channel() const {
     return grpc::CreateChannel(address(), grpc::InsecureChannelCredentials());
   }
-  std::unique_ptr<v1::Simulation::Stub> stub() const { return v1::Simulation::NewStub(channel()); }
+  std::unique_ptr<v1::SimulationService::Stub> stub() const { return v1::SimulationService::NewStub(channel()); }
 
  private:
   std::filesystem::path dir_;

@@ -31,53 +31,53 @@ inline v1::CaseSpec demo(double end_time, double dp = 0.04) {
   return c;
 }
 
-inline v1::Job submit(v1::Simulation::Stub& stub, const v1::CaseSpec& spec, grpc::Status* status = nullptr,
+inline v1::Job submit(v1::SimulationService::Stub& stub, const v1::CaseSpec& spec, grpc::Status* status = nullptr,
                const std::string& token = "") {
   grpc::ClientContext ctx;
   if (!token.empty()) ctx.AddMetadata("authorization", "Bearer " + token);
   v1::SubmitCaseRequest req;
   *req.mutable_spec() = spec;
   req.set_device(v1::DEVICE_CPU);
-  v1::Job job;
-  const auto s = stub.SubmitCase(&ctx, req, &job);
+  v1::SubmitCaseResponse resp;
+  const auto s = stub.SubmitCase(&ctx, req, &resp);
   if (status) *status = s;
   else EXPECT_TRUE(s.ok()) << s.error_message();
-  return job;
+  return resp.job();
 }
 
-inline v1::Job get(v1::Simulation::Stub& stub, const std::string& id) {
+inline v1::Job get(v1::SimulationService::Stub& stub, const std::string& id) {
   grpc::ClientContext ctx;
   v1::GetJobRequest req;
   req.set_id(id);
-  v1::Job j;
-  const auto s = stub.GetJob(&ctx, req, &j);
+  v1::GetJobResponse resp;
+  const auto s = stub.GetJob(&ctx, req, &resp);
   EXPECT_TRUE(s.ok()) << s.error_message();
-  return j;
+  return resp.job();
 }
 
 // CancelJob, and GetJob when its answer's status is what matters, as the holder of `token`.
-inline grpc::Status cancel(v1::Simulation::Stub& stub, const std::string& id, const std::string& token = "") {
+inline grpc::Status cancel(v1::SimulationService::Stub& stub, const std::string& id, const std::string& token = "") {
   grpc::ClientContext ctx;
   if (!token.empty()) ctx.AddMetadata("authorization", "Bearer " + token);
   v1::CancelJobRequest req;
   req.set_id(id);
-  v1::Job ignored;
+  v1::CancelJobResponse ignored;
   return stub.CancelJob(&ctx, req, &ignored);
 }
-inline grpc::Status get_status(v1::Simulation::Stub& stub, const std::string& id, const std::string& token = "") {
+inline grpc::Status get_status(v1::SimulationService::Stub& stub, const std::string& id, const std::string& token = "") {
   grpc::ClientContext ctx;
   if (!token.empty()) ctx.AddMetadata("authorization", "Bearer " + token);
   v1::GetJobRequest req;
   req.set_id(id);
-  v1::Job ignored;
+  v1::GetJobResponse ignored;
   return stub.GetJob(&ctx, req, &ignored);
 }
 
-inline bool ended(v1::JobState s) { return s == v1::COMPLETED || s == v1::FAILED || s == v1::CANCELLED; }
+inline bool ended(v1::JobState s) { return s == v1::JOB_STATE_COMPLETED || s == v1::JOB_STATE_FAILED || s == v1::JOB_STATE_CANCELLED; }
 
 // Waits (up to `timeout`) until `pred(job)` holds.
 template <class Pred>
-v1::Job wait_for(v1::Simulation::Stub& stub, const std::string& id, Pred pred, std::chrono::seconds timeout = 120s) {
+v1::Job wait_for(v1::SimulationService::Stub& stub, const std::string& id, Pred pred, std::chrono::seconds timeout = 120s) {
   const auto until = std::chrono::steady_clock::now() + timeout;
   v1::Job j;
   while (std::chrono::steady_clock::now() < until) {
@@ -91,7 +91,7 @@ v1::Job wait_for(v1::Simulation::Stub& stub, const std::string& id, Pred pred, s
 
 // Every numbered event of a watch from `after` on, to the final one (or the stream's end); the
 // status events (the job as it stands, and heartbeats) too with `with_status`.
-inline std::vector<v1::JobEvent> watch(v1::Simulation::Stub& stub, const std::string& id, std::int64_t after = 0,
+inline std::vector<v1::JobEvent> watch(v1::SimulationService::Stub& stub, const std::string& id, std::int64_t after = 0,
                                 long frame_budget = 0, grpc::Status* status = nullptr, bool with_status = false,
                                 double heartbeat_s = 0) {
   grpc::ClientContext ctx;
@@ -103,16 +103,16 @@ inline std::vector<v1::JobEvent> watch(v1::Simulation::Stub& stub, const std::st
   req.set_heartbeat_s(heartbeat_s);
   auto stream = stub.WatchJob(&ctx, req);
   std::vector<v1::JobEvent> out;
-  v1::JobEvent e;
-  while (stream->Read(&e))
-    if (with_status || !e.has_status()) out.push_back(e);
+  v1::WatchJobResponse r;
+  while (stream->Read(&r))
+    if (with_status || !r.event().has_status()) out.push_back(r.event());
   const auto s = stream->Finish();
   if (status) *status = s;
   return out;
 }
 
 // One FetchFile call: the file's bytes from `offset` into `data` (when given), and its status.
-inline grpc::Status fetch_file(v1::Simulation::Stub& stub, const std::string& id, const std::string& name,
+inline grpc::Status fetch_file(v1::SimulationService::Stub& stub, const std::string& id, const std::string& name,
                                std::string* data = nullptr, std::int64_t offset = 0) {
   grpc::ClientContext ctx;
   v1::FetchFileRequest req;
@@ -120,13 +120,13 @@ inline grpc::Status fetch_file(v1::Simulation::Stub& stub, const std::string& id
   req.set_name(name);
   req.set_offset(offset);
   auto stream = stub.FetchFile(&ctx, req);
-  v1::FileChunk c;
+  v1::FetchFileResponse c;
   while (stream->Read(&c))
     if (data) *data += c.data();
   return stream->Finish();
 }
 
-inline std::string fetch(v1::Simulation::Stub& stub, const std::string& id, const std::string& name, std::int64_t offset = 0) {
+inline std::string fetch(v1::SimulationService::Stub& stub, const std::string& id, const std::string& name, std::int64_t offset = 0) {
   std::string data;
   EXPECT_TRUE(fetch_file(stub, id, name, &data, offset).ok());
   return data;

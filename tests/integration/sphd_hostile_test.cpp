@@ -22,11 +22,13 @@ namespace {
 
 constexpr rlim_t kAddressSpace = rlim_t(6) << 30;  // 6 GiB: gRPC's threads and arenas, with room
 
-grpc::Status submit_sweep(v1::Simulation::Stub& stub, const v1::SubmitSweepRequest& req, v1::Sweep* out = nullptr) {
+grpc::Status submit_sweep(v1::SimulationService::Stub& stub, const v1::SubmitSweepRequest& req, v1::Sweep* out = nullptr) {
   grpc::ClientContext ctx;
   ctx.set_deadline(std::chrono::system_clock::now() + 60s);
-  v1::Sweep ignored;
-  return stub.SubmitSweep(&ctx, req, out ? out : &ignored);
+  v1::SubmitSweepResponse resp;
+  const auto s = stub.SubmitSweep(&ctx, req, &resp);
+  if (out) *out = resp.sweep();
+  return s;
 }
 
 v1::SubmitSweepRequest one_axis(const std::string& path, const std::vector<std::string>& values) {
@@ -154,7 +156,7 @@ TEST(SphdHostile, EveryKnownCrashIsRefusedAndTheDaemonKeepsServing) {
     v1::SubmitCaseRequest req;
     *req.mutable_spec() = demo(0.02);
     req.set_label(std::string(100'000, 'l'));
-    v1::Job j;
+    v1::SubmitCaseResponse j;
     check(stub->SubmitCase(&ctx, req, &j), C::INVALID_ARGUMENT, "label", "a 100 KB label");
     auto c = demo(0.02);
     c.set_name(std::string(1 << 20, 'n'));
@@ -207,7 +209,7 @@ TEST(SphdHostile, EveryKnownCrashIsRefusedAndTheDaemonKeepsServing) {
   }
   // Still serving, a valid case still runs, and the daemon stayed small.
   const v1::Job ok = submit(*stub, demo(0.02));
-  EXPECT_EQ(wait_for(*stub, ok.id(), [](const v1::Job& j) { return ended(j.state()); }).state(), v1::COMPLETED);
+  EXPECT_EQ(wait_for(*stub, ok.id(), [](const v1::Job& j) { return ended(j.state()); }).state(), v1::JOB_STATE_COMPLETED);
   const long rss = peak_rss_kib(d.pid());
   EXPECT_GT(rss, 0);
   EXPECT_LT(rss, 1'500'000) << "peak RSS " << rss << " KiB";
@@ -298,7 +300,7 @@ TEST(SphdHostile, AWatchEndsWhenTheFinalEventWasNeverWritten) {
   const v1::Job a = submit(*stub, demo(0.02));
   const v1::Job b = submit(*stub, demo(0.02));
   for (const auto& id : {a.id(), b.id()})
-    ASSERT_EQ(wait_for(*stub, id, [](const v1::Job& j) { return ended(j.state()); }).state(), v1::COMPLETED);
+    ASSERT_EQ(wait_for(*stub, id, [](const v1::Job& j) { return ended(j.state()); }).state(), v1::JOB_STATE_COMPLETED);
   d.kill9();
   // a: drop the last record of its events.pb (the final event), as if killed just before it.
   const auto log = d.job_dir(a.id()) / "events.pb";
@@ -321,7 +323,7 @@ TEST(SphdHostile, AWatchEndsWhenTheFinalEventWasNeverWritten) {
     ASSERT_TRUE(st.ok()) << st.error_message();
     ASSERT_FALSE(events.empty()) << id;
     ASSERT_TRUE(events.back().has_finished()) << id;
-    EXPECT_EQ(events.back().finished().state(), v1::COMPLETED);
+    EXPECT_EQ(events.back().finished().state(), v1::JOB_STATE_COMPLETED);
   }
 }
 
@@ -337,7 +339,7 @@ TEST(SphdHostile, SighupCheckpointsLikeSigterm) {
   d.start();
   stub = d.stub();
   const v1::Job done = wait_for(*stub, j.id(), [](const v1::Job& x) { return ended(x.state()); }, 300s);
-  EXPECT_EQ(done.state(), v1::COMPLETED);
+  EXPECT_EQ(done.state(), v1::JOB_STATE_COMPLETED);
   const std::string log = slurp(d.job_dir(j.id()) / "job.log");
   EXPECT_NE(log.find("resum"), std::string::npos) << "the run went on from its checkpoint";
   (void)mid;
@@ -351,10 +353,10 @@ TEST(SphdHostile, AJobPastTheWallTimeLimitFails) {
   const v1::Job j = submit(*stub, demo(50));
   const v1::Job next = submit(*stub, demo(0.02));
   const v1::Job done = wait_for(*stub, j.id(), [](const v1::Job& x) { return ended(x.state()); }, 60s);
-  EXPECT_EQ(done.state(), v1::FAILED);
+  EXPECT_EQ(done.state(), v1::JOB_STATE_FAILED);
   EXPECT_EQ(done.result().failure().limit(), "wall_time") << done.result().DebugString();
   EXPECT_LT(done.result().t_end(), 50);
-  EXPECT_EQ(wait_for(*stub, next.id(), [](const v1::Job& x) { return ended(x.state()); }).state(), v1::COMPLETED);
+  EXPECT_EQ(wait_for(*stub, next.id(), [](const v1::Job& x) { return ended(x.state()); }).state(), v1::JOB_STATE_COMPLETED);
 }
 
 // A result file being written is not served (a copy could be torn); job.log is.
@@ -374,7 +376,7 @@ TEST(SphdHostile, AWatchOfAQueuedJobGetsItsStateAtOnceAndHeartbeats) {
   auto stub = d.stub();
   const v1::Job blocker = submit(*stub, demo(20));
   const v1::Job waiting = submit(*stub, demo(0.05));
-  wait_for(*stub, blocker.id(), [](const v1::Job& j) { return j.state() == v1::RUNNING; });
+  wait_for(*stub, blocker.id(), [](const v1::Job& j) { return j.state() == v1::JOB_STATE_RUNNING; });
   grpc::ClientContext ctx;
   ctx.set_deadline(std::chrono::system_clock::now() + 3s);
   v1::WatchJobRequest req;
@@ -382,12 +384,12 @@ TEST(SphdHostile, AWatchOfAQueuedJobGetsItsStateAtOnceAndHeartbeats) {
   req.set_heartbeat_s(0.3);
   auto stream = stub->WatchJob(&ctx, req);
   std::vector<v1::JobEvent> got;
-  v1::JobEvent e;
-  while (stream->Read(&e)) got.push_back(e);
+  v1::WatchJobResponse r;
+  while (stream->Read(&r)) got.push_back(r.event());
   ASSERT_GE(got.size(), 5u) << "the state at once, then a beat every 0.3 s for 3 s";
   for (const auto& x : got) {
     ASSERT_TRUE(x.has_status());
-    EXPECT_EQ(x.status().state(), v1::QUEUED);
+    EXPECT_EQ(x.status().state(), v1::JOB_STATE_QUEUED);
   }
   // Cancel the blocker; the waiting job runs; its events are numbered without a gap.
   ASSERT_TRUE(cancel(*stub, blocker.id()).ok());
@@ -447,7 +449,7 @@ TEST(SphdHostile, KillNineDuringCheckpointWritesLosesNothing) {
     stub = d.stub();
   }
   const v1::Job done = wait_for(*stub, j.id(), [](const v1::Job& x) { return ended(x.state()); }, 300s);
-  EXPECT_EQ(done.state(), v1::COMPLETED);
+  EXPECT_EQ(done.state(), v1::JOB_STATE_COMPLETED);
   EXPECT_NEAR(done.result().t_end(), 0.4, 1e-9);
   grpc::Status st;
   const auto events = watch(*stub, j.id(), 0, 0, &st);
@@ -468,17 +470,17 @@ TEST(SphdHostile, NonLoopbackWithoutTokenIsRefusedAtStart) {
 }
 
 // A server that names files outside the fetch folder: sphctl writes none of them.
-class PathTrickServer final : public v1::Simulation::Service {
+class PathTrickServer final : public v1::SimulationService::Service {
  public:
-  grpc::Status GetJob(grpc::ServerContext*, const v1::GetJobRequest* req, v1::Job* out) override {
-    out->set_id(req->id());
-    out->set_state(v1::COMPLETED);
-    out->add_files("../../pwned.txt");
+  grpc::Status GetJob(grpc::ServerContext*, const v1::GetJobRequest* req, v1::GetJobResponse* out) override {
+    out->mutable_job()->set_id(req->id());
+    out->mutable_job()->set_state(v1::JOB_STATE_COMPLETED);
+    out->mutable_job()->add_files("../../pwned.txt");
     return grpc::Status::OK;
   }
   grpc::Status FetchFile(grpc::ServerContext*, const v1::FetchFileRequest*,
-                         grpc::ServerWriter<v1::FileChunk>* w) override {
-    v1::FileChunk c;
+                         grpc::ServerWriter<v1::FetchFileResponse>* w) override {
+    v1::FetchFileResponse c;
     c.set_data("pwned");
     c.set_total_size(5);
     c.set_last(true);

@@ -2,6 +2,7 @@
 // driven through its gRPC API. Submit, watch to the end and resume a watch; cancel; a sweep of
 // four; kill -9 mid-run and restart with nothing lost; SIGTERM; 20 watchers on one job and a
 // stalled one; a bounded fuzz of malformed cases; the token; the refusals.
+#include <google/protobuf/util/time_util.h>
 #include <gtest/gtest.h>
 
 #include <array>
@@ -26,7 +27,7 @@ TEST(Sphd, SubmitWatchToTheEndResumeAndFetch) {
   auto stub = d.stub();
   const v1::Job job = submit(*stub, demo(0.1));
   ASSERT_FALSE(job.id().empty());
-  EXPECT_EQ(job.state(), v1::QUEUED);
+  EXPECT_EQ(job.state(), v1::JOB_STATE_QUEUED);
   EXPECT_EQ(job.name(), "demo_dam_break");
 
   grpc::Status st;
@@ -34,7 +35,7 @@ TEST(Sphd, SubmitWatchToTheEndResumeAndFetch) {
   ASSERT_TRUE(st.ok()) << st.error_message();
   ASSERT_FALSE(events.empty());
   ASSERT_TRUE(events.back().has_finished());
-  EXPECT_EQ(events.back().finished().state(), v1::COMPLETED);
+  EXPECT_EQ(events.back().finished().state(), v1::JOB_STATE_COMPLETED);
   int progress = 0, logs = 0, frames_whole = 0;
   std::int64_t last = 0;
   for (const auto& e : events) {
@@ -70,7 +71,7 @@ TEST(Sphd, SubmitWatchToTheEndResumeAndFetch) {
 
   // The result files, whole and from an offset.
   const v1::Job fetched = get(*stub, job.id());
-  EXPECT_EQ(fetched.state(), v1::COMPLETED);
+  EXPECT_EQ(fetched.state(), v1::JOB_STATE_COMPLETED);
   ASSERT_GE(fetched.files_size(), 4);
   const std::string summary = fetch(*stub, job.id(), "summary.json");
   EXPECT_EQ(summary, slurp(d.job_dir(job.id()) / "summary.json"));
@@ -84,7 +85,7 @@ TEST(Sphd, SubmitWatchToTheEndResumeAndFetch) {
   req.set_job_id(job.id());
   req.set_name("../../jobs.db");
   auto stream = stub->FetchFile(&ctx, req);
-  v1::FileChunk c;
+  v1::FetchFileResponse c;
   EXPECT_FALSE(stream->Read(&c));
   EXPECT_EQ(stream->Finish().error_code(), grpc::StatusCode::NOT_FOUND);
 }
@@ -94,26 +95,29 @@ TEST(Sphd, CancelRunningAndQueuedJobs) {
   auto stub = d.stub();
   const v1::Job running = submit(*stub, demo(20));
   const v1::Job queued = submit(*stub, demo(20));
-  wait_for(*stub, running.id(), [](const v1::Job& j) { return j.state() == v1::RUNNING && j.progress() > 0; });
-  EXPECT_EQ(get(*stub, queued.id()).state(), v1::QUEUED) << "one CPU slot: the second job waits";
+  wait_for(*stub, running.id(), [](const v1::Job& j) { return j.state() == v1::JOB_STATE_RUNNING && j.progress() > 0; });
+  EXPECT_EQ(get(*stub, queued.id()).state(), v1::JOB_STATE_QUEUED) << "one CPU slot: the second job waits";
 
   auto cancel = [&](const std::string& id, v1::Job* out) {
     grpc::ClientContext ctx;
     v1::CancelJobRequest req;
     req.set_id(id);
-    return stub->CancelJob(&ctx, req, out);
+    v1::CancelJobResponse resp;
+    const auto s = stub->CancelJob(&ctx, req, &resp);
+    *out = resp.job();
+    return s;
   };
   v1::Job j;
   ASSERT_TRUE(cancel(queued.id(), &j).ok());
-  EXPECT_EQ(j.state(), v1::CANCELLED);
+  EXPECT_EQ(j.state(), v1::JOB_STATE_CANCELLED);
   ASSERT_TRUE(cancel(running.id(), &j).ok());
   const v1::Job c = wait_for(*stub, running.id(), [](const v1::Job& j) { return ended(j.state()); });
-  EXPECT_EQ(c.state(), v1::CANCELLED);
+  EXPECT_EQ(c.state(), v1::JOB_STATE_CANCELLED);
   EXPECT_EQ(c.result().status(), "cancelled");
   EXPECT_LT(c.result().t_end(), 20);
   const auto events = watch(*stub, running.id());
   ASSERT_FALSE(events.empty());
-  EXPECT_EQ(events.back().finished().state(), v1::CANCELLED);
+  EXPECT_EQ(events.back().finished().state(), v1::JOB_STATE_CANCELLED);
 
   EXPECT_EQ(cancel(running.id(), &j).error_code(), grpc::StatusCode::FAILED_PRECONDITION);
   EXPECT_EQ(cancel("j-no-such-job", &j).error_code(), grpc::StatusCode::NOT_FOUND);
@@ -124,30 +128,33 @@ TEST(Sphd, HigherPriorityRunsFirstThenFirstComeFirstServed) {
   DaemonProcess d(work_dir("priority"), {"--cpu-threads", "1"});
   auto stub = d.stub();
   const v1::Job blocker = submit(*stub, demo(20));
-  wait_for(*stub, blocker.id(), [](const v1::Job& j) { return j.state() == v1::RUNNING; });
+  wait_for(*stub, blocker.id(), [](const v1::Job& j) { return j.state() == v1::JOB_STATE_RUNNING; });
   auto submit_with = [&](int priority) {
     grpc::ClientContext ctx;
     v1::SubmitCaseRequest req;
     *req.mutable_spec() = demo(0.02);
     req.set_device(v1::DEVICE_CPU);
     req.set_priority(priority);
-    v1::Job j;
+    v1::SubmitCaseResponse j;
     EXPECT_TRUE(stub->SubmitCase(&ctx, req, &j).ok());
-    return j;
+    return j.job();
   };
   const v1::Job low1 = submit_with(0), low2 = submit_with(0), high = submit_with(5);
   {
     grpc::ClientContext ctx;
     v1::CancelJobRequest req;
     req.set_id(blocker.id());
-    v1::Job j;
+    v1::CancelJobResponse j;
     ASSERT_TRUE(stub->CancelJob(&ctx, req, &j).ok());
   }
   std::vector<v1::Job> done;
   for (const auto& id : {low1.id(), low2.id(), high.id()})
     done.push_back(wait_for(*stub, id, [](const v1::Job& j) { return ended(j.state()); }));
-  EXPECT_LT(done[2].started_unix_s(), done[0].started_unix_s()) << "priority 5 before priority 0";
-  EXPECT_LT(done[0].started_unix_s(), done[1].started_unix_s()) << "within one priority, in submission order";
+  using google::protobuf::util::TimeUtil;
+  EXPECT_LT(TimeUtil::TimestampToNanoseconds(done[2].start_time()), TimeUtil::TimestampToNanoseconds(done[0].start_time()))
+      << "priority 5 before priority 0";
+  EXPECT_LT(TimeUtil::TimestampToNanoseconds(done[0].start_time()), TimeUtil::TimestampToNanoseconds(done[1].start_time()))
+      << "within one priority, in submission order";
 }
 
 TEST(Sphd, SweepOfFour) {
@@ -168,15 +175,17 @@ TEST(Sphd, SweepOfFour) {
   v1::Sweep sweep;
   {
     grpc::ClientContext ctx;
-    const auto s = stub->SubmitSweep(&ctx, req, &sweep);
+    v1::SubmitSweepResponse resp;
+    const auto s = stub->SubmitSweep(&ctx, req, &resp);
     ASSERT_TRUE(s.ok()) << s.error_message();
+    sweep = resp.sweep();
   }
   ASSERT_EQ(sweep.total(), 4);
   ASSERT_EQ(sweep.job_ids_size(), 4);
   std::set<std::string> combos;
   for (const auto& id : sweep.job_ids()) {
     const v1::Job j = wait_for(*stub, id, [](const v1::Job& j) { return ended(j.state()); });
-    EXPECT_EQ(j.state(), v1::COMPLETED) << id;
+    EXPECT_EQ(j.state(), v1::JOB_STATE_COMPLETED) << id;
     EXPECT_EQ(j.sweep_id(), sweep.id());
     EXPECT_EQ(j.label(), "four points");
     ASSERT_EQ(j.overrides_size(), 2);
@@ -187,7 +196,9 @@ TEST(Sphd, SweepOfFour) {
     grpc::ClientContext ctx;
     v1::GetSweepRequest g;
     g.set_id(sweep.id());
-    ASSERT_TRUE(stub->GetSweep(&ctx, g, &sweep).ok());
+    v1::GetSweepResponse resp;
+    ASSERT_TRUE(stub->GetSweep(&ctx, g, &resp).ok());
+    sweep = resp.sweep();
     EXPECT_EQ(sweep.completed(), 4);
     EXPECT_EQ(sweep.failed(), 0);
   }
@@ -202,7 +213,7 @@ TEST(Sphd, SweepOfFour) {
   // One bad point refuses the whole sweep, naming the point and the field; nothing is queued.
   a->set_values(1, "fast");
   grpc::ClientContext ctx;
-  v1::Sweep refused;
+  v1::SubmitSweepResponse refused;
   const auto s = stub->SubmitSweep(&ctx, req, &refused);
   EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
   EXPECT_NE(s.error_message().find("points[2]"), std::string::npos) << s.error_message();
@@ -221,13 +232,13 @@ TEST(Sphd, KillNineMidRunLosesNothing) {
   const v1::Job b = submit(*stub, demo(0.1));
   const v1::Job c = submit(*stub, demo(0.1));
   wait_for(*stub, a.id(), [&](const v1::Job&) { return std::filesystem::exists(d.job_dir(a.id()) / "checkpoint.h5"); });
-  ASSERT_EQ(get(*stub, a.id()).state(), v1::RUNNING) << "killed mid-run";
+  ASSERT_EQ(get(*stub, a.id()).state(), v1::JOB_STATE_RUNNING) << "killed mid-run";
   d.kill9();
   d.start();
   stub = d.stub();
   for (const auto& id : {a.id(), b.id(), c.id()}) {
     const v1::Job j = wait_for(*stub, id, [](const v1::Job& j) { return ended(j.state()); }, 180s);
-    EXPECT_EQ(j.state(), v1::COMPLETED) << id;
+    EXPECT_EQ(j.state(), v1::JOB_STATE_COMPLETED) << id;
   }
   const v1::Job done = get(*stub, a.id());
   EXPECT_NEAR(done.result().t_end(), 1.0, 1e-9);
@@ -248,15 +259,15 @@ TEST(Sphd, SigtermCheckpointsAndTheJobGoesOnAfterRestart) {
   DaemonProcess d(work_dir("sigterm"), {"--cpu-threads", "1", "--checkpoint-interval", "100"});
   auto stub = d.stub();
   const v1::Job a = submit(*stub, demo(0.6));
-  wait_for(*stub, a.id(), [](const v1::Job& j) { return j.state() == v1::RUNNING && j.progress() > 0.05; });
+  wait_for(*stub, a.id(), [](const v1::Job& j) { return j.state() == v1::JOB_STATE_RUNNING && j.progress() > 0.05; });
   EXPECT_EQ(d.stop(), 0) << "a clean stop";
   // The checkpoint was written at the stop (the interval, 100 s, never came).
   EXPECT_TRUE(std::filesystem::exists(d.job_dir(a.id()) / "checkpoint.h5"));
   d.start();
   stub = d.stub();
-  EXPECT_NE(get(*stub, a.id()).state(), v1::COMPLETED);
+  EXPECT_NE(get(*stub, a.id()).state(), v1::JOB_STATE_COMPLETED);
   const v1::Job j = wait_for(*stub, a.id(), [](const v1::Job& j) { return ended(j.state()); });
-  EXPECT_EQ(j.state(), v1::COMPLETED);
+  EXPECT_EQ(j.state(), v1::JOB_STATE_COMPLETED);
   EXPECT_NE(j.result().summary_json().find("\"resumed_from_t\""), std::string::npos);
 }
 
@@ -272,7 +283,7 @@ TEST(Sphd, TwentyWatchersAndAStalledOne) {
   sreq.set_id(job.id());
   sreq.set_frame_particle_budget(100000);
   auto stalled = stub->WatchJob(&stalled_ctx, sreq);
-  v1::JobEvent first;
+  v1::WatchJobResponse first;
   ASSERT_TRUE(stalled->Read(&first));
 
   std::vector<std::vector<std::int64_t>> seen(20);
@@ -288,13 +299,13 @@ TEST(Sphd, TwentyWatchersAndAStalledOne) {
     });
   for (auto& t : threads) t.join();
   for (int w = 0; w < 20; ++w) {
-    EXPECT_EQ(final_state[std::size_t(w)], v1::COMPLETED) << "watcher " << w;
+    EXPECT_EQ(final_state[std::size_t(w)], v1::JOB_STATE_COMPLETED) << "watcher " << w;
     EXPECT_EQ(seen[std::size_t(w)], seen[0]) << "watcher " << w << " saw every progress and log event";
   }
   EXPECT_GE(seen[0].size(), 5u);
   stalled_ctx.TryCancel();
   // The daemon still answers.
-  EXPECT_EQ(get(*stub, job.id()).state(), v1::COMPLETED);
+  EXPECT_EQ(get(*stub, job.id()).state(), v1::JOB_STATE_COMPLETED);
 }
 
 // Mutations that make a case invalid, each applied to the valid demo case.
@@ -386,7 +397,7 @@ TEST(Sphd, BoundedFuzzOfMalformedCasesIsRefusedAndTheDaemonKeepsServing) {
       grpc::ClientContext ctx;
       v1::CancelJobRequest req;
       req.set_id(j.id());
-      v1::Job ignored;
+      v1::CancelJobResponse ignored;
       stub->CancelJob(&ctx, req, &ignored);
     }
     EXPECT_TRUE(s.ok() || s.error_code() == grpc::StatusCode::INVALID_ARGUMENT ||
@@ -395,7 +406,7 @@ TEST(Sphd, BoundedFuzzOfMalformedCasesIsRefusedAndTheDaemonKeepsServing) {
   }
   // Still serving, and a valid case still runs.
   const v1::Job ok = submit(*stub, demo(0.02));
-  EXPECT_EQ(wait_for(*stub, ok.id(), [](const v1::Job& j) { return ended(j.state()); }).state(), v1::COMPLETED);
+  EXPECT_EQ(wait_for(*stub, ok.id(), [](const v1::Job& j) { return ended(j.state()); }).state(), v1::JOB_STATE_COMPLETED);
 }
 
 TEST(Sphd, TokenRequiredWhenConfigured) {
@@ -428,7 +439,7 @@ TEST(Sphd, TokenRequiredWhenConfigured) {
   EXPECT_EQ(h.status(), grpc::health::v1::HealthCheckResponse::SERVING);
   grpc::ClientContext named;
   grpc::health::v1::HealthCheckRequest by_name;
-  by_name.set_service("sph.v1.Simulation");
+  by_name.set_service("sph.v1.SimulationService");
   ASSERT_TRUE(health->Check(&named, by_name, &h).ok());
   EXPECT_EQ(h.status(), grpc::health::v1::HealthCheckResponse::SERVING);
 }
@@ -446,12 +457,12 @@ TEST(Sphd, RefusalsCarryTheirStatusCodes) {
     v1::SubmitCaseRequest req;
     *req.mutable_spec() = demo(0.02);
     req.set_device(v1::DEVICE_CUDA);
-    v1::Job j;
+    v1::SubmitCaseResponse j;
     EXPECT_EQ(stub->SubmitCase(&ctx, req, &j).error_code(), grpc::StatusCode::FAILED_PRECONDITION);
   }
   {
     grpc::ClientContext ctx;
-    v1::Job j;
+    v1::SubmitCaseResponse j;
     EXPECT_EQ(stub->SubmitCase(&ctx, v1::SubmitCaseRequest(), &j).error_code(), grpc::StatusCode::INVALID_ARGUMENT);
   }
   const v1::Job a = submit(*stub, demo(20));
@@ -462,7 +473,7 @@ TEST(Sphd, RefusalsCarryTheirStatusCodes) {
     grpc::ClientContext ctx;
     v1::GetJobRequest req;
     req.set_id("nope");
-    v1::Job j;
+    v1::GetJobResponse j;
     EXPECT_EQ(stub->GetJob(&ctx, req, &j).error_code(), grpc::StatusCode::NOT_FOUND);
   }
   grpc::Status ws;

@@ -60,7 +60,7 @@ class ClientAgainstSphd(unittest.TestCase):
             self.assertEqual(job.owner, "alice")
             seen = []
             done = c.watch(job.id, on_progress=lambda p: seen.append(p.time))
-            self.assertEqual(sph.v1.service_pb2.JobState.Name(done.state), "COMPLETED")
+            self.assertEqual(sph.v1.service_pb2.JobState.Name(done.state), "JOB_STATE_COMPLETED")
             self.assertTrue(seen, "progress events arrived")
             self.assertEqual(seen, sorted(seen))
             self.assertAlmostEqual(done.result.t_end, 0.1, places=9)

@@ -19,7 +19,7 @@ particle_spacing: 0.02
 fluid: { density: 1000, viscosity: { artificial: { alpha: 0.05 } } }
 gravity: { y: -9.81 }
 fluid_blocks: [ { box: { min: { x: 0, y: 0 }, max: { x: 1, y: 0.5 } } } ]
-containers: [ { inner: { min: { x: 0, y: 0 }, max: { x: 1, y: 1 } }, walls: [X_MIN, X_MAX, Y_MIN] } ]
+containers: [ { inner: { min: { x: 0, y: 0 }, max: { x: 1, y: 1 } }, walls: [SIDE_X_MIN, SIDE_X_MAX, SIDE_Y_MIN] } ]
 time: { end_time: 0.1, output_interval: 0.05 }
 )";
 
@@ -92,7 +92,7 @@ TEST(CaseFile, BadValuesNameFieldValueAndReason) {
   EXPECT_TRUE(has_error(errors_with("fluid_blocks[0].box.max.y", "0"), "fluid_blocks[0].box.max.y"));
   EXPECT_TRUE(has_error(errors_with("fluid_blocks[0].box.max.y", "0.01"), "fluid_blocks[0].box.max.y"));  // < dp
   EXPECT_TRUE(has_error(errors_with("fluid_blocks[0].velocity.z", "1"), "fluid_blocks[0].velocity.z"));   // 2D
-  EXPECT_TRUE(has_error(errors_with("containers[0].walls", "[Z_MIN]"), "containers[0].walls[0]"));
+  EXPECT_TRUE(has_error(errors_with("containers[0].walls", "[SIDE_Z_MIN]"), "containers[0].walls[0]"));
   EXPECT_TRUE(has_error(errors_with("time.end_time", "0"), "time.end_time"));
   EXPECT_TRUE(has_error(errors_with("time.cfl", "2"), "time.cfl"));
   EXPECT_TRUE(has_error(errors_with("stability.max_density_error", "1.5"), "stability.max_density_error"));
@@ -136,12 +136,12 @@ phases:
   - { name: water, density: 998, viscosity: { artificial: { alpha: 0.01 } } }
   - { name: oil, density: 840, viscosity: { artificial: { alpha: 0.045 } } }
 multiphase: { background_pressure: 100, surface_tension: 0.03 }
-shifting: { mode: SHIFTING_FULL }
+shifting: { mode: SHIFTING_MODE_FULL }
 gravity: { y: -9.81 }
 fluid_blocks:
   - { box: { min: { x: 0, y: 0 }, max: { x: 1, y: 0.2 } }, phase: 0 }
   - { box: { min: { x: 0, y: 0.2 }, max: { x: 1, y: 0.4 } }, phase: 1 }
-containers: [ { inner: { min: { x: 0, y: 0 }, max: { x: 1, y: 1 } }, walls: [X_MIN, X_MAX, Y_MIN] } ]
+containers: [ { inner: { min: { x: 0, y: 0 }, max: { x: 1, y: 1 } }, walls: [SIDE_X_MIN, SIDE_X_MAX, SIDE_Y_MIN] } ]
 time: { end_time: 0.1 }
 )";
 
@@ -171,7 +171,7 @@ TEST(CaseFile, BadTwoPhaseInputsNameTheirField) {
   EXPECT_TRUE(has_error(two_phase_errors_with("fluid_blocks[1].phase", "2"), "fluid_blocks[1].phase"));
   EXPECT_TRUE(has_error(two_phase_errors_with("multiphase.surface_tension", "-0.1"), "multiphase.surface_tension"));
   EXPECT_TRUE(has_error(two_phase_errors_with("multiphase.boundary_phase", "3"), "multiphase.boundary_phase"));
-  EXPECT_TRUE(has_error(two_phase_errors_with("density_diffusion.kind", "DENSITY_DIFFUSION_MOLTENI"),
+  EXPECT_TRUE(has_error(two_phase_errors_with("density_diffusion.kind", "DENSITY_DIFFUSION_KIND_MOLTENI"),
                         "density_diffusion.kind"));
   EXPECT_TRUE(has_error(two_phase_errors_with("fluid", "{density: 1000, viscosity: {artificial: {alpha: 0.1}}}"),
                         "fluid"));  // not both

@@ -13,7 +13,7 @@ std::filesystem::path fresh_db(const std::string& name) {
   return p;
 }
 
-StoredJob job(const std::string& id, int priority, v1::JobState state = v1::QUEUED) {
+StoredJob job(const std::string& id, int priority, v1::JobState state = v1::JOB_STATE_QUEUED) {
   StoredJob j;
   j.job.set_id(id);
   j.job.set_state(state);
@@ -31,14 +31,14 @@ TEST(JobStore, WhatIsStoredSurvivesAReopen) {
     JobStore s(db);
     s.insert({job("a", 0)});
     v1::Job a = s.get("a")->job;
-    a.set_state(v1::COMPLETED);
+    a.set_state(v1::JOB_STATE_COMPLETED);
     a.mutable_result()->set_steps(42);
     s.update(a);
   }
   JobStore s(db);
   const auto a = s.get("a");
   ASSERT_TRUE(a);
-  EXPECT_EQ(a->job.state(), v1::COMPLETED);
+  EXPECT_EQ(a->job.state(), v1::JOB_STATE_COMPLETED);
   EXPECT_EQ(a->job.result().steps(), 42);
   EXPECT_EQ(a->spec.particle_spacing(), 0.01);
   EXPECT_EQ(a->device, v1::DEVICE_CPU);
@@ -50,12 +50,12 @@ TEST(JobStore, QueueRunsByPriorityThenSubmissionOrder) {
   s.insert({job("low1", 0)});
   s.insert({job("high", 5)});
   s.insert({job("low2", 0)});
-  s.insert({job("done", 9, v1::COMPLETED)});
+  s.insert({job("done", 9, v1::JOB_STATE_COMPLETED)});
   std::vector<std::string> ids;
   for (const auto& j : s.queued()) ids.push_back(j.id);
   EXPECT_EQ(ids, (std::vector<std::string>{"high", "low1", "low2"}));
   EXPECT_EQ(s.active_count(), 3);
-  EXPECT_EQ(s.list({v1::COMPLETED}, "", 0).size(), 1u);
+  EXPECT_EQ(s.list({v1::JOB_STATE_COMPLETED}, "", 0).size(), 1u);
   EXPECT_EQ(s.list({}, "", 2).size(), 2u) << "limit";
   EXPECT_EQ(s.list({}, "", 0).front().id(), "done") << "newest first";
 }

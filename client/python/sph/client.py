@@ -1,4 +1,4 @@
-"""The sph.v1.Simulation service from Python: connect, submit, watch, fetch (docs/python.md).
+"""The sph.v1.SimulationService service from Python: connect, submit, watch, fetch (docs/python.md).
 
 Every failure is one of the exceptions below, with the daemon's message; a bad case is a
 CaseError that lists each field, its value and why, as sphctl prints them.
@@ -188,7 +188,7 @@ def load_case(case: CaseLike, overrides: Optional[Mapping[str, Any]] = None) -> 
 
 
 _DEVICES = {"auto": service_pb2.DEVICE_AUTO, "cpu": service_pb2.DEVICE_CPU, "cuda": service_pb2.DEVICE_CUDA}
-_ENDED = (service_pb2.COMPLETED, service_pb2.FAILED, service_pb2.CANCELLED)
+_ENDED = (service_pb2.JOB_STATE_COMPLETED, service_pb2.JOB_STATE_FAILED, service_pb2.JOB_STATE_CANCELLED)
 
 
 def _device(device: str) -> int:
@@ -225,7 +225,7 @@ class Client:
             self._channel = grpc.secure_channel(self.server, grpc.ssl_channel_credentials(root_certificates=roots))
         else:
             self._channel = grpc.insecure_channel(self.server)
-        self._stub = service_pb2_grpc.SimulationStub(self._channel)
+        self._stub = service_pb2_grpc.SimulationServiceStub(self._channel)
         self._health = health_pb2_grpc.HealthStub(self._channel)
 
     def close(self) -> None:
@@ -256,7 +256,7 @@ class Client:
         """Validates and queues one case; returns the queued job (its id is job.id)."""
         req = service_pb2.SubmitCaseRequest(spec=load_case(case, overrides), device=_device(device),
                                             priority=priority, label=label)
-        return self._call(self._stub.SubmitCase, req)
+        return self._call(self._stub.SubmitCase, req).job
 
     def sweep(self, case: CaseLike, grid: Mapping[str, Sequence[Any]], device: str = "auto", priority: int = 0,
               label: str = "", study_error: str = "") -> service_pb2.Sweep:
@@ -272,26 +272,27 @@ class Client:
         req = service_pb2.SubmitSweepRequest(base=load_case(case), grid=service_pb2.SweepGrid(axes=axes),
                                              device=_device(device), priority=priority, label=label,
                                              study_error=study_error)
-        return self._call(self._stub.SubmitSweep, req)
+        return self._call(self._stub.SubmitSweep, req).sweep
 
     def get(self, job_id: str) -> service_pb2.Job:
-        return self._call(self._stub.GetJob, service_pb2.GetJobRequest(id=job_id))
+        return self._call(self._stub.GetJob, service_pb2.GetJobRequest(id=job_id)).job
 
     def get_sweep(self, sweep_id: str) -> service_pb2.Sweep:
-        return self._call(self._stub.GetSweep, service_pb2.GetSweepRequest(id=sweep_id))
+        return self._call(self._stub.GetSweep, service_pb2.GetSweepRequest(id=sweep_id)).sweep
 
     def list(self, states: Sequence[str] = (), sweep: str = "", limit: int = 0) -> List[service_pb2.Job]:
         """Jobs newest first; states by name ("running", "COMPLETED", ...)."""
         codes = []
         for s in states:
-            if s.upper() not in service_pb2.JobState.keys() or s.upper() == "JOB_STATE_UNSPECIFIED":
+            name = "JOB_STATE_" + s.upper()
+            if name not in service_pb2.JobState.keys() or name == "JOB_STATE_UNSPECIFIED":
                 raise ValueError(f"states: {s!r} is not one of queued, running, completed, failed, cancelled")
-            codes.append(service_pb2.JobState.Value(s.upper()))
+            codes.append(service_pb2.JobState.Value(name))
         req = service_pb2.ListJobsRequest(states=codes, sweep_id=sweep, limit=limit)
         return list(self._call(self._stub.ListJobs, req).jobs)
 
     def cancel(self, job_id: str) -> service_pb2.Job:
-        return self._call(self._stub.CancelJob, service_pb2.CancelJobRequest(id=job_id))
+        return self._call(self._stub.CancelJob, service_pb2.CancelJobRequest(id=job_id)).job
 
     def watch(self, job_id: str, on_progress: Optional[Callable[[service_pb2.ProgressEvent], None]] = None,
               on_log: Optional[Callable[[service_pb2.LogEvent], None]] = None, reconnect_s: float = 60.0,
@@ -306,10 +307,14 @@ class Client:
             remaining = None if deadline is None else max(0.0, deadline - time.monotonic())
             req = service_pb2.WatchJobRequest(id=job_id, after_sequence=after)
             try:
-                for e in self._stub.WatchJob(req, metadata=self._metadata, timeout=remaining):
+                for response in self._stub.WatchJob(req, metadata=self._metadata, timeout=remaining):
+                    e = response.event
                     gone_since = None
-                    after = max(after, e.sequence)
+                    if e.WhichOneof("event") != "status":
+                        after = max(after, e.sequence)
                     kind = e.WhichOneof("event")
+                    if kind == "status":
+                        continue  # the job as it stands, and heartbeats: no number of their own
                     if kind == "progress" and on_progress:
                         on_progress(e.progress)
                     elif kind == "log" and on_log:

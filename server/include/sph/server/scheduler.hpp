@@ -4,7 +4,8 @@
 // job's device request decides where it may go:
 //   DEVICE_CUDA  a GPU (refused at submission by a daemon without one);
 //   DEVICE_CPU   a CPU slot;
-//   DEVICE_AUTO  a GPU when the daemon has any (it waits for one), else a CPU slot.
+//   DEVICE_AUTO  a GPU when the daemon has any (it waits for one), else a CPU slot (and
+//                DEVICE_UNSPECIFIED, a request that names no device, the same).
 // Jobs that cannot be placed now do not hold back jobs for a free resource of another kind.
 #include <spdlog/logger.h>
 

@@ -1,5 +1,5 @@
 #pragma once
-// sph.v1.Simulation (proto/sph/v1/service.proto) on the gRPC synchronous server: admission,
+// sph.v1.SimulationService (proto/sph/v1/service.proto) on the gRPC synchronous server: admission,
 // the queue, watching and fetching. Each RPC runs on one of gRPC's threads; a watcher's
 // stream blocks only its own thread.
 #include <spdlog/logger.h>
@@ -26,7 +26,7 @@ struct ServiceSettings {
   AdmissionLimits limits;
 };
 
-class SimulationService final : public v1::Simulation::Service {
+class SimulationService final : public v1::SimulationService::Service {
  public:
   SimulationService(JobStore& store, JobEventHub& hub, Scheduler& scheduler, ServiceSettings settings,
                     std::shared_ptr<spdlog::logger> log);
@@ -34,14 +34,16 @@ class SimulationService final : public v1::Simulation::Service {
   // From now on every call is refused with UNAVAILABLE and open streams end.
   void begin_shutdown();
 
-  grpc::Status SubmitCase(grpc::ServerContext*, const v1::SubmitCaseRequest*, v1::Job*) override;
-  grpc::Status SubmitSweep(grpc::ServerContext*, const v1::SubmitSweepRequest*, v1::Sweep*) override;
-  grpc::Status GetJob(grpc::ServerContext*, const v1::GetJobRequest*, v1::Job*) override;
+  grpc::Status SubmitCase(grpc::ServerContext*, const v1::SubmitCaseRequest*, v1::SubmitCaseResponse*) override;
+  grpc::Status SubmitSweep(grpc::ServerContext*, const v1::SubmitSweepRequest*, v1::SubmitSweepResponse*) override;
+  grpc::Status GetJob(grpc::ServerContext*, const v1::GetJobRequest*, v1::GetJobResponse*) override;
   grpc::Status ListJobs(grpc::ServerContext*, const v1::ListJobsRequest*, v1::ListJobsResponse*) override;
-  grpc::Status GetSweep(grpc::ServerContext*, const v1::GetSweepRequest*, v1::Sweep*) override;
-  grpc::Status CancelJob(grpc::ServerContext*, const v1::CancelJobRequest*, v1::Job*) override;
-  grpc::Status WatchJob(grpc::ServerContext*, const v1::WatchJobRequest*, grpc::ServerWriter<v1::JobEvent>*) override;
-  grpc::Status FetchFile(grpc::ServerContext*, const v1::FetchFileRequest*, grpc::ServerWriter<v1::FileChunk>*) override;
+  grpc::Status GetSweep(grpc::ServerContext*, const v1::GetSweepRequest*, v1::GetSweepResponse*) override;
+  grpc::Status CancelJob(grpc::ServerContext*, const v1::CancelJobRequest*, v1::CancelJobResponse*) override;
+  grpc::Status WatchJob(grpc::ServerContext*, const v1::WatchJobRequest*,
+                        grpc::ServerWriter<v1::WatchJobResponse>*) override;
+  grpc::Status FetchFile(grpc::ServerContext*, const v1::FetchFileRequest*,
+                         grpc::ServerWriter<v1::FetchFileResponse>*) override;
 
  private:
   // The caller its token names, or why it is refused (no or a wrong token, shutting down).
