@@ -24,13 +24,53 @@
 namespace sph::cli {
 namespace {
 
+// Protobuf's JSON mapping writes 64-bit integers as strings ("6518"); jq, pandas and a
+// dashboard want numbers, so each one a double holds exactly (|v| < 2^53) becomes one.
+void int64_as_numbers(nlohmann::json& j, const google::protobuf::Descriptor* d) {
+  using google::protobuf::FieldDescriptor;
+  auto number = [](nlohmann::json& v) {
+    if (!v.is_string()) return;
+    try {
+      std::size_t used = 0;
+      const long long n = std::stoll(v.get<std::string>(), &used);
+      if (used == v.get<std::string>().size() && std::llabs(n) < (1LL << 53)) v = n;
+    } catch (const std::exception&) {
+    }
+  };
+  for (int i = 0; i < d->field_count(); ++i) {
+    const FieldDescriptor* f = d->field(i);
+    if (!j.is_object() || !j.contains(f->name())) continue;
+    nlohmann::json& v = j[f->name()];
+    const bool wide = f->cpp_type() == FieldDescriptor::CPPTYPE_INT64 || f->cpp_type() == FieldDescriptor::CPPTYPE_UINT64;
+    if (f->is_map()) {
+      const FieldDescriptor* value = f->message_type()->map_value();
+      for (auto& [k, x] : v.items()) {
+        if (value->cpp_type() == FieldDescriptor::CPPTYPE_MESSAGE) int64_as_numbers(x, value->message_type());
+        else if (value->cpp_type() == FieldDescriptor::CPPTYPE_INT64 || value->cpp_type() == FieldDescriptor::CPPTYPE_UINT64) number(x);
+      }
+    } else if (f->is_repeated() && v.is_array()) {
+      for (auto& x : v) {
+        if (wide) number(x);
+        else if (f->cpp_type() == FieldDescriptor::CPPTYPE_MESSAGE) int64_as_numbers(x, f->message_type());
+      }
+    } else if (wide) {
+      number(v);
+    } else if (f->cpp_type() == FieldDescriptor::CPPTYPE_MESSAGE) {
+      int64_as_numbers(v, f->message_type());
+    }
+  }
+}
+
+// A message as JSON: protobuf's mapping (enums by name, proto field names, Timestamps as
+// RFC 3339), parsed and written again by the JSON library with int64s as numbers.
 std::string to_json(const google::protobuf::Message& m) {
   std::string out;
   google::protobuf::util::JsonPrintOptions o;
-  o.add_whitespace = true;
   o.preserve_proto_field_names = true;
   (void)google::protobuf::util::MessageToJsonString(m, &out, o);
-  return out;
+  nlohmann::json j = nlohmann::json::parse(out);
+  int64_as_numbers(j, m.GetDescriptor());
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 std::unique_ptr<v1::SimulationService::Stub> connect(const RemoteOptions& r) {

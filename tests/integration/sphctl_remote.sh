@@ -42,7 +42,7 @@ job=$(echo "$out" | sed -n 's/^job \(j[0-9a-f]*\) queued.*/\1/p')
 # 2. list and show know it; --json parses.
 grep -q "^$job *completed" <<< "$("$sphctl" list)" || fail "list"
 grep -q "particles:" <<< "$("$sphctl" show "$job")" || fail "show"
-"$sphctl" show "$job" --json | python3 -c 'import json,sys; j=json.load(sys.stdin); assert j["state"]=="JOB_STATE_COMPLETED", j'
+"$sphctl" show "$job" --json | python3 -c 'import json,sys; j=json.load(sys.stdin); assert j["state"]=="JOB_STATE_COMPLETED", j; assert isinstance(j["result"]["particles"], int), j["result"]["particles"]'
 
 # 3. fetch: the files land and ParaView's file is named; the HDF5 opens.
 out=$("$sphctl" fetch "$job" -o "$work/fetched")
