@@ -10,6 +10,7 @@ add_library(sph_server
   src/case_admission.cpp
   src/job_runner.cpp
   src/scheduler.cpp
+  src/job_service.cpp
   src/simulation_service.cpp
   src/rpc_errors.cpp
 )

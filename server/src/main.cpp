@@ -129,8 +129,9 @@ int main(int argc, char** argv) {
     sph::server::SchedulerSettings ss{jobs, gpus, cfg.cpu_threads, cfg.cpu_threads_per_job, cfg.checkpoint_interval_s,
                                       cfg.progress_interval_s, cfg.max_run_time_s};
     sph::server::Scheduler scheduler(store, hub, ss, log, {console});
-    sph::server::SimulationService service(store, hub, scheduler,
-                                           {jobs, cfg.access, gpus, cfg.max_queued, {cfg.max_particles}}, log);
+    sph::server::JobService jobs_service(store, hub, scheduler,
+                                         {jobs, cfg.access, gpus, cfg.max_queued, {cfg.max_particles}}, log);
+    sph::server::SimulationService service(jobs_service);
 
     grpc::EnableDefaultHealthCheckService(true);
     grpc::reflection::InitProtoReflectionServerBuilderPlugin();
@@ -183,7 +184,7 @@ int main(int argc, char** argv) {
               sig == SIGTERM ? "SIGTERM" : sig == SIGHUP ? "SIGHUP" : "SIGINT");
     server->GetHealthCheckService()->SetServingStatus(false);
     server->GetHealthCheckService()->SetServingStatus(sph::v1::SimulationService::service_full_name(), false);
-    service.begin_shutdown();
+    jobs_service.begin_shutdown();
     scheduler.shutdown();
     server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(2));
     log->info("stopped");

@@ -6,37 +6,42 @@
 namespace sph::server {
 namespace {
 
-grpc::Status with_detail(grpc::StatusCode code, const std::string& message, const google::protobuf::Message& detail) {
-  google::rpc::Status s;
-  s.set_code(int(code));
-  s.set_message(message);
-  s.add_details()->PackFrom(detail);
-  return grpc::Status(code, message, s.SerializeAsString());
+grpc::StatusCode grpc_code(RefusalCode c) {
+  switch (c) {
+    case RefusalCode::kInvalidArgument: return grpc::StatusCode::INVALID_ARGUMENT;
+    case RefusalCode::kNotFound: return grpc::StatusCode::NOT_FOUND;
+    case RefusalCode::kResourceExhausted: return grpc::StatusCode::RESOURCE_EXHAUSTED;
+    case RefusalCode::kFailedPrecondition: return grpc::StatusCode::FAILED_PRECONDITION;
+    case RefusalCode::kUnauthenticated: return grpc::StatusCode::UNAUTHENTICATED;
+    case RefusalCode::kUnavailable: return grpc::StatusCode::UNAVAILABLE;
+    case RefusalCode::kOutOfRange: return grpc::StatusCode::OUT_OF_RANGE;
+    case RefusalCode::kCancelled: return grpc::StatusCode::CANCELLED;
+  }
+  return grpc::StatusCode::UNKNOWN;
 }
 
 }  // namespace
 
-grpc::Status bad_request(const std::string& message, const std::vector<FieldViolation>& violations) {
-  google::rpc::BadRequest b;
-  for (const auto& [field, why] : violations) {
-    auto* v = b.add_field_violations();
-    v->set_field(field);
-    v->set_description(why);
+grpc::Status to_status(const Refused& r) {
+  if (!r) return grpc::Status::OK;
+  google::rpc::Status s;
+  s.set_code(int(grpc_code(r->code)));
+  s.set_message(r->message);
+  if (r->code == RefusalCode::kInvalidArgument) {
+    google::rpc::BadRequest b;
+    for (const auto& [field, why] : r->violations) {
+      auto* v = b.add_field_violations();
+      v->set_field(field);
+      v->set_description(why);
+    }
+    s.add_details()->PackFrom(b);
+  } else {
+    google::rpc::ErrorInfo info;
+    info.set_reason(r->reason);
+    info.set_domain("sph.v1");
+    s.add_details()->PackFrom(info);
   }
-  return with_detail(grpc::StatusCode::INVALID_ARGUMENT, message, b);
-}
-
-grpc::Status bad_field(const std::string& message) {
-  const auto colon = message.find(": ");
-  const std::string field = colon == std::string::npos ? "" : message.substr(0, colon);
-  return bad_request(message, {{field, colon == std::string::npos ? message : message.substr(colon + 2)}});
-}
-
-grpc::Status refused(grpc::StatusCode code, const std::string& reason, const std::string& message) {
-  google::rpc::ErrorInfo info;
-  info.set_reason(reason);
-  info.set_domain("sph.v1");
-  return with_detail(code, message, info);
+  return grpc::Status(grpc_code(r->code), r->message, s.SerializeAsString());
 }
 
 }  // namespace sph::server

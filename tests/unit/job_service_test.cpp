@@ -1,0 +1,156 @@
+// The service without gRPC: the JobService the gRPC server (and any other front end) calls,
+// driven directly: who may call, a bad case refused with every field, a job submitted, watched
+// to its end through a plain callback, fetched, and hidden from another user.
+#include <gtest/gtest.h>
+#include <spdlog/sinks/null_sink.h>
+
+#include <filesystem>
+#include <set>
+
+#include "sph/server/job_service.hpp"
+#include "sph/spec/case_file.hpp"
+
+namespace sph::server {
+namespace {
+
+struct Daemon {
+  std::filesystem::path dir;
+  std::shared_ptr<spdlog::logger> log;
+  JobStore store;
+  JobEventHub hub;
+  Scheduler scheduler;
+  JobService service;
+
+  static std::filesystem::path fresh(const std::string& name) {
+    const auto d = std::filesystem::temp_directory_path() / ("sph_job_service_" + name);
+    std::filesystem::remove_all(d);
+    std::filesystem::create_directories(d / "jobs");
+    return d;
+  }
+  explicit Daemon(const std::string& name)
+      : dir(fresh(name)),
+        log(std::make_shared<spdlog::logger>("test", std::make_shared<spdlog::sinks::null_sink_mt>())),
+        store(dir / "jobs.db"),
+        hub(dir / "jobs"),
+        scheduler(store, hub, {dir / "jobs", 0, 1, 1, 0, 0.05, 0}, log, {}),
+        service(store, hub, scheduler,
+                {dir / "jobs", AccessTable::parse("alice-token-0123456789 alice\nbob-token-0123456789ab bob\n", "tokens"),
+                 0, 10, {}},
+                log) {
+    scheduler.start();
+  }
+  ~Daemon() {
+    service.begin_shutdown();
+    scheduler.shutdown();
+  }
+  Caller as(const std::string& token) {
+    Caller who;
+    const std::string header = "Bearer " + token;
+    EXPECT_FALSE(service.authenticate(&header, who));
+    return who;
+  }
+};
+
+v1::SubmitCaseRequest small_demo() {
+  v1::SubmitCaseRequest req;
+  *req.mutable_spec() = spec::load_case_file(std::string(SPH_CASES_DIR) + "/demo.yaml");
+  req.mutable_spec()->set_particle_spacing(0.04);
+  req.mutable_spec()->mutable_time()->set_end_time(0.02);
+  req.set_device(v1::DEVICE_CPU);
+  return req;
+}
+
+TEST(JobService, TokensNameTheCaller) {
+  Daemon d("tokens");
+  Caller who;
+  auto r = d.service.authenticate(nullptr, who);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->code, RefusalCode::kUnauthenticated);
+  EXPECT_EQ(r->reason, "TOKEN_MISSING");
+  const std::string wrong = "Bearer nope";
+  r = d.service.authenticate(&wrong, who);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->reason, "TOKEN_INVALID");
+  EXPECT_EQ(d.as("alice-token-0123456789").user, "alice");
+}
+
+TEST(JobService, ABadCaseIsRefusedWithEveryField) {
+  Daemon d("bad_case");
+  auto req = small_demo();
+  req.mutable_spec()->set_particle_spacing(-1);
+  req.mutable_spec()->mutable_fluid()->set_density(0);
+  v1::SubmitCaseResponse out;
+  const auto r = d.service.submit_case(d.as("alice-token-0123456789"), &req, &out);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->code, RefusalCode::kInvalidArgument);
+  std::set<std::string> fields;
+  for (const auto& [f, why] : r->violations) fields.insert(f);
+  EXPECT_TRUE(fields.count("particle_spacing"));
+  EXPECT_TRUE(fields.count("fluid.density"));
+  v1::ListJobsResponse all;
+  const v1::ListJobsRequest everything;
+  ASSERT_FALSE(d.service.list_jobs(d.as("alice-token-0123456789"), &everything, &all));
+  EXPECT_EQ(all.jobs_size(), 0) << "nothing queued";
+}
+
+TEST(JobService, SubmitWatchFetchAndHideFromOthers) {
+  Daemon d("submit");
+  const Caller alice = d.as("alice-token-0123456789"), bob = d.as("bob-token-0123456789ab");
+  const auto req = small_demo();
+  v1::SubmitCaseResponse submitted;
+  ASSERT_FALSE(d.service.submit_case(alice, &req, &submitted));
+  const v1::Job& job = submitted.job();
+  EXPECT_EQ(job.state(), v1::JOB_STATE_QUEUED);
+  EXPECT_EQ(job.owner(), "alice");
+  // Watched through a plain callback, to the final event.
+  v1::WatchJobRequest w;
+  w.set_id(job.id());
+  std::vector<v1::JobEvent> events;
+  const auto r = d.service.watch_job(
+      alice, &w, [&](const v1::JobEvent& e) { return events.push_back(e), true; }, [] { return false; });
+  EXPECT_FALSE(r);
+  ASSERT_FALSE(events.empty());
+  EXPECT_TRUE(events.front().has_status()) << "the job's state first";
+  ASSERT_TRUE(events.back().has_finished());
+  EXPECT_EQ(events.back().finished().state(), v1::JOB_STATE_COMPLETED);
+  // Fetched in chunks; a name with a path in it is not served.
+  v1::FetchFileRequest f;
+  f.set_job_id(job.id());
+  f.set_name("summary.json");
+  std::string data;
+  EXPECT_FALSE(d.service.fetch_file(
+      alice, &f, [&](const v1::FetchFileResponse& c) { return data += c.data(), true; }, [] { return false; }));
+  EXPECT_NE(data.find("\"status\": \"completed\""), std::string::npos);
+  f.set_name("../jobs.db");
+  const auto trick = d.service.fetch_file(alice, &f, [](const v1::FetchFileResponse&) { return true; }, [] { return false; });
+  ASSERT_TRUE(trick);
+  EXPECT_EQ(trick->code, RefusalCode::kNotFound);
+  // Bob sees none of it.
+  v1::GetJobRequest g;
+  g.set_id(job.id());
+  v1::GetJobResponse got;
+  const auto hidden = d.service.get_job(bob, &g, &got);
+  ASSERT_TRUE(hidden);
+  EXPECT_EQ(hidden->code, RefusalCode::kNotFound);
+  v1::ListJobsRequest l;
+  v1::ListJobsResponse listed;
+  ASSERT_FALSE(d.service.list_jobs(bob, &l, &listed));
+  EXPECT_EQ(listed.jobs_size(), 0);
+}
+
+TEST(JobService, ASweepLargerThanTheQueueIsRefusedBeforeItIsBuilt) {
+  Daemon d("sweep");
+  v1::SubmitSweepRequest req;
+  *req.mutable_base() = small_demo().spec();
+  auto* a = req.mutable_grid()->add_axes();
+  a->set_path("time.end_time");
+  for (int i = 0; i < 11; ++i) a->add_values("0.01");
+  v1::SubmitSweepResponse out;
+  const auto r = d.service.submit_sweep(d.as("alice-token-0123456789"), &req, &out);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->code, RefusalCode::kResourceExhausted);
+  EXPECT_EQ(r->reason, "SWEEP_TOO_LARGE") << "11 points, max_queued 10";
+}
+
+}  // namespace
+}  // namespace sph::server
