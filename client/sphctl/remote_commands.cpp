@@ -166,26 +166,29 @@ std::string when(const google::protobuf::Timestamp& at) {
   return b;
 }
 
-grpc::Status get_job(v1::SimulationService::Stub& stub, const RemoteOptions& r, const std::string& id, v1::Job* out) {
+// A Get call by id with a 30 s deadline: `call` is the stub's method, `field` the response's
+// accessor of what it carries (job or sweep).
+template <class Request, class Response, class Call, class Field, class Out>
+grpc::Status get_by_id(v1::SimulationService::Stub& stub, const RemoteOptions& r, const std::string& id, Call call,
+                       Field field, Out* out) {
   grpc::ClientContext ctx;
   prepare(ctx, r, 30);
-  v1::GetJobRequest req;
+  Request req;
   req.set_id(id);
-  v1::GetJobResponse resp;
-  const auto s = stub.GetJob(&ctx, req, &resp);
-  *out = resp.job();
+  Response resp;
+  const auto s = (stub.*call)(&ctx, req, &resp);
+  *out = (resp.*field)();
   return s;
 }
 
+grpc::Status get_job(v1::SimulationService::Stub& stub, const RemoteOptions& r, const std::string& id, v1::Job* out) {
+  return get_by_id<v1::GetJobRequest, v1::GetJobResponse>(stub, r, id, &v1::SimulationService::Stub::GetJob,
+                                                          &v1::GetJobResponse::job, out);
+}
+
 grpc::Status get_sweep(v1::SimulationService::Stub& stub, const RemoteOptions& r, const std::string& id, v1::Sweep* out) {
-  grpc::ClientContext ctx;
-  prepare(ctx, r, 30);
-  v1::GetSweepRequest req;
-  req.set_id(id);
-  v1::GetSweepResponse resp;
-  const auto s = stub.GetSweep(&ctx, req, &resp);
-  *out = resp.sweep();
-  return s;
+  return get_by_id<v1::GetSweepRequest, v1::GetSweepResponse>(stub, r, id, &v1::SimulationService::Stub::GetSweep,
+                                                              &v1::GetSweepResponse::sweep, out);
 }
 
 int exit_code_of(const v1::Job& j) { return j.state() == v1::JOB_STATE_COMPLETED ? 0 : 1; }

@@ -38,6 +38,11 @@ constexpr std::size_t kMaxLabelBytes = 256;
 // Overrides of one sweep point, and points of one sweep before the queue limit is even asked.
 constexpr int kMaxOverridesPerPoint = 64;
 
+Refused check_label(const std::string& label) {
+  if (label.size() <= kMaxLabelBytes) return std::nullopt;
+  return bad_field("label: " + std::to_string(label.size()) + " bytes; at most " + std::to_string(kMaxLabelBytes));
+}
+
 bool ended(v1::JobState s) { return s == v1::JOB_STATE_COMPLETED || s == v1::JOB_STATE_FAILED || s == v1::JOB_STATE_CANCELLED; }
 
 // A job about to be queued (its id and submission time are set under the submission lock).
@@ -127,9 +132,7 @@ std::string JobService::new_id(char prefix) {
 Refused JobService::submit_case(const Caller& who, const v1::SubmitCaseRequest* req, v1::SubmitCaseResponse* out) {
   if (!req->has_spec()) return bad_field("spec: required (the case to run)");
   if (auto s = check_device(req->device())) return s;
-  if (req->label().size() > kMaxLabelBytes)
-    return bad_field("label: " + std::to_string(req->label().size()) +
-                                                    " bytes; at most " + std::to_string(kMaxLabelBytes));
+  if (auto s = check_label(req->label())) return s;
   AdmittedCase a;
   try {
     a = admit_case(req->spec(), settings_.limits);
@@ -158,9 +161,7 @@ Refused JobService::submit_case(const Caller& who, const v1::SubmitCaseRequest* 
 Refused JobService::submit_sweep(const Caller& who, const v1::SubmitSweepRequest* req, v1::SubmitSweepResponse* out) {
   if (!req->has_base()) return bad_field("base: required (the case the sweep varies)");
   if (auto s = check_device(req->device())) return s;
-  if (req->label().size() > kMaxLabelBytes)
-    return bad_field("label: " + std::to_string(req->label().size()) +
-                                                    " bytes; at most " + std::to_string(kMaxLabelBytes));
+  if (auto s = check_label(req->label())) return s;
   // The number of points, from the request's sizes alone, before any is built.
   double count = req->has_grid() ? 1 : double(req->list().points_size());
   if (req->has_grid()) {
