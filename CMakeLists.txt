@@ -58,6 +58,9 @@ if(SPH_BUILD_SPEC)
   if(SPH_BUILD_SERVER)
     # Here, not in proto/: imported targets are visible only below the directory that finds them.
     find_package(gRPC CONFIG REQUIRED)
+    # The HTTP gateway (server/) and its tests: Debian's cpp-httplib, by pkg-config.
+    find_package(PkgConfig REQUIRED)
+    pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
   endif()
   add_subdirectory(proto)
   add_subdirectory(spec)

@@ -23,7 +23,7 @@ trap cleanup EXIT
 run_one() {  # policy threads -> particle-steps/s
   local policy=$1 threads=$2
   rm -rf "$work/data" "$work/port"
-  OMP_WAIT_POLICY=${policy/default/} "$sphd" --listen 127.0.0.1:0 --port-file "$work/port" --data-dir "$work/data" \
+  OMP_WAIT_POLICY=${policy/default/} "$sphd" --listen 127.0.0.1:0 --port-file "$work/port" --data-dir "$work/data" --http-listen "" \
     --cpu-threads "$threads" --checkpoint-interval 0 > "$work/sphd.log" 2>&1 &
   daemon=$!
   for _ in $(seq 200); do [ -f "$work/port" ] && break; sleep 0.05; done

@@ -18,7 +18,7 @@ now() { date +%s.%N; }
 field() { python3 -c "import json,sys; d=json.load(open('$1')); print(d$2)"; }
 
 rm -f "$work/port"
-"$sphd" --listen 127.0.0.1:0 --port-file "$work/port" --data-dir "$work/data" --cpu-threads "$threads" \
+"$sphd" --listen 127.0.0.1:0 --port-file "$work/port" --data-dir "$work/data" --http-listen "" --cpu-threads "$threads" \
   --checkpoint-interval 60 > "$work/sphd.log" 2>&1 &
 daemon=$!
 for _ in $(seq 200); do [ -f "$work/port" ] && break; sleep 0.05; done

@@ -2,6 +2,7 @@
 # marked otherwise. Command-line flags override this file.
 listen: 127.0.0.1:50051        # host:port; 0.0.0.0:50051 for remote clients (then set a token and TLS)
 data_dir: /var/lib/sphd        # jobs.db and jobs/ID/ (frames, summary, log, checkpoint, events)
+http_listen: 127.0.0.1:8080    # the JSON API and event streams under /api/v1/; "" for none
 # token_file: /etc/sphd/tokens # "TOKEN USER [ROLE]" a line, mode 600; clients send "authorization: Bearer <token>"
 insecure: false                # true: allow a non-loopback listen without tokens
 # tls_cert: /etc/sphd/cert.pem # with tls_key: serve TLS

@@ -13,11 +13,12 @@ add_library(sph_server
   src/job_service.cpp
   src/simulation_service.cpp
   src/rpc_errors.cpp
+  src/http_gateway.cpp
 )
 add_library(sph::server ALIAS sph_server)
 target_include_directories(sph_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sph_server PUBLIC sph::service_proto sph::rpc_proto sph::spec sph::core SQLite::SQLite3 spdlog::spdlog
-                      PRIVATE yaml-cpp)
+                      PRIVATE yaml-cpp PkgConfig::CPP_HTTPLIB nlohmann_json::nlohmann_json)
 
 add_executable(sphd src/main.cpp)
 target_link_libraries(sphd PRIVATE sph::server sph::version gRPC::grpc++_reflection CLI11::CLI11)

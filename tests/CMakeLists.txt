@@ -79,6 +79,16 @@ if(SPH_BUILD_SPEC AND SPH_BUILD_SERVER)
            ${CMAKE_CURRENT_BINARY_DIR}/install_layout)
   set_tests_properties(install.layout PROPERTIES LABELS integration)
 
+  # The HTTP gateway against a real daemon, through cpp-httplib's client.
+  add_executable(sph_http_gateway_tests integration/http_gateway_test.cpp)
+  target_link_libraries(sph_http_gateway_tests PRIVATE sph::service_proto sph::spec PkgConfig::CPP_HTTPLIB
+                        nlohmann_json::nlohmann_json GTest::gtest_main)
+  target_compile_definitions(sph_http_gateway_tests PRIVATE SPHD_PATH="$<TARGET_FILE:sphd>"
+                             SPH_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
+                             SPH_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/sphd_work")
+  add_dependencies(sph_http_gateway_tests sphd)
+  gtest_discover_tests(sph_http_gateway_tests PROPERTIES LABELS integration TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+
   # The Python client against a real daemon, with Debian's python3 (its grpcio, protobuf, h5py).
   if(TARGET sph_python)
     find_program(SPH_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)

@@ -53,6 +53,8 @@ void load_config_file(const std::string& path, DaemonConfig& cfg) {
   read("listen", cfg.listen);
   read("data_dir", cfg.data_dir);
   read("port_file", cfg.port_file);
+  read("http_listen", cfg.http_listen);
+  read("http_port_file", cfg.http_port_file);
   read("token_file", cfg.token_file);
   read("tls_cert", cfg.tls_cert);
   read("tls_key", cfg.tls_key);
@@ -116,6 +118,11 @@ void finalize_config(DaemonConfig& cfg) {
   } else if (const char* t = std::getenv("SPHD_TOKEN"); t && *t) {
     cfg.access = AccessTable::single(t);
   }
+  if (!cfg.http_listen.empty() && cfg.http_listen.find(':') == std::string::npos)
+    throw std::runtime_error("http_listen: '" + cfg.http_listen + "' is not host:port (e.g. 127.0.0.1:8080), or \"\" for none");
+  if (!cfg.http_listen.empty() && !is_loopback(cfg.http_listen) && cfg.access.open() && !cfg.insecure)
+    throw std::runtime_error("http_listen: '" + cfg.http_listen +
+                             "' is not loopback and no token is set. Give a token_file (or SPHD_TOKEN), or set insecure: true");
   if (!is_loopback(cfg.listen) && cfg.access.open() && !cfg.insecure)
     throw std::runtime_error("listen: '" + cfg.listen +
                              "' is not loopback and no token is set: anyone who reaches it could submit and cancel "

@@ -20,6 +20,7 @@
 #include "sph/engine/solver.hpp"
 #include "sph/version.hpp"
 #include "sph/server/daemon_config.hpp"
+#include "sph/server/http_gateway.hpp"
 #include "sph/server/job_events.hpp"
 #include "sph/server/job_store.hpp"
 #include "sph/server/scheduler.hpp"
@@ -74,6 +75,8 @@ int main(int argc, char** argv) {
   app.add_option("--listen", cfg.listen, "host:port to serve on (port 0: any free port)");
   app.add_option("--data-dir", cfg.data_dir, "Job database and result folders");
   app.add_option("--port-file", cfg.port_file, "Write the bound port here once serving");
+  app.add_option("--http-listen", cfg.http_listen, "host:port of the JSON API and event streams (\"\": none)");
+  app.add_option("--http-port-file", cfg.http_port_file, "Write the bound HTTP port here once serving");
   app.add_option("--token-file", cfg.token_file, "Clients and their bearer tokens: TOKEN USER [ROLE] a line (mode 600)");
   app.add_flag("--insecure", cfg.insecure, "Allow a non-loopback --listen without tokens");
   app.add_option("--max-run-time", cfg.max_run_time_s, "Wall seconds a job may run before it fails (0: no limit)");
@@ -132,6 +135,12 @@ int main(int argc, char** argv) {
     sph::server::JobService jobs_service(store, hub, scheduler,
                                          {jobs, cfg.access, gpus, cfg.max_queued, {cfg.max_particles}}, log);
     sph::server::SimulationService service(jobs_service);
+    std::unique_ptr<sph::server::HttpGateway> http;
+    int http_port = 0;
+    if (!cfg.http_listen.empty()) {
+      http = std::make_unique<sph::server::HttpGateway>(jobs_service, log);
+      http_port = http->bind(cfg.http_listen);
+    }
 
     grpc::EnableDefaultHealthCheckService(true);
     grpc::reflection::InitProtoReflectionServerBuilderPlugin();
@@ -166,17 +175,25 @@ int main(int argc, char** argv) {
                                                      : " (in use, not an address, or tls_cert and tls_key are not a "
                                                        "matching certificate and key)"));
     scheduler.start();
+    if (http) {
+      http->start();
+      log->info("HTTP API on {} (port {}): /api/v1/", cfg.http_listen, http_port);
+    }
     // Health by the service's name too, as load balancers and Kubernetes probes ask for it.
     server->GetHealthCheckService()->SetServingStatus(true);
     server->GetHealthCheckService()->SetServingStatus(sph::v1::SimulationService::service_full_name(), true);
     log->info("serving on {} (port {}), data in {}, {} GPU(s), {} CPU thread(s) in slots of {}{}{}", cfg.listen, port,
               data.string(), gpus, cfg.cpu_threads, cfg.cpu_threads_per_job, cfg.access.open() ? "" : ", " + std::to_string(cfg.access.clients()) + " client token(s)",
               cfg.tls_cert.empty() ? "" : ", TLS");
-    if (!cfg.port_file.empty()) {
-      const std::string tmp = cfg.port_file + ".tmp";
-      std::ofstream(tmp) << port << "\n";
-      std::filesystem::rename(tmp, cfg.port_file);  // readers never see a half-written file
-    }
+    // Readers never see a half-written file: each is written aside and renamed; the HTTP port
+    // first, so that a reader waiting for the gRPC port file finds both.
+    auto write_port = [](const std::string& file, int p) {
+      const std::string tmp = file + ".tmp";
+      std::ofstream(tmp) << p << "\n";
+      std::filesystem::rename(tmp, file);
+    };
+    if (!cfg.http_port_file.empty() && http) write_port(cfg.http_port_file, http_port);
+    if (!cfg.port_file.empty()) write_port(cfg.port_file, port);
 
     int sig = 0;
     sigwait(&stop_signals, &sig);
@@ -185,6 +202,7 @@ int main(int argc, char** argv) {
     server->GetHealthCheckService()->SetServingStatus(false);
     server->GetHealthCheckService()->SetServingStatus(sph::v1::SimulationService::service_full_name(), false);
     jobs_service.begin_shutdown();
+    if (http) http->stop();
     scheduler.shutdown();
     server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(2));
     log->info("stopped");

@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -58,6 +59,12 @@ class DaemonProcess {
     std::filesystem::remove(port_file);
     std::vector<std::string> args = {SPHD_PATH, "--listen", address(), "--data-dir", (dir_ / "data").string(),
                                      "--port-file", port_file.string()};
+    // No HTTP gateway unless the test asks for one: its default port would be shared by every
+    // daemon the tests start at once.
+    if (std::find(extra_.begin(), extra_.end(), "--http-listen") == extra_.end()) {
+      args.push_back("--http-listen");
+      args.push_back("");
+    }
     args.insert(args.end(), extra_.begin(), extra_.end());
     pid_ = fork();
     if (pid_ == 0) {

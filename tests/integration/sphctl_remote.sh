@@ -14,7 +14,7 @@ port=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); p
 export SPH_SERVER="127.0.0.1:$port"
 start_daemon() {
   rm -f "$work/port"
-  "$sphd" --listen "$SPH_SERVER" --data-dir "$work/data" --port-file "$work/port" --cpu-threads 1 "$@" \
+  "$sphd" --listen "$SPH_SERVER" --data-dir "$work/data" --port-file "$work/port" --http-listen "" --cpu-threads 1 "$@" \
     >> "$work/sphd.log" 2>&1 &
   daemon=$!
   for _ in $(seq 200); do [ -f "$work/port" ] && return; sleep 0.05; done
@@ -169,7 +169,7 @@ if command -v openssl > /dev/null; then
   # A key file that is not a key: refused at start, naming the setting (not "address in use").
   echo "not a key" > "$work/garbage.pem"
   set +e
-  "$sphd" --listen 127.0.0.1:0 --data-dir "$work/data" --tls-cert "$work/cert.pem" --tls-key "$work/garbage.pem" \
+  "$sphd" --listen 127.0.0.1:0 --data-dir "$work/data" --http-listen "" --tls-cert "$work/cert.pem" --tls-key "$work/garbage.pem" \
     > "$work/tls.out" 2>&1; rc=$?
   set -e
   [ $rc -ne 0 ] || fail "a garbage TLS key was accepted"

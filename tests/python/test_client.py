@@ -31,7 +31,7 @@ class ClientAgainstSphd(unittest.TestCase):
         port_file = os.path.join(cls.work, "port")
         cls.log = open(os.path.join(cls.work, "sphd.log"), "w")
         cls.daemon = subprocess.Popen([SPHD, "--listen", "127.0.0.1:0", "--data-dir", os.path.join(cls.work, "data"),
-                                       "--port-file", port_file, "--token-file", tokens, "--cpu-threads", "1",
+                                       "--port-file", port_file, "--token-file", tokens, "--cpu-threads", "1", "--http-listen", "",
                                        "--progress-interval", "0.05"], stdout=cls.log, stderr=cls.log)
         for _ in range(400):
             if os.path.exists(port_file) or cls.daemon.poll() is not None:
