@@ -78,6 +78,16 @@ Refused parse_body(const httplib::Request& req, Message& into) {
   return std::nullopt;
 }
 
+// A request whose only field is the id in the route's path (/api/v1/jobs/ID...).
+template <class Request, class Response>
+auto from_path_id() {
+  return [](const httplib::Request& req) {
+    std::pair<Request, Response> p;
+    p.first.set_id(req.matches[1]);
+    return p;
+  };
+}
+
 }  // namespace
 
 HttpGateway::HttpGateway(JobService& service, std::shared_ptr<spdlog::logger> log)
@@ -155,25 +165,13 @@ void HttpGateway::routes() {
                                    &JobService::submit_case,
                                    [](const httplib::Request&) { return std::pair<SubmitCaseRequest, SubmitCaseResponse>{}; },
                                    true));
-  server_->Get(R"(/api/v1/jobs/([A-Za-z0-9]+))", unary(&JobService::get_job, [](const httplib::Request& req) {
-                 std::pair<GetJobRequest, GetJobResponse> p;
-                 p.first.set_id(req.matches[1]);
-                 return p;
-               }));
-  server_->Post(R"(/api/v1/jobs/([A-Za-z0-9]+):cancel)", unary(&JobService::cancel_job, [](const httplib::Request& req) {
-                  std::pair<CancelJobRequest, CancelJobResponse> p;
-                  p.first.set_id(req.matches[1]);
-                  return p;
-                }));
+  server_->Get(R"(/api/v1/jobs/([A-Za-z0-9]+))", unary(&JobService::get_job, from_path_id<GetJobRequest, GetJobResponse>()));
+  server_->Post(R"(/api/v1/jobs/([A-Za-z0-9]+):cancel)", unary(&JobService::cancel_job, from_path_id<CancelJobRequest, CancelJobResponse>()));
   server_->Post("/api/v1/sweeps", unary(
                                      &JobService::submit_sweep,
                                      [](const httplib::Request&) { return std::pair<SubmitSweepRequest, SubmitSweepResponse>{}; },
                                      true));
-  server_->Get(R"(/api/v1/sweeps/([A-Za-z0-9]+))", unary(&JobService::get_sweep, [](const httplib::Request& req) {
-                 std::pair<GetSweepRequest, GetSweepResponse> p;
-                 p.first.set_id(req.matches[1]);
-                 return p;
-               }));
+  server_->Get(R"(/api/v1/sweeps/([A-Za-z0-9]+))", unary(&JobService::get_sweep, from_path_id<GetSweepRequest, GetSweepResponse>()));
   // WatchJob as Server-Sent Events: `id:` is the event's sequence number, so a browser's
   // EventSource resumes by itself (Last-Event-ID); `data:` the WatchJobResponse as JSON.
   server_->Get(R"(/api/v1/jobs/([A-Za-z0-9]+)/events)", [this, who](const httplib::Request& req, httplib::Response& res) {

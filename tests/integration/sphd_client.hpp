@@ -55,22 +55,22 @@ inline v1::Job get(v1::SimulationService::Stub& stub, const std::string& id) {
   return resp.job();
 }
 
-// CancelJob, and GetJob when its answer's status is what matters, as the holder of `token`.
-inline grpc::Status cancel(v1::SimulationService::Stub& stub, const std::string& id, const std::string& token = "") {
+// A call by id as the holder of `token` ("" none), when its status is what matters.
+template <class Request, class Response, class Method>
+grpc::Status call_by_id(v1::SimulationService::Stub& stub, Method method, const std::string& id,
+                        const std::string& token) {
   grpc::ClientContext ctx;
   if (!token.empty()) ctx.AddMetadata("authorization", "Bearer " + token);
-  v1::CancelJobRequest req;
+  Request req;
   req.set_id(id);
-  v1::CancelJobResponse ignored;
-  return stub.CancelJob(&ctx, req, &ignored);
+  Response ignored;
+  return (stub.*method)(&ctx, req, &ignored);
+}
+inline grpc::Status cancel(v1::SimulationService::Stub& stub, const std::string& id, const std::string& token = "") {
+  return call_by_id<v1::CancelJobRequest, v1::CancelJobResponse>(stub, &v1::SimulationService::Stub::CancelJob, id, token);
 }
 inline grpc::Status get_status(v1::SimulationService::Stub& stub, const std::string& id, const std::string& token = "") {
-  grpc::ClientContext ctx;
-  if (!token.empty()) ctx.AddMetadata("authorization", "Bearer " + token);
-  v1::GetJobRequest req;
-  req.set_id(id);
-  v1::GetJobResponse ignored;
-  return stub.GetJob(&ctx, req, &ignored);
+  return call_by_id<v1::GetJobRequest, v1::GetJobResponse>(stub, &v1::SimulationService::Stub::GetJob, id, token);
 }
 
 inline bool ended(v1::JobState s) { return s == v1::JOB_STATE_COMPLETED || s == v1::JOB_STATE_FAILED || s == v1::JOB_STATE_CANCELLED; }
