@@ -58,7 +58,7 @@ StoredJob queued_job(v1::CaseSpec spec, const std::string& name, v1::Device devi
   return j;
 }
 
-// Particles of one frame chunk: 50,000 × ~48 bytes stays well under gRPC's 4 MiB (trap 7).
+// Particles of one frame chunk: 50,000 × ~48 bytes stays well under gRPC's default 4 MiB message.
 constexpr std::size_t kParticlesPerChunk = 50'000;
 constexpr std::size_t kFileChunkBytes = 1 << 20;
 
