@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(sph VERSION 0.1.0 DESCRIPTION "Two-phase SPH simulation service" LANGUAGES C CXX)
 
-# C is enabled for HDF5's C bindings (DEPENDENCIES.md trap 3).
+# C is enabled for HDF5's C bindings (find_package(HDF5 COMPONENTS C) needs it).
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -22,7 +22,7 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CUDA_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
 endif()
 
-# CUDA: sm_90 (H100/H200) unless the user says otherwise (DEPENDENCIES.md trap 9).
+# CUDA: sm_90 (H100/H200) unless the user says otherwise (CMake's own default, 75, predates them).
 set(SPH_HAVE_CUDA OFF)
 if(NOT SPH_CUDA STREQUAL "OFF")
   include(CheckLanguage)

@@ -1,4 +1,4 @@
-// Throughput of the engine on the dam breaks of ../shared/ANCHORS.md, printed as particle-steps
+// Throughput of the engine on the dam breaks DualSPHysics is compared on (docs/performance.md), printed as particle-steps
 // per second (particles × steps / wall seconds).
 //   sph_bench_dam_break [2d|3d|all] [--dp M] [--time S] [--steps N] [--threads N] [--device cpu|cuda|auto]
 // 2D: a water column 1 m × 2 m at the left wall of a 4 m tank (bottom, left, right walls),

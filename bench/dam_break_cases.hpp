@@ -1,5 +1,5 @@
 #pragma once
-// The dam-break scenes of the benchmarks, built in code with the parameters of ANCHORS.md.
+// The dam-break scenes of the benchmarks, built in code with the parameters docs/performance.md gives.
 #include <cmath>
 
 #include "sph/engine/config.hpp"

@@ -4,13 +4,13 @@
 #   bash bench/gpu_lists_session.sh check      the gpu tests (GpuNeighbourLists.ListsRunAsCellsDo
 #                                              among them), then the 2D 1.3M and 3D 1.2M dam
 #                                              breaks on the lists and on the cells (same card)
-#   bash bench/gpu_lists_session.sh anchors    every resolution of ANCHORS.md on the lists
+#   bash bench/gpu_lists_session.sh anchors    every resolution of docs/performance.md on the lists
 #   bash bench/gpu_lists_session.sh yjunction  cases/y_junction_2d.yaml's 4 s (it has an outlet, so it walks
 #                                              cells at any SKIN), cancelled after 480 s wall with its
 #                                              summary (gpu_yjunction.args); SPH_YJ_TIMEOUT kills it sooner
 #   bash bench/gpu_lists_session.sh verify     every gpu test (the lists' two-phase runs among them),
 #                                              then the Y-junction: what the lists' default and
-#                                              issue 6 wait for (about 9 minutes)
+#                                              the ducts' runs wait for (about 9 minutes)
 #   bash bench/gpu_lists_session.sh lists      the lists' own GPU test, then the 2D and 3D pair on
 #                                              the lists and on the cells: the least that decides
 #                                              the default (about 3 minutes)

@@ -4,7 +4,7 @@
 # from the command to the final result, each REPEAT times; then the same through sphd with a
 # second watcher taking frames. Prints wall times, particle-steps/s and the overhead.
 #   bench/service_overhead.sh [BUILD_DIR] [REPEAT] [CASE] [--set ...]
-# Goal (issue 5): under 5%.
+# Goal: under 5%.
 set -euo pipefail
 build="${1:-build/release}"; repeat="${2:-3}"; case_file="${3:-cases/demo.yaml}"
 shift $(( $# < 3 ? $# : 3 ))

@@ -1,5 +1,5 @@
 // Throughput of the two-phase engine, particle-steps per second: a 2D periodic duct of oil over
-// water (SPEC.md §2.2: D = 10 mm, oil 840 kg/m³ at 0.25 m/s over water 998 kg/m³ at 0.20 m/s,
+// water (docs/ducts.md: D = 10 mm, oil 840 kg/m³ at 0.25 m/s over water 998 kg/m³ at 0.20 m/s,
 // artificial viscosity α 0.045 / 0.01, gravity -9.81 in y), with surface tension (σ = 0.03 N/m)
 // and shifting, or with both off, to show what they cost.
 //   sph_bench_two_phase [--dp M] [--length M] [--time S] [--steps N] [--terms on|off|both]

@@ -1,6 +1,6 @@
-# The seed's two-phase Couette flow (§4.1, Table 1): plates 1 mm apart, the lower one at rest,
+# Carvalho's (2021) two-phase Couette flow (§4.1, Table 1): plates 1 mm apart, the lower one at rest,
 # the upper one sliding at 1e-3 m/s in x; each phase 0.5 mm thick; periodic in x; no gravity.
-# Against the steady piecewise-linear profile (SPEC.md §2.1), with the seed's %RMSE measure.
+# Against the steady piecewise-linear profile (docs/validation.md), with Carvalho's (2021) %RMSE measure.
 name: couette_two_phase_2d
 dimensions: 2
 particle_spacing: 5.0e-5

@@ -1,5 +1,5 @@
 # 2D dam break: a water column 1 m wide and 2 m high at the left wall of a tank 4 m wide,
-# the comparison case of ../shared/ANCHORS.md (DualSPHysics: 88.7 steps/s on 2 cores at dp 0.01).
+# the comparison case of docs/performance.md (DualSPHysics: 88.7 steps/s on 2 cores at dp 0.01).
 # The front is compared with Koshizuka & Oka (1996), scaled to this column, up to the wall impact.
 name: dam_break_2d
 description: Water column collapse, front against Koshizuka & Oka (1996)

@@ -1,4 +1,4 @@
-# 3D dam break with an obstacle: DualSPHysics' example CaseDambreak, as in ../shared/ANCHORS.md.
+# 3D dam break with an obstacle: DualSPHysics' example CaseDambreak, as in docs/performance.md.
 # Water 0.4 × 0.67 × 0.3 m in the corner of an open tank 1.6 × 0.67 × 0.4 m; a square column
 # 0.12 × 0.12 m, 0.45 m tall, at x = 0.9, y = 0.24.
 name: dam_break_3d

@@ -1,4 +1,4 @@
-# The seed's horizontal duct fed through inlets instead of periodic ends (SPEC §2.2; issue 6): 2D,
+# The seed's horizontal duct fed through inlets instead of periodic ends (docs/ducts.md): 2D,
 # D = 10 mm, oil (840 kg/m³) over water (998 kg/m³), each entering through its half of the inlet
 # section at its velocity, leaving through a zero-gradient outlet 0.3 m downstream; the particles
 # that leave come back through the inlet, so the 0.3 m duct runs for as long as wanted with a

@@ -1,4 +1,4 @@
-# The seed's duct fed through a 45° Y-junction (§4.3; SPEC §2.3): a horizontal main duct 3 m
+# The seed's duct fed through a 45° Y-junction (Carvalho 2021, §4.3; docs/ducts.md): a horizontal main duct 3 m
 # long, D = 20 mm (its inlet at x = 0, y from -10 to 10 mm, an outlet at x = 3 m), fed by two pipes
 # of 10 mm: oil from above-left into its upper half, water from below-left into its lower half.
 # As in the seed ("two horizontal tubes that serve as reservoirs"), each pipe is a horizontal

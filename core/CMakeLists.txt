@@ -1,4 +1,4 @@
-# The SPH engine: no gRPC, no protobuf, no sockets (DESIGN.md).
+# The SPH engine: no gRPC, no protobuf, no sockets (docs/architecture.md).
 add_library(sph_core
   src/scene/scene_builder.cpp
   src/engine/cpu/make_cpu_solver.cpp

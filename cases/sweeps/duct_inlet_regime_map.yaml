@@ -1,4 +1,4 @@
-# The seed's four velocity pairs (SPEC §2.2) over the duct fed through inlets, one job each, for
+# The seed's four velocity pairs (docs/ducts.md) over the duct fed through inlets, one job each, for
 # a flow-pattern map (sphctl sweep cases/sweeps/duct_inlet_regime_map.yaml --watch; sphctl
 # regime-map SWEEP). Each point sets its pair on the inlet bands (the map's axes: oil, water) and
 # on the blocks' start velocity, and a sound speed of at least 10 × the fastest inlet. Cases 3

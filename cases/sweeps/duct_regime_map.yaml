@@ -1,4 +1,4 @@
-# The seed's four velocity pairs (SPEC §2.2) over the periodic duct, one job each, for a
+# The seed's four velocity pairs (docs/ducts.md) over the periodic duct, one job each, for a
 # flow-pattern map (sphctl sweep cases/sweeps/duct_regime_map.yaml --watch; sphctl regime-map SWEEP).
 # Expected: case 1 stratified smooth, 2 stratified wavy, 3 bubbly (dispersed), 4 dual continuous.
 case: ../duct_periodic_2d.yaml

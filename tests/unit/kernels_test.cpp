@@ -1,5 +1,5 @@
 // Every kernel, 2D and 3D: normalisation ∫W = 1, zero gradient sum on a lattice, positivity,
-// compact support, and the analytic gradient against a finite difference (STYLE.md #4).
+// compact support, and the analytic gradient against a finite difference.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // Positions keep their accuracy far from the origin. A strip of fluid (dp = 5e-4 m, the finest
-// duct resolution of SPEC.md) translates at 1 m/s through its periodic boundary for a whole
+// duct resolution of docs/ducts.md) translates at 1 m/s through its periodic boundary for a whole
 // period (0.05 m), at a uniform density 1% above ρ0, so the pressure forces are large and must
 // cancel. Round-off alone leaves some velocity noise; the test holds that the strip at x = 3 m
 // (the far end of a 3 m duct) and at x = 1000 m shows no more of it than the strip at the origin.

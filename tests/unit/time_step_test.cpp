@@ -1,5 +1,5 @@
 // The Δt rule (physics/time_step.hpp), which the CPU's guard and the CUDA backend's one-thread
-// kernel both run: each limit governs where it should, with the value SPEC.md §1 gives it.
+// kernel both run: each limit governs where it should, with the value docs/physics.md gives it.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -118,9 +118,9 @@ TEST(Validation, DamBreak2D) {
   EXPECT_NEAR(err(s, "front_x_t0.09203"), 1.128, 0.06);  // the first point, before the spreading
 }
 
-// ---- Two phases (issue 4) ----
+// ---- Two phases ----
 
-// The seed's two-phase Couette (§4.1, Table 1) at the seed's dp = 5e-5 (20 particles across):
+// Carvalho's (2021) two-phase Couette (§4.1, Table 1) at the seed's dp = 5e-5 (20 particles across):
 // steady profile at t = 3 s, relative L2 of u over all fluid particles. The issue asks < 1%;
 // measured 0.0018 with the harmonic interface mean (0.0141 with the arithmetic one). The seed's
 // %RMSE over the 21 particles nearest x = L/2 is printed beside its 1.94e-5 (DualSPHysics 4.0)
@@ -194,7 +194,7 @@ TEST(Validation, RayleighTaylor2D) {
   EXPECT_LT(err(s, "growth_rate_rel_error"), 0.05);
 }
 
-// The seed's periodic duct (SPEC §2.2) against the Kelvin-Helmholtz threshold of its two 5 mm
+// The seed's periodic duct (docs/ducts.md) against the Kelvin-Helmholtz threshold of its two 5 mm
 // layers (long waves, inviscid: ΔU² > g Δρ (ρ1 h2 + ρ2 h1)/(ρ1 ρ2), ΔU > 0.13 m/s; docs/ducts.md).
 // Case 1 (ΔU = 0.075 m/s, below) must keep a flat interface and no drops; case 3 (ΔU = 0.915 m/s,
 // far above) must deform it and shed drops. 5 cm of duct, dp 5e-4 (10 particles per layer),

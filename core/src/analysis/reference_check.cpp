@@ -184,7 +184,7 @@ class ChannelCheck final : public ReferenceCheck {
     worst_ = std::max(worst_, e);
     last_ = e;
     if (two_) {
-      // The seed's measure (§4.1): %RMSE = 100 sqrt(mean((u - u_exact)²)) over the 21 fluid
+      // Carvalho's (2021) measure (§4.1): %RMSE = 100 sqrt(mean((u - u_exact)²)) over the 21 fluid
       // particles nearest x = L/2 (an absolute error in m/s, times 100).
       std::vector<std::pair<double, std::size_t>> near;
       for (std::size_t i = 0; i < f.n; ++i)

@@ -204,7 +204,7 @@ RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObser
   const Diagnostics d0 = solver->diagnostics();
   s.initial_mass = d0.mass;
   double max_rho_err = d0.max_density_error;
-  // The flow regime of every output frame (SPEC §3), when the case asks for it.
+  // The flow regime of every output frame (docs/ducts.md), when the case asks for it.
   std::optional<DuctGeometry> duct;
   if (cfg.flow_regime.enabled) {
     DuctGeometry g;

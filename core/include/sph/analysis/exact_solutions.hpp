@@ -36,7 +36,7 @@ inline double hydrostatic_pressure(double rho, double g, double surface, double 
   return rho * g * (surface - y);
 }
 
-// Steady two-phase Couette flow (seed §4.1, eqs. 13-14 with their labels swapped back): plate
+// Steady two-phase Couette flow (Carvalho 2021, §4.1, eqs. 13-14 with their labels swapped back): plate
 // y = 0 at rest, plate y = H at V; phase 1 (μ1) in 0 ≤ y ≤ h1, phase 2 (μ2) above, h2 = H - h1.
 //   lower: u = V μ2 y / (μ2 h1 + μ1 h2);  upper: u = V [μ2 h1 + μ1 (y - h1)] / (μ2 h1 + μ1 h2).
 inline double two_phase_couette_velocity(double y, double H, double h1, double V, double mu1, double mu2) {

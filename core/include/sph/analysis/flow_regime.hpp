@@ -1,5 +1,5 @@
 #pragma once
-// The flow regime of a two-phase duct, read off one frame (SPEC §3): the interface height along
+// The flow regime of a two-phase duct, read off one frame (docs/ducts.md): the interface height along
 // the duct with its spread and dominant wavelength, the connected regions of each phase and the
 // sizes of its drops, whether the heavy phase fills the diameter somewhere, whether the light
 // phase runs in a core wrapped by the heavy one, and the holdup. A label follows from these by

@@ -1,5 +1,5 @@
 #pragma once
-// Neighbour search by cells (seed §3.1; STYLE.md #7): cells of side ≥ 2h, particles sorted by
+// Neighbour search by cells (Carvalho 2021, §3.1): cells of side ≥ 2h, particles sorted by
 // cell, arrays reordered. The sort key is 2·cell + kind, so inside a cell boundary particles come
 // before fluid ones: a boundary particle, which interacts with fluid only, visits just the fluid
 // part of each cell, a fluid particle both parts. Periodic axes wrap the cell index. Parked
@@ -89,7 +89,7 @@ struct CellGrid {
 //
 // Pair separations come from cell-relative float offsets: off = x - (origin + c·cell_size), so
 // r_ab = off_a - off_b - δ·cell_size for a neighbour in cell c_a + δ. That is exact in float
-// whatever the size of the domain (DESIGN.md: a 3 m duct at dp = 5e-4 m), and it holds across a
+// whatever the size of the domain (e.g. a 3 m duct at dp = 5e-4 m), and it holds across a
 // periodic wrap too, because a periodic axis is a whole number of cells (n·cell_size = L).
 template <int D>
 class CellList {

@@ -98,7 +98,7 @@ struct Container {
   int layers = 0;               // 0: enough for the kernel support, ceil(2h/dp)
 };
 
-// One fluid of a two-phase scene (SPEC.md §1; Mokos et al. 2015). Viscosity follows the case's
+// One fluid of a two-phase scene (Mokos et al. 2015; docs/physics.md). Viscosity follows the case's
 // one law (artificial or laminar); each phase has its own coefficient.
 struct PhaseConfig {
   std::string name;        // "water", "oil": labels in logs and summaries

@@ -1,5 +1,5 @@
 #pragma once
-// Maps a case's runtime choices to the compile-time Features type once, at start (DESIGN.md:
+// Maps a case's runtime choices to the compile-time Features type once, at start (docs/architecture.md:
 // a scene pays only for the terms it uses). `fn` is a generic lambda taking a Features value;
 // every backend uses this same table, so adding a term's variant means adding one branch here.
 //

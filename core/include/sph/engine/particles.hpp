@@ -1,5 +1,5 @@
 #pragma once
-// Particle storage of the CPU backend: structure of arrays, positions in double (DESIGN.md:
+// Particle storage of the CPU backend: structure of arrays, positions in double (docs/architecture.md:
 // a 3 m duct at dp = 5e-4 m needs more than float absolute coordinates), everything else float.
 // Arrays that a run's integrator does not need stay empty (never allocated).
 #include <array>

@@ -1,5 +1,5 @@
 #pragma once
-// Density diffusion (delta-SPH) added to the continuity equation, SPEC.md §1.
+// Density diffusion (delta-SPH) added to the continuity equation (docs/physics.md).
 //
 // Molteni & Colagrossi (2009):
 //   dρ_a/dt += δ h c0 Σ_b ψ_ab · ∇_a W_ab V_b,   ψ_ab = 2 (ρ_b - ρ_a) r_ba / (r² + η²),  V_b = m_b/ρ_b.

@@ -1,5 +1,5 @@
 #pragma once
-// Tait equation of state (Monaghan 1994; Batchelor 1967), SPEC.md §1:
+// Tait equation of state (Monaghan 1994; Batchelor 1967; docs/physics.md):
 //   P = B [(ρ/ρ0)^γ - 1],  B = c0² ρ0 / γ.
 // γ = 7 is special-cased with multiplications: the general path is one powf per particle.
 #include <cmath>

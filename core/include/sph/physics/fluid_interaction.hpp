@@ -1,9 +1,9 @@
 #pragma once
 // The pair law of single-phase weakly-compressible SPH, written once for every backend
-// (STYLE.md #1): a backend's loop finds pairs (a, b) with |r_ab| < 2h and calls these functions;
+// (docs/architecture.md): a backend's loop finds pairs (a, b) with |r_ab| < 2h and calls these functions;
 // they never loop and never touch memory beyond their arguments.
 //
-// Momentum (SPEC.md §1; Monaghan 1992, with the minus sign the seed's eq. 9 lost):
+// Momentum (Monaghan 1992, with the minus sign Carvalho's (2021) eq. 9 lost):
 //   dv_a/dt = -Σ_b m_b (P_a/ρ_a² + P_b/ρ_b² + Π_ab) ∇_a W_ab + laminar term + g
 // Continuity: dρ_a/dt = Σ_b m_b v_ab·∇_a W_ab (+ density diffusion).
 // Dynamic boundary particles (Crespo et al. 2007) take part as neighbours b with their own
@@ -31,7 +31,7 @@
 
 namespace sph {
 
-// The compile-time choice of terms of a scene (DESIGN.md): one instantiation of every backend's
+// The compile-time choice of terms of a scene (docs/architecture.md): one instantiation of every backend's
 // interaction loop per combination a case can ask for. A single-phase scene without shifting
 // compiles to exactly the loop it had before the two-phase terms existed.
 template <int D, class KernelT, class ViscosityT, class DiffusionT, class PhaseModelT = SinglePhase,

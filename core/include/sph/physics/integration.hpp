@@ -10,7 +10,7 @@
 
 namespace sph {
 
-// Verlet (Verlet 1967; seed §3.4.1 with its typo corrected; SPEC.md §1):
+// Verlet (Verlet 1967; Carvalho 2021, §3.4.1, its typo corrected):
 //   v^{n+1} = v^{n-1} + 2Δt F^n,  r^{n+1} = r^n + Δt v^n + ½Δt² F^n,  ρ^{n+1} = ρ^{n-1} + 2Δt R^n;
 // every N_s-th step (euler) the Euler step v^{n+1} = v^n + Δt F^n, ρ^{n+1} = ρ^n + Δt R^n.
 struct VerletStep {

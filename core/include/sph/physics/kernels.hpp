@@ -1,6 +1,6 @@
 #pragma once
 // Smoothing kernels with support 2h, as value objects with their constants precomputed
-// (STYLE.md #4). SPEC.md §1.
+// (docs/physics.md).
 //   value(r)       W(r, h)
 //   grad_factor(r) F(r) = (1/r) dW/dr, so that  ∇_a W_ab = r_ab · F(|r_ab|)   (r_ab = r_a - r_b).
 // F is negative inside the support; callers never pass r = 0 (self pairs are skipped).
@@ -77,7 +77,7 @@ struct WendlandC2Kernel {
   }
 };
 
-// h = coefh · sqrt(d) · dp (SPEC.md §1, as DualSPHysics defines it).
+// h = coefh · sqrt(d) · dp (docs/physics.md, as DualSPHysics defines it).
 inline double smoothing_length(int dims, double dp, double coefh) {
   return coefh * std::sqrt(double(dims)) * dp;
 }

@@ -1,5 +1,5 @@
 #pragma once
-// The two-phase pair law (SPEC.md §1), written once for every backend like fluid_interaction.hpp.
+// The two-phase pair law (docs/physics.md), written once for every backend like fluid_interaction.hpp.
 //
 // Each phase has its own ρ0, c0, γ and particle mass; every term below uses volumes V_b = m_b/ρ_b
 // so that the density jump at the interface is not smeared (Colagrossi & Landrini 2003):
@@ -7,7 +7,7 @@
 //   pressure    dv_a/dt = -Σ_b m_b (P_a + P_b)/(ρ_a ρ_b) ∇_a W_ab      (seed eq. 11)
 //   P = B_k[(ρ/ρ0_k)^γ_k - 1] + P_f                                   (Mokos 2013, P_f background)
 //
-// Cohesion of the lighter phase (Mokos 2013; Mokos et al. 2015; seed §3.2.2). The seed writes
+// Cohesion of the lighter phase (Mokos 2013; Mokos et al. 2015; Carvalho 2021, §3.2.2). Carvalho writes
 // the EOS term as -aρ² with a = 1.5 g (ρ_heavy/ρ_light) L, whose units are m²/s², so -aρ² is not
 // a pressure; we read it as P_c = -a ρ²/ρ0 (Pa), and apply it once, through its gradient
 // -(1/ρ_a)∇P_c = 2a (ρ_a/ρ0) ∇ρ/ρ_a ≈ 2a (ρ_a/ρ0) Σ_b V_b ∇_a W_ab over neighbours of the same

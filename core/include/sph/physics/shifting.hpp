@@ -1,6 +1,6 @@
 #pragma once
 // Particle shifting (Xu et al. 2009; Lind et al. 2012, Fick's-law form; Skillen et al. 2013 for
-// D), SPEC.md §1:
+// D; docs/physics.md):
 //   δr_a = -D ∇C_a,  D = A h |v_a| Δt,  ∇C_a = Σ_b V_b ∇_a W_ab   (particle concentration)
 // Shifted quantities are corrected to first order: ψ_a ← ψ_a + δr_a·∇ψ_a, with
 //   ∇ψ_a = Σ_b V_b (ψ_b - ψ_a) ∇_a W_ab over fluid neighbours (velocity) and over neighbours of a's

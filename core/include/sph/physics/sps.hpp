@@ -1,6 +1,6 @@
 #pragma once
 // Sub-particle-scale (SPS) turbulence, the Smagorinsky closure of Gotoh et al. (2001) as
-// Dalrymple & Rogers (2006) and DualSPHysics write it (seed §3.3.1):
+// Dalrymple & Rogers (2006) and DualSPHysics write it (Carvalho 2021, §3.3.1):
 //   τ_ij / ρ = 2 ν_t (S_ij - S_kk δ_ij / 3) - (2/3) C_I Δ² |S|² δ_ij,   ν_t = (C_s Δ)² |S|,
 //   S_ij = (∂v_i/∂x_j + ∂v_j/∂x_i)/2,  |S| = sqrt(2 S_ij S_ij),  Δ = dp, C_s = 0.12, C_I = 0.0066;
 //   dv_a/dt += Σ_b m_b (τ_a/ρ_a² + τ_b/ρ_b²) · ∇_a W_ab,

@@ -1,6 +1,6 @@
 #pragma once
 // Surface tension by the capillary stress tensor (Lafaurie et al. 1994; Hu & Adams 2006; seed
-// §3.3), SPEC.md §1. With the colour C = 1 in phase 1 and 0 in phase 0:
+// §3.3; docs/physics.md). With the colour C = 1 in phase 1 and 0 in phase 0:
 //   ∇C_a = Σ_b V_b (C_b - C_a) ∇_a W_ab        (fluid neighbours; zero without other-phase ones)
 //   Π_a  = σ (|∇C_a|²/d · I - ∇C_a ⊗ ∇C_a) / |∇C_a|
 //   dv_a/dt += Σ_b m_b (Π_a + Π_b)/(ρ_a ρ_b) · ∇_a W_ab

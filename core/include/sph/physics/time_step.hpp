@@ -1,5 +1,5 @@
 #pragma once
-// Time-step limits, SPEC.md §1 (Monaghan & Kos 1999; Brackbill et al. 1992):
+// Time-step limits (docs/physics.md; Monaghan & Kos 1999; Brackbill et al. 1992):
 //   Δt_f  = min_a sqrt(h / |f_a|)                                  (force)
 //   Δt_cv = min_a h / (c_s + max_b |h v_ab·r_ab / (r² + η²)|)       (sound speed + viscosity)
 //   Δt_ν  = 0.125 h² / ν                                           (laminar viscous diffusion)

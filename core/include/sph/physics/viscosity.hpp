@@ -1,5 +1,5 @@
 #pragma once
-// Viscosity laws, SPEC.md §1. Each returns the acceleration it adds to particle a from
+// Viscosity laws (docs/physics.md). Each returns the acceleration it adds to particle a from
 // neighbour b, per unit neighbour mass m_b, given the pair geometry. η² = 0.01 h².
 #include "sph/physics/qualifiers.hpp"
 #include "sph/physics/vec.hpp"
@@ -45,7 +45,7 @@ struct LaminarViscosity {
 };
 
 // Laminar viscosity plus the sub-particle-scale (SPS) turbulence stress (Gotoh et al. 2001;
-// Dalrymple & Rogers 2006; seed §3.3.1), DualSPHysics' "laminar + SPS": the laminar term as
+// Dalrymple & Rogers 2006; Carvalho 2021, §3.3.1), DualSPHysics' "laminar + SPS": the laminar term as
 // above, and the Smagorinsky stress in physics/sps.hpp.
 struct LaminarSpsViscosity {
   static constexpr ViscosityType type = ViscosityType::kLaminarSps;

@@ -37,7 +37,7 @@ struct DeviceGrid {
   }
 };
 
-// Raw pointers of the particle state a kernel reads (STYLE.md #5: one view, not dozens of
+// Raw pointers of the particle state a kernel reads (one view, not dozens of
 // positional arguments).
 // `near` and `state` pack what a pair needs of a neighbour into two 16-byte loads:
 // near = (offset x, y, z, pressure), state = (velocity x, y, z, density); z is 0 in 2D.

@@ -1,5 +1,5 @@
 #pragma once
-// Verlet neighbour lists for the CUDA backend (issue 3). Walking the 3^D cells of side 2h screens
+// Verlet neighbour lists for the CUDA backend. Walking the 3^D cells of side 2h screens
 // ~1,100 candidates for ~170 neighbours in 3D (72 for 24 in 2D), and on a GPU the pair law then
 // runs on nearly every candidate: a warp's 32 lanes sit in one or two cells, so some lane almost
 // always has the candidate inside its support while the others idle. A list of each particle's

@@ -1,7 +1,7 @@
 #pragma once
 // The durable job queue: every accepted job, its case, its state and its result, in SQLite
 // (WAL, synchronous=FULL), so a daemon killed at any moment loses nothing it accepted
-// (DESIGN.md). One connection behind a mutex; every call is one transaction.
+// (docs/operations.md). One connection behind a mutex; every call is one transaction.
 #include <sqlite3.h>
 
 #include <filesystem>

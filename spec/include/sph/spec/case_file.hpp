@@ -1,7 +1,7 @@
 #pragma once
 // Case files: YAML or JSON text → sph.v1.CaseSpec (protobuf's JSON mapping) → validated →
 // the engine's SimulationConfig. Every rejection names the field's path, the value and why,
-// before anything runs (DESIGN.md). Used by sphctl's local run and by sphd.
+// before anything runs. Used by sphctl's local run and by sphd.
 #include <cstddef>
 #include <map>
 #include <utility>
