@@ -188,7 +188,6 @@ def load_case(case: CaseLike, overrides: Optional[Mapping[str, Any]] = None) -> 
 
 
 _DEVICES = {"auto": service_pb2.DEVICE_AUTO, "cpu": service_pb2.DEVICE_CPU, "cuda": service_pb2.DEVICE_CUDA}
-_ENDED = (service_pb2.JOB_STATE_COMPLETED, service_pb2.JOB_STATE_FAILED, service_pb2.JOB_STATE_CANCELLED)
 
 
 def _device(device: str) -> int:
