@@ -14,6 +14,7 @@ add_library(sph_server
   src/simulation_service.cpp
   src/rpc_errors.cpp
   src/http_gateway.cpp
+  src/frame_encoding.cpp
 )
 add_library(sph::server ALIAS sph_server)
 target_include_directories(sph_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -22,6 +23,11 @@ target_link_libraries(sph_server PUBLIC sph::service_proto sph::rpc_proto sph::s
 
 add_executable(sphd src/main.cpp)
 target_link_libraries(sphd PRIVATE sph::server sph::version gRPC::grpc++_reflection CLI11::CLI11)
+# Where sphd finds the dashboard when it runs from this build tree (installed: PREFIX/share/sph/web).
+target_compile_definitions(sphd PRIVATE SPH_WEB_BUILD_DIR="${SPH_WEB_DIST}")
+if(SPH_HAVE_DASHBOARD)
+  add_dependencies(sphd sph_dashboard)
+endif()
 
 # Installed files: the daemon, its man page (help2man, where installed), the systemd unit and the
 # settings file as an example.

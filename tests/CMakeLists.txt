@@ -20,7 +20,7 @@ gtest_discover_tests(sph_unit_tests PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_T
 
 if(SPH_BUILD_SPEC)
   # The case format, and sphctl as a user runs it.
-  add_executable(sph_case_file_tests unit/case_file_test.cpp)
+  add_executable(sph_case_file_tests unit/case_file_test.cpp unit/field_label_test.cpp)
   target_link_libraries(sph_case_file_tests PRIVATE sph::spec GTest::gtest_main)
   target_compile_definitions(sph_case_file_tests PRIVATE SPH_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
   gtest_discover_tests(sph_case_file_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
@@ -52,7 +52,8 @@ endif()
 if(SPH_BUILD_SPEC AND SPH_BUILD_SERVER)
   # sphd as a client meets it: each test starts a real daemon on 127.0.0.1 (integration/).
   # The daemon's parts on their own: the job store and the event log.
-  add_executable(sph_server_unit_tests unit/job_store_test.cpp unit/job_events_test.cpp unit/job_service_test.cpp)
+  add_executable(sph_server_unit_tests unit/job_store_test.cpp unit/job_events_test.cpp unit/job_service_test.cpp
+                 unit/frame_encoding_test.cpp)
   target_link_libraries(sph_server_unit_tests PRIVATE sph::server GTest::gtest_main)
   target_compile_definitions(sph_server_unit_tests PRIVATE SPH_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
   gtest_discover_tests(sph_server_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
@@ -100,6 +101,15 @@ if(SPH_BUILD_SPEC AND SPH_BUILD_SERVER)
   add_test(NAME sphctl.remote COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sphctl_remote.sh
            $<TARGET_FILE:sphctl> $<TARGET_FILE:sphd> ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/sphctl_remote)
   set_tests_properties(sphctl.remote PROPERTIES LABELS integration TIMEOUT 600)
+
+  # The dashboard in headless Chromium (Debian's, driven by web/'s playwright-core) against a
+  # real sphd; screenshots in browser/. Fails, saying why, where Chromium or web/node_modules
+  # is missing (deploy/install-deps installs both).
+  find_program(SPH_NODE_FOR_TESTS node)
+  add_test(NAME browser.dashboard COMMAND ${SPH_NODE_FOR_TESTS} --test --test-concurrency=1 --test-reporter=spec
+           ${CMAKE_CURRENT_SOURCE_DIR}/browser/dashboard.test.mjs)
+  set_tests_properties(browser.dashboard PROPERTIES LABELS "integration;browser" TIMEOUT 900
+                       ENVIRONMENT "SPHD=$<TARGET_FILE:sphd>;SPH_BROWSER_OUT=${CMAKE_CURRENT_BINARY_DIR}/browser")
 endif()
 if(SPH_HAVE_CUDA)
   add_subdirectory(gpu)

@@ -55,6 +55,7 @@ void load_config_file(const std::string& path, DaemonConfig& cfg) {
   read("port_file", cfg.port_file);
   read("http_listen", cfg.http_listen);
   read("http_port_file", cfg.http_port_file);
+  read("web_root", cfg.web_root);
   read("token_file", cfg.token_file);
   read("tls_cert", cfg.tls_cert);
   read("tls_key", cfg.tls_key);

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sph/server/frame_encoding.hpp"
 #include "sph/spec/case_file.hpp"
 
 namespace sph::server {
@@ -41,13 +42,21 @@ const char* code_name(RefusalCode c) {
   return "UNKNOWN";
 }
 
-// Headers on every answer: no outside origin may run or frame anything, no sniffing, no caching
-// of answers that hold jobs.
-void secure(httplib::Response& res) {
-  res.set_header("Content-Security-Policy", "default-src 'self'; frame-ancestors 'none'");
-  res.set_header("X-Content-Type-Options", "nosniff");
-  res.set_header("Cache-Control", "no-store");
+// Headers on every answer, the dashboard's files included: nothing from another origin may run,
+// be loaded or frame the page; no sniffing; no referrer leaves.
+const httplib::Headers& default_headers() {
+  static const httplib::Headers h = {
+      {"Content-Security-Policy",
+       "default-src 'self'; img-src 'self' data: blob:; style-src 'self'; object-src 'none'; base-uri 'none'; "
+       "form-action 'self'; frame-ancestors 'none'"},
+      {"X-Content-Type-Options", "nosniff"},
+      {"Referrer-Policy", "no-referrer"},
+      {"Cross-Origin-Opener-Policy", "same-origin"}};
+  return h;
 }
+
+// An answer that holds jobs: never cached.
+void secure(httplib::Response& res) { res.set_header("Cache-Control", "no-store"); }
 
 void refuse_http(httplib::Response& res, const Refusal& r) {
   nlohmann::json j = {{"code", code_name(r.code)}, {"message", r.message}};
@@ -88,13 +97,65 @@ auto from_path_id() {
   };
 }
 
+// The caller the Authorization header names; else the refusal is written and false returned.
+bool authenticated(JobService& service, const httplib::Request& req, httplib::Response& res, Caller& caller) {
+  const bool has = req.has_header("Authorization");
+  const std::string value = has ? req.get_header_value("Authorization") : "";
+  if (auto r = service.authenticate(has ? &value : nullptr, caller)) {
+    refuse_http(res, *r);
+    return false;
+  }
+  return true;
+}
+
+// A number of the query (`fallback` when absent) in [lo, hi]; else INVALID_ARGUMENT naming it.
+Refused query_number(const httplib::Request& req, const char* name, double lo, double hi, double fallback, double& out) {
+  out = fallback;
+  if (!req.has_param(name)) return std::nullopt;
+  const std::string text = req.get_param_value(name);
+  char* end = nullptr;
+  out = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !(out >= lo && out <= hi))
+    return bad_field(std::string(name) + ": '" + spec::clamp_echo(text, spec::kMaxEchoedChars) + "' is not a number in [" +
+                     nlohmann::json(lo).dump() + ", " + nlohmann::json(hi).dump() + "]");
+  return std::nullopt;
+}
+
+void answer_frame(httplib::Response& res, std::string bytes) {
+  res.status = 200;
+  res.set_content(std::move(bytes), "application/octet-stream");
+  secure(res);
+}
+
 }  // namespace
 
-HttpGateway::HttpGateway(JobService& service, std::shared_ptr<spdlog::logger> log)
-    : service_(service), log_(std::move(log)), server_(std::make_unique<httplib::Server>()) {
+namespace {
+
+std::unique_ptr<httplib::Server> make_server(const std::string& tls_cert, const std::string& tls_key) {
+  if (tls_cert.empty() || tls_key.empty()) return std::make_unique<httplib::Server>();
+  auto s = std::make_unique<httplib::SSLServer>(tls_cert.c_str(), tls_key.c_str());
+  if (!s->is_valid())
+    throw std::runtime_error("tls_cert, tls_key: '" + tls_cert + "' and '" + tls_key +
+                             "' are not a matching PEM certificate and key (the HTTP API cannot serve TLS)");
+  return s;
+}
+
+}  // namespace
+
+HttpGateway::HttpGateway(JobService& service, std::shared_ptr<spdlog::logger> log, const std::string& web_root,
+                         const std::string& tls_cert, const std::string& tls_key)
+    : service_(service), log_(std::move(log)), server_(make_server(tls_cert, tls_key)) {
   server_->new_task_queue = [] { return new httplib::ThreadPool(kHttpThreads); };
   server_->set_payload_max_length(kMaxHttpBody);
+  server_->set_default_headers(default_headers());
   routes();
+  frame_routes();
+  if (!web_root.empty()) {
+    if (!server_->set_mount_point("/", web_root))
+      throw std::runtime_error("web_root: '" + web_root + "' is not a folder (the dashboard's built files)");
+    server_->set_file_extension_and_mimetype_mapping("js", "text/javascript");
+    server_->set_file_extension_and_mimetype_mapping("mjs", "text/javascript");
+  }
 }
 
 HttpGateway::~HttpGateway() { stop(); }
@@ -127,13 +188,7 @@ void HttpGateway::stop() {
 void HttpGateway::routes() {
   // Every /api call: the caller from the Authorization header, then the service.
   auto who = [this](const httplib::Request& req, httplib::Response& res, Caller& caller) {
-    const bool has = req.has_header("Authorization");
-    const std::string value = has ? req.get_header_value("Authorization") : "";
-    if (auto r = service_.authenticate(has ? &value : nullptr, caller)) {
-      refuse_http(res, *r);
-      return false;
-    }
-    return true;
+    return authenticated(service_, req, res, caller);
   };
   // `body`: the request message is the JSON body (submit calls); else it comes from the path.
   auto unary = [this, who](auto call, auto request_from, bool body = false) {
@@ -220,6 +275,12 @@ void HttpGateway::routes() {
     res.set_header("Content-Disposition", "attachment; filename=\"" + f.name() + "\"");
     secure(res);
   });
+  // What the dashboard must know before its first call, and nothing else: whether to ask for
+  // the token (so that it never makes a call bound to be refused).
+  server_->Get("/dashboard.json", [this](const httplib::Request&, httplib::Response& res) {
+    res.set_content(nlohmann::json{{"tokenRequired", service_.token_required()}}.dump(), "application/json");
+    secure(res);
+  });
   server_->set_error_handler([](const httplib::Request& req, httplib::Response& res) {
     if (res.status == 413) {
       refuse_http(res, bad_field("body: larger than " + std::to_string(kMaxHttpBody) + " bytes"));
@@ -228,6 +289,56 @@ void HttpGateway::routes() {
     }
     if (res.status == 404 && res.body.empty())
       return refuse_http(res, refuse(RefusalCode::kNotFound, "NOT_FOUND", "no route " + spec::clamp_echo(req.path, 120)));
+  });
+}
+
+// Frames for the dashboard's particle view, in frame_encoding.hpp's binary layout:
+//   GET jobs/ID/frames:live?afterSequence=S&maxParticles=N&waitS=W  the running job's newest
+//       frame once newer than event S, waiting up to W s; 204 when none came in time or the job
+//       is not running. X-Job-State says the job's state either way.
+//   GET jobs/ID/frames                 an ended job's stored frames: {"times": [s, ...]}
+//   GET jobs/ID/frames/K?maxParticles=N  stored frame K
+void HttpGateway::frame_routes() {
+  server_->Get(R"(/api/v1/jobs/([A-Za-z0-9]+)/frames:live)", [this](const httplib::Request& req, httplib::Response& res) {
+    Caller caller;
+    if (!authenticated(service_, req, res, caller)) return;
+    double after = 0, budget = 0, wait = 0;
+    for (const auto& r : {query_number(req, "afterSequence", 0, 9e18, 0, after),
+                          query_number(req, "maxParticles", 0, double(kMaxFrameParticles), 0, budget),
+                          query_number(req, "waitS", 0, kMaxFrameWaitS, 20, wait)})
+      if (r) return refuse_http(res, *r);
+    std::shared_ptr<const HeldFrame> f;
+    v1::JobState state = v1::JOB_STATE_UNSPECIFIED;
+    if (auto r = service_.live_frame(caller, req.matches[1], std::int64_t(after),
+                                     std::chrono::milliseconds(std::int64_t(wait * 1000)), f, state))
+      return refuse_http(res, *r);
+    res.set_header("X-Job-State", v1::JobState_Name(state));
+    if (!f) {
+      res.status = 204;
+      secure(res);
+      return;
+    }
+    answer_frame(res, encode_frame(f->frame, std::size_t(budget), f->index, f->sequence));
+  });
+  server_->Get(R"(/api/v1/jobs/([A-Za-z0-9]+)/frames)", [this](const httplib::Request& req, httplib::Response& res) {
+    Caller caller;
+    if (!authenticated(service_, req, res, caller)) return;
+    std::string path;
+    std::vector<double> times;
+    if (auto r = service_.stored_frames(caller, req.matches[1], path, times)) return refuse_http(res, *r);
+    res.status = 200;
+    res.set_content(nlohmann::json{{"times", times}}.dump(), "application/json");
+    secure(res);
+  });
+  server_->Get(R"(/api/v1/jobs/([A-Za-z0-9]+)/frames/([0-9]{1,9}))", [this](const httplib::Request& req, httplib::Response& res) {
+    Caller caller;
+    if (!authenticated(service_, req, res, caller)) return;
+    double budget = 0;
+    if (auto r = query_number(req, "maxParticles", 0, double(kMaxFrameParticles), 0, budget)) return refuse_http(res, *r);
+    const std::int64_t index = std::atoll(req.matches[2].str().c_str());
+    Frame f;
+    if (auto r = service_.stored_frame(caller, req.matches[1], index, f)) return refuse_http(res, *r);
+    answer_frame(res, encode_frame(f, std::size_t(budget), index, 0));
   });
 }
 

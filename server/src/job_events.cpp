@@ -27,6 +27,7 @@ JobEventLog::JobEventLog(std::filesystem::path file) : file_(std::move(file)) {
       next_sequence_ = std::max(next_sequence_, e.sequence() + 1);
       if (e.has_frame()) frames_ = std::max(frames_, e.frame().frame() + 1);
       if (e.has_finished()) finished_ = true;
+      if (e.has_progress()) last_progress_ = e.progress();
       events_.push_back(std::move(e));
     }
   }
@@ -53,6 +54,7 @@ std::int64_t JobEventLog::append(v1::JobEvent event) {
     event.set_sequence(seq);
     persist(event);
     if (event.has_finished()) finished_ = true;
+    if (event.has_progress()) last_progress_ = event.progress();
     events_.push_back(std::move(event));
   }
   cv_.notify_all();
@@ -90,14 +92,10 @@ void JobEventLog::publish_frame(const Frame& f) {
   marker.mutable_frame()->set_time(f.time);
   persist(marker);
   events_.push_back(std::move(marker));  // every watcher learns of the frame, and numbers stay contiguous
-  if (frame_watchers_ == 0) {
-    frame_.reset();
-    lock.unlock();
-    cv_.notify_all();
-    return;
-  }
   lock.unlock();
-  auto held = std::make_shared<HeldFrame>();  // the copy, outside the lock
+  // The copy, outside the lock: a memcpy of the arrays the frame writer has just written to
+  // disk, far less than that write costs.
+  auto held = std::make_shared<HeldFrame>();
   held->sequence = seq;
   held->index = index;
   held->frame = f;
@@ -134,14 +132,15 @@ std::int64_t JobEventLog::last_sequence() const {
   return next_sequence_ - 1;
 }
 
-void JobEventLog::add_watcher(bool wants_frames) {
-  std::lock_guard lock(mu_);
-  if (wants_frames) ++frame_watchers_;
+std::shared_ptr<const HeldFrame> JobEventLog::wait_frame_after(std::int64_t after, std::chrono::milliseconds timeout) {
+  std::unique_lock lock(mu_);
+  cv_.wait_for(lock, timeout, [&] { return finished_ || (frame_ && frame_->sequence > after); });
+  return frame_ && frame_->sequence > after ? frame_ : nullptr;
 }
 
-void JobEventLog::remove_watcher(bool wants_frames) {
+std::optional<v1::ProgressEvent> JobEventLog::last_progress() const {
   std::lock_guard lock(mu_);
-  if (wants_frames && --frame_watchers_ == 0) frame_.reset();
+  return last_progress_;
 }
 
 void JobEventLog::wake_all() { cv_.notify_all(); }

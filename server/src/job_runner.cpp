@@ -33,6 +33,7 @@ class EventObserver : public RunObserver {
     pr->set_particle_steps_per_s(p.particle_steps_per_s);
     pr->set_max_density_error(p.max_density_error);
     pr->set_kinetic_energy(p.kinetic_energy);
+    pr->set_particles(p.particles);
     events_.append(std::move(e));
     if (on_progress_ && p.end_time > 0) on_progress_(std::min(1.0, p.time / p.end_time));
   }

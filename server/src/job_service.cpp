@@ -7,9 +7,11 @@
 #include <sstream>
 #include <thread>
 
+#include "sph/io/frame_writer.hpp"
 #include "sph/server/case_admission.hpp"
 #include "sph/server/wall_clock.hpp"
 #include "sph/spec/case_file.hpp"
+#include "sph/spec/field_label.hpp"
 #include "sph/spec/study.hpp"
 
 namespace sph::server {
@@ -130,12 +132,27 @@ std::string JobService::new_id(char prefix) {
 }
 
 Refused JobService::submit_case(const Caller& who, const v1::SubmitCaseRequest* req, v1::SubmitCaseResponse* out) {
-  if (!req->has_spec()) return bad_field("spec: required (the case to run)");
+  if (req->has_spec() && !req->case_text().empty()) return bad_field("case_text: give spec or case_text, not both");
+  if (!req->has_spec() && req->case_text().empty()) return bad_field("spec: required (the case to run), or case_text");
+  if (req->overrides_size() > kMaxOverridesPerPoint)
+    return bad_field("overrides: " + std::to_string(req->overrides_size()) + "; at most " + std::to_string(kMaxOverridesPerPoint));
   if (auto s = check_device(req->device())) return s;
   if (auto s = check_label(req->label())) return s;
   AdmittedCase a;
+  v1::CaseSpec spec;
   try {
-    a = admit_case(req->spec(), settings_.limits);
+    // A case file's text is parsed here, as sphctl parses a file: errors name lines and columns.
+    spec::CaseLocations where;
+    spec = req->has_spec() ? req->spec() : spec::parse_case(req->case_text(), &where);
+    for (const auto& o : req->overrides()) spec::set_field(spec, o.path(), o.value());
+    if (!where.empty()) {
+      auto errors = spec::validate(spec);
+      if (!errors.empty()) {
+        spec::locate(errors, where);
+        throw spec::CaseError(std::move(errors));
+      }
+    }
+    a = admit_case(spec, settings_.limits);
   } catch (const spec::CaseError& e) {
     return invalid(e);
   } catch (const CaseTooLarge& e) {
@@ -143,11 +160,15 @@ Refused JobService::submit_case(const Caller& who, const v1::SubmitCaseRequest* 
   } catch (const std::bad_alloc&) {
     return refuse(RefusalCode::kResourceExhausted, "OUT_OF_MEMORY", "admitting the case ran out of memory");
   }
+  if (req->validate_only()) {
+    out->mutable_job()->set_name(a.config.name);
+    return std::nullopt;
+  }
   std::lock_guard lock(submit_mu_);
   if (store_.active_count() >= settings_.max_queued)
     return refuse(RefusalCode::kResourceExhausted, "QUEUE_FULL", "the queue is full (" + std::to_string(settings_.max_queued) +
                                                       " jobs queued or running; the daemon's max_queued)");
-  StoredJob j = queued_job(req->spec(), a.config.name, req->device(), req->label(), req->priority());
+  StoredJob j = queued_job(std::move(spec), a.config.name, req->device(), req->label(), req->priority());
   j.job.set_owner(who.user);
   j.job.set_id(new_id('j'));
   *j.job.mutable_submit_time() = timestamp_now();
@@ -264,11 +285,16 @@ Refused JobService::submit_sweep(const Caller& who, const v1::SubmitSweepRequest
   return sweep_of(sw.id, who, out->mutable_sweep());
 }
 
+void JobService::add_live_progress(v1::Job& j) {
+  if (j.state() != v1::JOB_STATE_RUNNING) return;
+  if (auto p = scheduler_.live_progress(j.id())) j.set_progress(*p);
+  if (auto e = hub_.open(j.id())->last_progress()) *j.mutable_live() = *e;
+}
+
 std::optional<v1::Job> JobService::job_with_live_progress(const std::string& id) {
   auto j = store_.get(id);
   if (!j) return std::nullopt;
-  if (j->job.state() == v1::JOB_STATE_RUNNING)
-    if (auto p = scheduler_.live_progress(id)) j->job.set_progress(*p);
+  add_live_progress(j->job);
   return j->job;
 }
 
@@ -294,8 +320,7 @@ Refused JobService::list_jobs(const Caller& who, const v1::ListJobsRequest* req,
   if (req->sweep_id().size() > 64) return bad_field("sweep_id: not a sweep id");
   const auto owner = who.admin ? std::nullopt : std::optional<std::string>(who.user);
   for (auto& j : store_.list(states, req->sweep_id(), req->limit(), owner)) {
-    if (j.state() == v1::JOB_STATE_RUNNING)
-      if (auto p = scheduler_.live_progress(j.id())) j.set_progress(*p);
+    add_live_progress(j);
     *out->add_jobs() = std::move(j);
   }
   return std::nullopt;
@@ -325,6 +350,18 @@ Refused JobService::sweep_of(const std::string& id, const Caller& who, v1::Sweep
       }
     }
   }
+  // The varied fields, named from the first point's case (the points differ only in them).
+  std::vector<std::string> paths;
+  for (const auto& j : jobs)
+    for (const auto& o : j.overrides())
+      if (std::find(paths.begin(), paths.end(), o.path()) == paths.end()) paths.push_back(o.path());
+  if (!paths.empty())
+    if (const auto first = store_.get(jobs[0].id()))
+      for (const auto& p : paths) {
+        auto* a = out->add_axes();
+        a->set_path(p);
+        a->set_label(spec::field_label(first->spec, p));
+      }
   out->set_completed(completed);
   out->set_failed(failed);
   out->set_total(int(jobs.size()));
@@ -381,13 +418,6 @@ Refused JobService::watch_job(const Caller& who, const v1::WatchJobRequest* req,
   // A daemon killed between the store's commit of the end and the final event's write left a
   // log without it: the store says the job ended, so the event is written now.
   if (ended(stored->job.state())) log->append_finished_once(stored->job);
-  struct WatcherRegistration {
-    JobEventLog& log;
-    bool frames;
-    WatcherRegistration(JobEventLog& l, bool f) : log(l), frames(f) { log.add_watcher(frames); }
-    ~WatcherRegistration() { log.remove_watcher(frames); }
-  } registration(*log, req->frame_particle_budget() > 0);
-
   std::int64_t after = req->after_sequence(), frame_after = req->after_sequence();
   const auto budget = std::size_t(req->frame_particle_budget());
   auto last_frame = std::chrono::steady_clock::now() - std::chrono::hours(1);
@@ -479,6 +509,49 @@ Refused JobService::fetch_file(const Caller& who, const v1::FetchFileRequest* re
     if (!write(c)) return refuse(RefusalCode::kCancelled, "CLIENT_GONE", "the client went away");
     if (c.last()) break;
   } while (!gone());
+  return std::nullopt;
+}
+
+Refused JobService::live_frame(const Caller& who, const std::string& id, std::int64_t after_sequence,
+                               std::chrono::milliseconds wait, std::shared_ptr<const HeldFrame>& out, v1::JobState& state) {
+  out.reset();
+  const auto j = visible_job(id, who);
+  if (!j) return not_found_job(id);
+  state = j->job.state();
+  if (state != v1::JOB_STATE_RUNNING) return std::nullopt;  // queued: none yet; ended: its frames are stored
+  out = hub_.open(id)->wait_frame_after(after_sequence, wait);
+  return std::nullopt;
+}
+
+Refused JobService::stored_frames(const Caller& who, const std::string& id, std::string& h5_path, std::vector<double>& times) {
+  const auto j = visible_job(id, who);
+  if (!j) return not_found_job(id);
+  if (!ended(j->job.state()))
+    return refuse(RefusalCode::kFailedPrecondition, "JOB_NOT_ENDED", "job " + id + " is " + v1::JobState_Name(j->job.state()) +
+                                                     ": its frames.h5 is being written; follow its live frame instead");
+  h5_path = (settings_.jobs_dir / id / "frames.h5").string();
+  if (!std::filesystem::exists(h5_path)) return refuse(RefusalCode::kNotFound, "NOT_FOUND", "job " + id + " wrote no frames");
+  try {
+    times = read_frame_times(h5_path);
+  } catch (const std::exception& e) {
+    return refuse(RefusalCode::kNotFound, "NOT_FOUND", "job " + id + ": frames.h5 cannot be read (" + e.what() + ")");
+  }
+  return std::nullopt;
+}
+
+Refused JobService::stored_frame(const Caller& who, const std::string& id, std::int64_t index, Frame& out) {
+  std::string path;
+  std::vector<double> times;
+  if (auto r = stored_frames(who, id, path, times)) return r;
+  if (index < 0 || index >= std::int64_t(times.size()))
+    return refuse(RefusalCode::kOutOfRange, "FRAME_OUT_OF_RANGE", "frame: " + std::to_string(index) + " is not in [0, " +
+                                                  std::to_string(times.size()) + ") (job " + id + " stored " +
+                                                  std::to_string(times.size()) + " frames)");
+  try {
+    out = read_frame(path, int(index));
+  } catch (const std::exception& e) {
+    return refuse(RefusalCode::kNotFound, "NOT_FOUND", "job " + id + ": frame " + std::to_string(index) + " cannot be read (" + e.what() + ")");
+  }
   return std::nullopt;
 }
 

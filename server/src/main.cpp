@@ -36,6 +36,28 @@ std::string read_file(const std::string& path) {
   return ss.str();
 }
 
+// The dashboard's files: `setting` if given ("none": no dashboard), else the installed ones
+// (PREFIX/share/sph/web beside PREFIX/bin/sphd), else those this build tree made; "" when none.
+std::string dashboard_root(const std::string& setting, const std::shared_ptr<spdlog::logger>& log) {
+  if (setting == "none") return "";
+  if (!setting.empty()) {
+    if (!std::filesystem::is_regular_file(std::filesystem::path(setting) / "index.html"))
+      throw std::runtime_error("web_root: '" + setting + "' holds no index.html (the dashboard's built files)");
+    return setting;
+  }
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  std::vector<std::filesystem::path> candidates;
+  if (!ec) candidates.push_back(exe.parent_path().parent_path() / "share" / "sph" / "web");
+#ifdef SPH_WEB_BUILD_DIR
+  candidates.emplace_back(SPH_WEB_BUILD_DIR);
+#endif
+  for (const auto& c : candidates)
+    if (std::filesystem::is_regular_file(c / "index.html")) return c.string();
+  log->warn("no dashboard: its files were not built (npm ci in web/, then build), so / answers 404; the API is served");
+  return "";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -77,6 +99,7 @@ int main(int argc, char** argv) {
   app.add_option("--port-file", cfg.port_file, "Write the bound port here once serving");
   app.add_option("--http-listen", cfg.http_listen, "host:port of the JSON API and event streams (\"\": none)");
   app.add_option("--http-port-file", cfg.http_port_file, "Write the bound HTTP port here once serving");
+  app.add_option("--web-root", cfg.web_root, "The dashboard's built files (default: the installed or built ones; none: no dashboard)");
   app.add_option("--token-file", cfg.token_file, "Clients and their bearer tokens: TOKEN USER [ROLE] a line (mode 600)");
   app.add_flag("--insecure", cfg.insecure, "Allow a non-loopback --listen without tokens");
   app.add_option("--max-run-time", cfg.max_run_time_s, "Wall seconds a job may run before it fails (0: no limit)");
@@ -138,7 +161,8 @@ int main(int argc, char** argv) {
     std::unique_ptr<sph::server::HttpGateway> http;
     int http_port = 0;
     if (!cfg.http_listen.empty()) {
-      http = std::make_unique<sph::server::HttpGateway>(jobs_service, log);
+      const std::string web = dashboard_root(cfg.web_root, log);
+      http = std::make_unique<sph::server::HttpGateway>(jobs_service, log, web, cfg.tls_cert, cfg.tls_key);
       http_port = http->bind(cfg.http_listen);
     }
 

@@ -84,6 +84,7 @@ void Scheduler::place_jobs() {
       ++cpu_busy_;
     }
     j.job.set_state(v1::JOB_STATE_RUNNING);
+    j.job.set_device(gpu >= 0 ? "cuda:" + std::to_string(gpu) : "cpu");
     if (!j.job.has_start_time()) *j.job.mutable_start_time() = timestamp_now();
     store_.update(j.job);
     auto control = std::make_shared<JobControl>();

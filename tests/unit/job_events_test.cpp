@@ -1,5 +1,5 @@
 // A job's event log: numbering, resumption from any sequence, persistence across a reopen (a
-// restarted daemon), a record cut short by a kill, and frames held only for watchers.
+// restarted daemon), a record cut short by a kill, and only the newest frame held.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -53,7 +53,7 @@ TEST(JobEventLog, ReopenedLogKeepsEventsAndNumbering) {
   {
     JobEventLog log(file);
     log.append(log_event("before"));
-    log.publish_frame(small_frame(0.1));  // nobody watches: only its marker is kept
+    log.publish_frame(small_frame(0.1));  // its particles are not persisted: only its marker
     log.append(log_event("after"));
   }
   JobEventLog log(file);
@@ -85,11 +85,10 @@ TEST(JobEventLog, ARecordCutShortByAKillIsDropped) {
   EXPECT_EQ(b.events[1].log().text(), "next");
 }
 
-TEST(JobEventLog, FramesAreHeldOnlyWhileSomeoneWatches) {
+TEST(JobEventLog, OnlyTheNewestFrameIsHeld) {
   JobEventLog log(fresh_file("frames"));
-  log.publish_frame(small_frame(0.1));
   EXPECT_FALSE(log.wait_after(0, 0, std::chrono::milliseconds(0)).frame);
-  log.add_watcher(true);
+  log.publish_frame(small_frame(0.1));
   log.publish_frame(small_frame(0.2));
   log.publish_frame(small_frame(0.3));
   const auto b = log.wait_after(0, 0, std::chrono::milliseconds(0));
@@ -97,8 +96,10 @@ TEST(JobEventLog, FramesAreHeldOnlyWhileSomeoneWatches) {
   EXPECT_EQ(b.frame->frame.time, 0.3) << "only the newest";
   EXPECT_EQ(b.frame->index, 2);
   EXPECT_FALSE(log.wait_after(b.frame->sequence, b.frame->sequence, std::chrono::milliseconds(0)).frame);
-  log.remove_watcher(true);
-  EXPECT_FALSE(log.wait_after(0, 0, std::chrono::milliseconds(0)).frame);
+  EXPECT_FALSE(log.wait_frame_after(b.frame->sequence, std::chrono::milliseconds(0)));
+  const auto f = log.wait_frame_after(0, std::chrono::milliseconds(0));
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->sequence, b.frame->sequence) << "a poller gets the same frame a watcher does";
 }
 
 TEST(JobEventLog, TheFinalEventMarksTheLogFinished) {

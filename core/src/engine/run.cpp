@@ -250,6 +250,7 @@ RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObser
 
   double last_report = 0;
   Progress p;
+  p.particles = long(s.particles);
   p.end_time = cfg.end_time;
   s.status = "completed";
   if (d0.max_density_error > cfg.max_density_error) {

@@ -238,4 +238,19 @@ Frame read_frame(const std::string& h5_path, int k) {
   return f;
 }
 
+std::vector<double> read_frame_times(const std::string& h5_path) {
+  const hid_t file = H5Fopen(h5_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file < 0) throw std::runtime_error("cannot open " + h5_path);
+  std::vector<double> times;
+  for (int k = 0;; ++k) {
+    const std::string gname = frame_group(k);
+    if (H5Lexists(file, gname.c_str(), H5P_DEFAULT) <= 0) break;
+    const hid_t g = H5Gopen2(file, gname.c_str(), H5P_DEFAULT);
+    times.push_back(frame_time(g));
+    H5Gclose(g);
+  }
+  H5Fclose(file);
+  return times;
+}
+
 }  // namespace sph

@@ -23,6 +23,7 @@ struct Progress {
   double particle_steps_per_s = 0;
   double max_density_error = 0;
   double kinetic_energy = 0;  // J
+  long particles = 0;         // of the run (walls and open-boundary buffers included)
 };
 
 struct RunSummary {

@@ -46,5 +46,7 @@ std::string frame_group(int k);
 
 // Reads frame k back (tests, restarts, analysis scripts).
 Frame read_frame(const std::string& h5_path, int k);
+// The time (s) of every frame of a file, in order.
+std::vector<double> read_frame_times(const std::string& h5_path);
 
 }  // namespace sph

@@ -13,6 +13,7 @@ struct DaemonConfig {
   std::string port_file;                   // written with the bound port once serving; "" none
   std::string http_listen = "127.0.0.1:8080";  // the JSON API and event streams (http_gateway.hpp); "" off
   std::string http_port_file;              // written with the bound HTTP port once serving; "" none
+  std::string web_root;                    // the dashboard's built files; "": the installed or built ones; "none": no dashboard
   std::string token_file;                  // clients and their tokens (access.hpp); "" (and no SPHD_TOKEN): none asked
   AccessTable access;                      // from token_file or SPHD_TOKEN
   bool insecure = false;                   // allow a non-loopback listen without tokens

@@ -3,7 +3,10 @@
 // /api/v1/ that mirrors sph.v1.SimulationService call for call, in protobuf's canonical JSON
 // mapping, over the same JobService the gRPC server calls (docs/api.md lists the routes).
 // WatchJob is a Server-Sent Events stream, resumable by sequence number (Last-Event-ID); files
-// come as their bytes. The bearer token goes in `Authorization: Bearer`, as for gRPC.
+// come as their bytes, frames in the binary layout of frame_encoding.hpp. The bearer token goes
+// in `Authorization: Bearer`, as for gRPC. Beside the API it serves the dashboard's files (web/,
+// built into one folder) at /, to anyone: they hold no data, and every call they make needs the
+// token.
 #include <spdlog/logger.h>
 
 #include <memory>
@@ -22,10 +25,17 @@ namespace sph::server {
 inline constexpr std::size_t kMaxHttpBody = 8u << 20;
 // Requests served at once; each open event stream holds one.
 inline constexpr int kHttpThreads = 64;
+// Particles a frame request may ask for, and how long a poll for the next live frame may wait.
+inline constexpr long kMaxFrameParticles = 20'000'000;
+inline constexpr double kMaxFrameWaitS = 60;
 
 class HttpGateway {
  public:
-  HttpGateway(JobService& service, std::shared_ptr<spdlog::logger> log);
+  // `web_root`: the dashboard's built files ("": none, / answers 404). `tls_cert`, `tls_key`:
+  // PEM files, both set: HTTPS (the gRPC port's certificate); else plain HTTP. Throws
+  // std::runtime_error naming the setting.
+  HttpGateway(JobService& service, std::shared_ptr<spdlog::logger> log, const std::string& web_root = "",
+              const std::string& tls_cert = "", const std::string& tls_key = "");
   ~HttpGateway();
   HttpGateway(const HttpGateway&) = delete;
   HttpGateway& operator=(const HttpGateway&) = delete;
@@ -39,6 +49,7 @@ class HttpGateway {
 
  private:
   void routes();
+  void frame_routes();
   JobService& service_;
   std::shared_ptr<spdlog::logger> log_;
   std::unique_ptr<httplib::Server> server_;

@@ -2,9 +2,9 @@
 // A job's event stream (WatchJob): progress, log lines, frame markers and the final result, each
 // with a sequence number that increases by one per event, kept whole and appended to the job's
 // events.pb so a watcher can resume from any number, even after the daemon restarted. A frame's
-// particles are different: only the newest frame is held (in memory, whole), and each watcher
-// that asks for particles takes from it at its own pace, so a slow or gone watcher loses frames
-// and never slows the run.
+// particles are different: only the newest frame is held (in memory, whole, so that a watcher
+// who comes between two frames sees one at once), and each watcher that asks for particles
+// takes from it at its own pace, so a slow or gone watcher loses frames and never slows the run.
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
@@ -13,6 +13,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,8 +39,7 @@ class JobEventLog {
   // The last event: the job with its result. Written once: a second call (the store said the
   // job ended before its runner wrote the event) returns the first one's number.
   std::int64_t append_finished_once(const v1::Job& job);
-  // Holds `f` as the newest frame (only when someone is watching: copying a large frame that
-  // nobody reads would cost the run).
+  // Holds `f` as the newest frame, in place of the one before.
   void publish_frame(const Frame& f);
 
   struct Batch {
@@ -52,9 +52,10 @@ class JobEventLog {
   bool finished() const;
   std::int64_t last_sequence() const;
 
-  // Watchers register so that frames are held only while someone reads them.
-  void add_watcher(bool wants_frames);
-  void remove_watcher(bool wants_frames);
+  // The newest frame once its sequence is > `after`; nullptr after `timeout` or once the job ended.
+  std::shared_ptr<const HeldFrame> wait_frame_after(std::int64_t after, std::chrono::milliseconds timeout);
+  // The newest progress event of the log, if it has one.
+  std::optional<v1::ProgressEvent> last_progress() const;
   // Wakes every waiting watcher (the daemon is shutting down).
   void wake_all();
 
@@ -68,7 +69,7 @@ class JobEventLog {
   std::shared_ptr<const HeldFrame> frame_;
   std::int64_t next_sequence_ = 1;
   std::int64_t frames_ = 0;
-  int frame_watchers_ = 0;
+  std::optional<v1::ProgressEvent> last_progress_;
   bool finished_ = false;
 };
 

@@ -7,12 +7,14 @@
 #include <spdlog/logger.h>
 
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "sph/server/access.hpp"
 #include "sph/server/case_admission.hpp"
@@ -40,6 +42,8 @@ class JobService {
   // The caller an `authorization` value names ("Bearer TOKEN"; nullptr: none sent), or why it
   // is refused (no or a wrong token, the daemon shutting down).
   Refused authenticate(const std::string* authorization, Caller& who) const;
+  // Whether calls need a bearer token (the daemon has a token file or SPHD_TOKEN).
+  bool token_required() const { return !settings_.access.open(); }
   // From now on every call is refused (kUnavailable) and open watches end.
   void begin_shutdown();
 
@@ -54,6 +58,15 @@ class JobService {
   using EventSink = std::function<bool(const v1::JobEvent&)>;
   Refused watch_job(const Caller& who, const v1::WatchJobRequest* req, const EventSink& write,
                     const std::function<bool()>& gone);
+  // Not calls of the gRPC service (whose watchers take frames in WatchJob's stream), but of a
+  // client that polls for them (the HTTP gateway): the running job's newest frame once its
+  // sequence is > `after_sequence`, waiting up to `wait`. out: nullptr when none came, or the
+  // job is not running (`state` says which: queued, none yet; ended, its frames are stored).
+  Refused live_frame(const Caller& who, const std::string& id, std::int64_t after_sequence, std::chrono::milliseconds wait,
+                     std::shared_ptr<const HeldFrame>& out, v1::JobState& state);
+  // An ended job's stored frames: the file and the time of each; then one of them.
+  Refused stored_frames(const Caller& who, const std::string& id, std::string& h5_path, std::vector<double>& times);
+  Refused stored_frame(const Caller& who, const std::string& id, std::int64_t index, Frame& out);
   using ChunkSink = std::function<bool(const v1::FetchFileResponse&)>;
   Refused fetch_file(const Caller& who, const v1::FetchFileRequest* req, const ChunkSink& write,
                      const std::function<bool()>& gone);
@@ -63,6 +76,8 @@ class JobService {
   std::string new_id(char prefix);
   Refused sweep_of(const std::string& id, const Caller& who, v1::Sweep* out);
   std::optional<v1::Job> job_with_live_progress(const std::string& id);
+  // A running job's progress and newest progress event, from its runner.
+  void add_live_progress(v1::Job& j);
   // The stored job when `who` may see it (another user's job is NOT_FOUND, as an unknown one).
   std::optional<StoredJob> visible_job(const std::string& id, const Caller& who);
   static Refusal not_found_job(const std::string& id);
