@@ -2,8 +2,8 @@
 // on 127.0.0.1 with a token, started here: a page without the token gets no data; with it, the
 // demo case is checked (a bad override refused per field) and submitted through the page, its
 // progress rises, the particle canvas draws, the job completes and its summary appears; a
-// two-point sweep's map shows two coloured points; a running two-phase job is cancelled from
-// its page. No page may log a console error. Screenshots go to SPH_BROWSER_OUT.
+// two-point sweep's map shows two coloured points; a running two-phase job (Rayleigh–Taylor) is
+// drawn by phase and cancelled from its page. No page may log a console error. Screenshots go to SPH_BROWSER_OUT.
 //   SPHD=build/server/sphd SPH_CASES_DIR=cases SPH_BROWSER_OUT=DIR node --test tests/browser/dashboard.test.mjs
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
@@ -25,6 +25,7 @@ try {
 }
 
 const SPHD = process.env.SPHD;
+const CASES = process.env.SPH_CASES_DIR || path.join(here, '../../cases');
 const OUT = process.env.SPH_BROWSER_OUT || mkdtempSync(path.join(tmpdir(), 'sph-browser-'));
 const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
 const TOKEN = `dash-${randomBytes(12).toString('hex')}`;
@@ -201,17 +202,61 @@ test('a two-point sweep fills in its flow-pattern map with two coloured points',
   await page.context().close();
 });
 
+test('a study plots its error against wall time and spacing, with its observed order', async () => {
+  // Start-up plane Poiseuille (Morris et al. 1997) at 10 and 20 particles across, to its first sample.
+  const poiseuille = {
+    name: 'poiseuille_study', dimensions: 2, particle_spacing: 1e-4,
+    smoothing: { kernel: 'KERNEL_WENDLAND_C2', coef_h: 1.2 },
+    fluid: { density: 1000, sound_speed: 0.01, viscosity: { laminar: { kinematic_viscosity: 1e-6 } } },
+    gravity: { x: 2e-4 },
+    fluid_blocks: [{ box: { min: { x: 0, y: 0 }, max: { x: 1.2e-3, y: 1e-3 } } }],
+    containers: [{ inner: { min: { x: 0, y: 0 }, max: { x: 1.2e-3, y: 1e-3 } }, walls: ['SIDE_Y_MIN', 'SIDE_Y_MAX'] }],
+    domain: { box: { min: { x: 0, y: -0.5e-3 }, max: { x: 1.2e-3, y: 1.5e-3 } }, periodic_x: true },
+    time: { end_time: 0.0225, output_interval: 0.0225, integrator: 'INTEGRATOR_SYMPLECTIC' },
+    reference: { poiseuille: { sample_times: [0.0225] } },
+  };
+  const { sweep } = await api('POST', 'sweeps', {
+    base: poiseuille, label: 'browser study', study_error: 'velocity_rel_l2',
+    list: { points: [{ overrides: [{ path: 'particle_spacing', value: '1e-4' }] }, { overrides: [{ path: 'particle_spacing', value: '5e-5' }] }] },
+  });
+  const page = await openPage();
+  await enterToken(page);
+  await page.goto(`${base}/#/sweeps/${sweep.id}`);
+  const order = await waitFor('the observed order', async () => {
+    const t = await page.locator('[data-testid=observed-order]').textContent({ timeout: 1000 }).catch(() => '');
+    const m = t.match(/velocity_rel_l2: (-?[0-9.]+)/);
+    return m ? Number(m[1]) : null;
+  }, 300000);
+  assert.ok(Number.isFinite(order), `observed order ${order}`);
+  assert.equal(await page.locator('circle.study-point').count(), 4, 'two points on each of the two plots');
+  const figure = await page.locator('[data-testid=sweep-figure]').textContent();
+  assert.match(figure, /wall time \(s\)/);
+  assert.match(figure, /particle spacing \(m\)/);
+  assert.match(figure, /slope 2/);
+  await page.screenshot({ path: path.join(OUT, 'study.png'), fullPage: true });
+  assert.deepEqual(page.errors, []);
+  await page.context().close();
+});
+
 test('a running two-phase job draws by phase and is cancelled from its page', async () => {
-  const { job } = await api('POST', 'jobs', { spec: duct(5), label: 'two-phase, cancelled by the test' });
+  // The Rayleigh–Taylor case, coarse and run on into its nonlinear stage: fingers of the heavy
+  // fluid by a quarter of a second.
+  const caseText = readFileSync(path.join(CASES, 'rayleigh_taylor_2d.yaml'), 'utf8');
+  const { job } = await api('POST', 'jobs', {
+    caseText, label: 'two-phase, cancelled by the test',
+    overrides: [{ path: 'particle_spacing', value: '2.5e-3' }, { path: 'time.end_time', value: '2' }, { path: 'time.output_interval', value: '0.01' }],
+  });
   const page = await openPage();
   await enterToken(page);
   await page.goto(`${base}/#/jobs/${job.id}`);
-  await waitFor('the two-phase job running and drawn', async () =>
-    (await page.locator('[data-testid=state]').textContent()) === 'running' && (await drawnPixels(page)) > 200, 120000);
+  const frameTime = async () => {
+    const m = (await page.locator('.view-status').textContent()).match(/^t = ([0-9.e+-]+) s/);
+    return m ? Number(m[1]) : -1;
+  };
+  await waitFor('the two-phase job running and drawn past t = 0.3 s', async () =>
+    (await page.locator('[data-testid=state]').textContent()) === 'running' && (await frameTime()) >= 0.3 && (await drawnPixels(page)) > 200, 240000);
   await page.selectOption('[data-testid=quantity]', 'phase');
-  await sleep(1500);  // a few progress events on the curves
   await page.screenshot({ path: path.join(OUT, 'two_phase_job.png') });
-  page.on('dialog', (d) => d.accept());
   await page.click('button:has-text("Cancel")');
   await waitFor('the job cancelled', async () => (await page.locator('[data-testid=state]').textContent()) === 'cancelled', 60000);
   assert.deepEqual(page.errors, []);

@@ -288,6 +288,65 @@ TEST(HttpGateway, ACaseFileTextIsParsedAndCheckedWithoutQueueing) {
   EXPECT_EQ(nlohmann::json::parse(r->body)["job"]["state"], "JOB_STATE_QUEUED");
 }
 
+TEST(HttpGateway, SweepsCancelAndTheLiveRecordOfARunningJob) {
+  Gateway g(work_dir("http_sweeps"));
+  auto post = [&](const std::string& path, const std::string& body) { return g.client.Post(path.c_str(), g.auth(), body, "application/json"); };
+  // A long job runs; a sweep of two points queues behind it.
+  const auto long_job = post("/api/v1/jobs", submit_body(30));
+  ASSERT_TRUE(long_job && long_job->status == 200);
+  const std::string running = nlohmann::json::parse(long_job->body)["job"]["id"];
+  v1::SubmitSweepRequest sw;
+  *sw.mutable_base() = demo(0.02);
+  auto* axis = sw.mutable_grid()->add_axes();
+  axis->set_path("particle_spacing");
+  axis->add_values("0.04");
+  axis->add_values("0.05");
+  std::string body;
+  (void)google::protobuf::util::MessageToJsonString(sw, &body);
+  const auto swept = post("/api/v1/sweeps", body);
+  ASSERT_TRUE(swept && swept->status == 200) << (swept ? swept->body : "");
+  const auto sweep = nlohmann::json::parse(swept->body)["sweep"];
+  const std::string sweep_id = sweep["id"];
+  ASSERT_EQ(sweep["jobIds"].size(), 2u);
+  EXPECT_EQ(sweep["axes"][0]["path"], "particle_spacing");
+  EXPECT_EQ(sweep["axes"][0]["label"], "particle spacing (m)");
+  const auto got = g.client.Get(("/api/v1/sweeps/" + sweep_id).c_str(), g.auth());
+  ASSERT_TRUE(got && got->status == 200);
+  EXPECT_EQ(nlohmann::json::parse(got->body)["sweep"]["total"], 2);
+  const auto listed = g.client.Get(("/api/v1/jobs?sweepId=" + sweep_id).c_str(), g.auth());
+  ASSERT_TRUE(listed && listed->status == 200);
+  EXPECT_EQ(nlohmann::json::parse(listed->body)["jobs"].size(), 2u);
+  // The running job's record carries its device and newest progress.
+  nlohmann::json job;
+  for (int i = 0; i < 600; ++i) {
+    const auto r = g.client.Get(("/api/v1/jobs/" + running).c_str(), g.auth());
+    ASSERT_TRUE(r && r->status == 200);
+    job = nlohmann::json::parse(r->body)["job"];
+    if (job.contains("live")) break;
+    std::this_thread::sleep_for(50ms);
+  }
+  EXPECT_EQ(job["state"], "JOB_STATE_RUNNING");
+  EXPECT_EQ(job["device"], "cpu");
+  ASSERT_TRUE(job.contains("live")) << job.dump();
+  EXPECT_GT(std::stol(job["live"]["particles"].get<std::string>()), 1000) << "int64 as a string, in the JSON mapping";
+  EXPECT_GT(job["live"]["particleStepsPerS"].get<double>(), 0);
+  // Cancel: a queued point, then the running job; a second cancel is FAILED_PRECONDITION.
+  const std::string queued = sweep["jobIds"][0];
+  const auto c1 = post("/api/v1/jobs/" + queued + ":cancel", "");
+  ASSERT_TRUE(c1 && c1->status == 200) << (c1 ? c1->body : "");
+  EXPECT_EQ(nlohmann::json::parse(c1->body)["job"]["state"], "JOB_STATE_CANCELLED");
+  const auto again = post("/api/v1/jobs/" + queued + ":cancel", "");
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->status, 400);
+  EXPECT_EQ(nlohmann::json::parse(again->body)["code"], "FAILED_PRECONDITION");
+  const auto c2 = post("/api/v1/jobs/" + running + ":cancel", "");
+  ASSERT_TRUE(c2 && c2->status == 200);
+  EXPECT_EQ(nlohmann::json::parse(c2->body)["job"]["state"], "JOB_STATE_CANCELLED");
+  const auto unknown = post("/api/v1/jobs/j0000000000:cancel", "");
+  ASSERT_TRUE(unknown);
+  EXPECT_EQ(unknown->status, 404);
+}
+
 TEST(HttpGateway, TheDashboardLoadsWithoutTheTokenAndTellsItIsNeeded) {
   Gateway g(work_dir("http_dashboard"));
   const auto config = g.client.Get("/dashboard.json");

@@ -180,7 +180,7 @@ export class ParticleView {
       this.view = { cx: (b.x0 + b.x1) / 2, cy: (b.y0 + b.y1) / 2, scale };
     }
     const { cx, cy, scale } = this.view;
-    const size = Math.max(1.5, Math.min(24, this.spacing * scale * 1.1));
+    const size = Math.max(1.5, Math.min(32, this.spacing * scale * 1.35));
     if (this.renderer) {
       this.camera.left = cx - w / 2 / scale;
       this.camera.right = cx + w / 2 / scale;

@@ -91,6 +91,10 @@ export async function jobPage(root, signal, id) {
 
   // Frames: those of a running job as they come (kept for the slider), then the stored ones.
   let seen = [], stored = null;
+  // When each frame's marker came (the daemon wrote the frame then) and when the page drew it:
+  // what bench/dashboard_bench.mjs reads as the frame's latency.
+  const markers = new Map();
+  window.sphdFrameTimings = [];
   function showSlider() {
     const n = stored ? stored.length : seen.length;
     slider.max = Math.max(0, n - 1);
@@ -145,6 +149,8 @@ export async function jobPage(root, signal, id) {
       if (atEnd) {
         slider.value = seen.length - 1;
         await showFrame(seen.length - 1);
+        if (markers.has(f.sequence))
+          window.sphdFrameTimings.push({ sequence: f.sequence, particles: f.n, ms: performance.now() - markers.get(f.sequence) });
       }
     }
   }
@@ -166,6 +172,8 @@ export async function jobPage(root, signal, id) {
       dtLimit.textContent = `governing Δt limit: ${p.dtLimit || '–'} (Δt = ${si(p.dt, 's')})`;
       if (p.endTime) job.progress = Math.min(1, t / num(p.endTime));
       renderHead();
+    } else if (e.frame) {
+      markers.set(Number(e.sequence), performance.now());
     } else if (e.log) {
       logLines.push(`[${e.log.level}] ${e.log.text}`);
       if (logLines.length > 200) logLines.shift();
