@@ -164,10 +164,15 @@ async function watchers() {
     const id = await submit(daemon.base, overrides);
     await waitState(daemon.base, id, ['JOB_STATE_RUNNING'], 120);
     const cpu0 = threadCpu(daemon.d.pid);
+    // Sampled each second: the run's thread is gone once the job has ended.
+    const cpu1 = new Map(cpu0);
+    const sampler = setInterval(() => threadCpu(daemon.d.pid).forEach((v, k) => cpu1.set(k, v)), 1000);
     const stop = new AbortController();
     const ws = Array.from({ length: n }, () => watcher(daemon.base, id, stop.signal));
     const job = await waitState(daemon.base, id, ['JOB_STATE_COMPLETED', 'JOB_STATE_FAILED'], 3600);
-    const cpu = cpuSplit(cpu0, threadCpu(daemon.d.pid));
+    clearInterval(sampler);
+    threadCpu(daemon.d.pid).forEach((v, k) => cpu1.set(k, v));
+    const cpu = cpuSplit(cpu0, cpu1);
     stop.abort();
     const stats = ws.map((w) => w.stats());
     runs.push({ watchers: n, wall_s: Number(job.result.wallS), ...cpu, steps: Number(job.result.steps), particles: Number(job.result.particles),

@@ -121,9 +121,14 @@ Refused query_number(const httplib::Request& req, const char* name, double lo, d
   return std::nullopt;
 }
 
-void answer_frame(httplib::Response& res, std::string bytes) {
+void answer_frame(httplib::Response& res, std::shared_ptr<const std::string> bytes) {
   res.status = 200;
-  res.set_content(std::move(bytes), "application/octet-stream");
+  const std::size_t size = bytes->size();
+  // Sent from the shared bytes, not a copy per request.
+  res.set_content_provider(size, "application/octet-stream",
+                           [bytes](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
+                             return sink.write(bytes->data() + offset, std::min(length, bytes->size() - offset));
+                           });
   secure(res);
 }
 
@@ -292,6 +297,24 @@ void HttpGateway::routes() {
   });
 }
 
+std::shared_ptr<const std::string> HttpGateway::encoded_live_frame(const std::string& job_id, const HeldFrame& f,
+                                                                   std::size_t max_particles) {
+  {
+    std::lock_guard lock(encoded_mu_);
+    const auto it = encoded_.find(job_id);
+    if (it != encoded_.end() && it->second.sequence == f.sequence && it->second.max_particles == max_particles)
+      return it->second.bytes;
+  }
+  auto bytes = std::make_shared<const std::string>(encode_frame(f.frame, max_particles, f.index, f.sequence));
+  std::lock_guard lock(encoded_mu_);
+  auto& slot = encoded_[job_id];
+  if (f.sequence >= slot.sequence) slot = {f.sequence, max_particles, bytes};
+  // Jobs that no poller asked about for a while are forgotten with the next job's first frame:
+  // one encoding per job polled, at most kHttpThreads of them.
+  if (encoded_.size() > std::size_t(kHttpThreads)) encoded_.erase(encoded_.begin());
+  return bytes;
+}
+
 // Frames for the dashboard's particle view, in frame_encoding.hpp's binary layout:
 //   GET jobs/ID/frames:live?afterSequence=S&maxParticles=N&waitS=W  the running job's newest
 //       frame once newer than event S, waiting up to W s; 204 when none came in time or the job
@@ -318,7 +341,7 @@ void HttpGateway::frame_routes() {
       secure(res);
       return;
     }
-    answer_frame(res, encode_frame(f->frame, std::size_t(budget), f->index, f->sequence));
+    answer_frame(res, encoded_live_frame(req.matches[1], *f, std::size_t(budget)));
   });
   server_->Get(R"(/api/v1/jobs/([A-Za-z0-9]+)/frames)", [this](const httplib::Request& req, httplib::Response& res) {
     Caller caller;
@@ -338,7 +361,7 @@ void HttpGateway::frame_routes() {
     const std::int64_t index = std::atoll(req.matches[2].str().c_str());
     Frame f;
     if (auto r = service_.stored_frame(caller, req.matches[1], index, f)) return refuse_http(res, *r);
-    answer_frame(res, encode_frame(f, std::size_t(budget), index, 0));
+    answer_frame(res, std::make_shared<const std::string>(encode_frame(f, std::size_t(budget), index, 0)));
   });
 }
 

@@ -216,7 +216,7 @@ test('a study plots its error against wall time and spacing, with its observed o
     reference: { poiseuille: { sample_times: [0.0225] } },
   };
   const { sweep } = await api('POST', 'sweeps', {
-    base: poiseuille, label: 'browser study', study_error: 'velocity_rel_l2',
+    base: poiseuille, label: 'browser study', study_error: 'velocity_rel_l2_max',
     list: { points: [{ overrides: [{ path: 'particle_spacing', value: '1e-4' }] }, { overrides: [{ path: 'particle_spacing', value: '5e-5' }] }] },
   });
   const page = await openPage();
@@ -224,7 +224,7 @@ test('a study plots its error against wall time and spacing, with its observed o
   await page.goto(`${base}/#/sweeps/${sweep.id}`);
   const order = await waitFor('the observed order', async () => {
     const t = await page.locator('[data-testid=observed-order]').textContent({ timeout: 1000 }).catch(() => '');
-    const m = t.match(/velocity_rel_l2: (-?[0-9.]+)/);
+    const m = t.match(/velocity_rel_l2_max: (-?[0-9.]+)/);
     return m ? Number(m[1]) : null;
   }, 300000);
   assert.ok(Number.isFinite(order), `observed order ${order}`);

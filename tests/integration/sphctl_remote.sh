@@ -166,6 +166,19 @@ if command -v openssl > /dev/null; then
   [ $rc -eq 4 ] || fail "plaintext client against a TLS daemon: expected exit 4, got $rc"
   grep -q "TLS" <<< "$out" || fail "plaintext client against a TLS daemon is not told of TLS: $out"
   stop_daemon
+  # The HTTP port of a daemon with a certificate speaks HTTPS with it, and not plain HTTP.
+  rm -f "$work/port" "$work/http_port"
+  "$sphd" --listen 127.0.0.1:0 --data-dir "$work/data" --port-file "$work/port" --http-listen 127.0.0.1:0 \
+    --http-port-file "$work/http_port" --cpu-threads 1 --tls-cert "$work/cert.pem" --tls-key "$work/key.pem" >> "$work/sphd.log" 2>&1 &
+  daemon=$!
+  for _ in $(seq 200); do [ -f "$work/port" ] && break; sleep 0.05; done
+  https="https://127.0.0.1:$(cat "$work/http_port")"
+  curl -sf --cacert "$work/cert.pem" "$https/dashboard.json" | grep -q tokenRequired || fail "HTTPS on the HTTP port"
+  curl -sf --cacert "$work/cert.pem" "$https/api/v1/jobs" > /dev/null || fail "the API over HTTPS"
+  if curl -sf --max-time 5 "http://127.0.0.1:$(cat "$work/http_port")/dashboard.json" > /dev/null 2>&1; then
+    fail "plain HTTP answered on a TLS daemon's HTTP port"
+  fi
+  stop_daemon
   # A key file that is not a key: refused at start, naming the setting (not "address in use").
   echo "not a key" > "$work/garbage.pem"
   set +e

@@ -95,7 +95,13 @@ export function studyPlots(sweep, jobs) {
   const pts = jobs.filter((j) => stateName(j.state) === 'completed')
     .map((j) => ({ j, h: Number(overrideOf(j, ax.path)), e: num(j.result?.errors?.[sweep.studyError]), w: num(j.result?.wallS) }))
     .filter((p) => p.h > 0 && p.e > 0 && p.w > 0);
-  if (pts.length < 1) return el('p', { class: 'muted' }, 'No point has completed yet.');
+  if (pts.length < 1) {
+    const done = jobs.filter((j) => stateName(j.state) === 'completed');
+    if (!done.length) return el('p', { class: 'muted' }, 'No point has completed yet.');
+    const names = Object.keys(done[0].result?.errors || {}).sort().join(', ') || 'none';
+    return el('p', { class: 'error', 'data-testid': 'observed-order' },
+      `No completed point reports ${sweep.studyError} above zero; the errors its runs report: ${names}.`);
+  }
   const out = el('div', { class: 'study' });
   const order = sweep.observedOrder ? num(sweep.observedOrder) : pts.length >= 2 ? logSlope(pts.map((p) => p.h), pts.map((p) => p.e)) : NaN;
   out.append(el('p', { 'data-testid': 'observed-order' }, `Observed order of ${sweep.studyError}: ${Number.isFinite(order) ? order.toFixed(2) : '– (needs two points)'}`));
@@ -112,11 +118,12 @@ export function studyPlots(sweep, jobs) {
   // Reference slopes through the finest point, across the plotted range.
   const finest = pts.reduce((m, p) => (p.h < m.h ? p : m));
   let ly = b.legendY;
+  const clip = `clip-study-${sweep.id}`;
+  b.g.append(svg('clipPath', { id: clip }, svg('rect', { x: b.X.px(b.X.lo), y: b.Y.px(b.Y.hi), width: b.X.px(b.X.hi) - b.X.px(b.X.lo), height: b.Y.px(b.Y.lo) - b.Y.px(b.Y.hi) })));
   for (const [slope, cls] of [[1, 'ref1'], [2, 'ref2']]) {
     const e = (h) => finest.e * (h / finest.h) ** slope;
     const h0 = b.X.lo, h1 = b.X.hi;
-    const clampY = (v) => Math.min(Math.max(v, b.Y.lo), b.Y.hi);
-    b.g.append(svg('line', { x1: b.X.px(h0), y1: b.Y.px(clampY(e(h0))), x2: b.X.px(h1), y2: b.Y.px(clampY(e(h1))), class: `ref ${cls}` }));
+    b.g.append(svg('line', { x1: b.X.px(h0), y1: b.Y.px(e(h0)), x2: b.X.px(h1), y2: b.Y.px(e(h1)), class: `ref ${cls}`, 'clip-path': `url(#${clip})` }));
     b.g.append(svg('line', { x1: b.legendX - 6, x2: b.legendX + 10, y1: ly, y2: ly, class: `ref ${cls}` }), svg('text', { x: b.legendX + 14, y: ly + 4 }, `slope ${slope}`));
     ly += 20;
   }

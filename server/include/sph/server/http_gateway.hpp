@@ -9,7 +9,9 @@
 // token.
 #include <spdlog/logger.h>
 
+#include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <thread>
 
@@ -50,6 +52,17 @@ class HttpGateway {
  private:
   void routes();
   void frame_routes();
+  // The newest frame of `job_id` encoded for `max_particles`, made once and shared by every
+  // poller that asks for it (twenty pages watching one job cost one encoding per frame).
+  std::shared_ptr<const std::string> encoded_live_frame(const std::string& job_id, const HeldFrame& f,
+                                                        std::size_t max_particles);
+  struct EncodedFrame {
+    std::int64_t sequence = 0;
+    std::size_t max_particles = 0;
+    std::shared_ptr<const std::string> bytes;
+  };
+  std::mutex encoded_mu_;
+  std::map<std::string, EncodedFrame> encoded_;  // by job id: its newest frame's encoding
   JobService& service_;
   std::shared_ptr<spdlog::logger> log_;
   std::unique_ptr<httplib::Server> server_;
