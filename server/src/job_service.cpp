@@ -51,6 +51,8 @@ bool ended(v1::JobState s) { return s == v1::JOB_STATE_COMPLETED || s == v1::JOB
 StoredJob queued_job(v1::CaseSpec spec, const std::string& name, v1::Device device, const std::string& label,
                      int priority) {
   StoredJob j;
+  for (const auto& ph : spec.phases()) j.job.add_phase_names(ph.name());
+  if (spec.phases_size() == 0) j.job.add_phase_names(spec.fluid().name());
   j.spec = std::move(spec);
   j.device = device;
   j.job.set_state(v1::JOB_STATE_QUEUED);

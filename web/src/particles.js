@@ -15,7 +15,9 @@ export const QUANTITIES = {
 const AXIS = ['x', 'y', 'z'];
 
 export class ParticleView {
-  constructor(container) {
+  // `phaseNames`: the fluids by phase index (the job's phaseNames), for the legend.
+  constructor(container, phaseNames = []) {
+    this.phaseNames = phaseNames;
     this.quantity = 'phase';
     this.walls = true;
     this.frame = null;
@@ -130,7 +132,8 @@ export class ParticleView {
     if (this.quantity === 'phase') {
       g.fillText('phase', 4, 14);
       const kinds = new Set(this.frame.kind);
-      const rows = (this.frame.phase ? [['phase 0', PHASE_COLOURS[0]], ['phase 1', PHASE_COLOURS[1]]] : [['fluid', PHASE_COLOURS[0]]])
+      const name = (k) => this.phaseNames[k] || (this.frame.phase ? `phase ${k}` : 'fluid');
+      const rows = (this.frame.phase ? [[name(0), PHASE_COLOURS[0]], [name(1), PHASE_COLOURS[1]]] : [[name(0), PHASE_COLOURS[0]]])
         .concat(kinds.has(0) ? [['wall', WALL_COLOUR]] : [], [...kinds].some((k) => k > 1) ? [['buffer', BUFFER_COLOUR]] : []);
       rows.forEach(([name, c], i) => {
         g.fillStyle = `rgb(${c.map((x) => Math.round(255 * x)).join(',')})`;

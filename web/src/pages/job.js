@@ -53,7 +53,7 @@ export async function jobPage(root, signal, id) {
     el('section', {}, el('h2', {}, 'Summary'), summary),
     el('section', {}, el('h2', {}, 'Result files'), files),
     el('section', {}, el('h2', {}, 'Log'), logBox));
-  const view = new ParticleView(viewBox);
+  const view = new ParticleView(viewBox, job.phaseNames || []);
   quantity.addEventListener('change', () => view.setQuantity(quantity.value));
   walls.addEventListener('change', () => view.setWalls(walls.checked));
   fit.addEventListener('click', () => view.fit());
@@ -92,7 +92,7 @@ export async function jobPage(root, signal, id) {
   // Frames: those of a running job as they come (kept for the slider), then the stored ones.
   let seen = [], stored = null;
   // When each frame's marker came (the daemon wrote the frame then) and when the page drew it:
-  // what bench/dashboard_bench.mjs reads as the frame's latency.
+  // what bench/dashboard_latency.mjs reads as the frame's latency.
   const markers = new Map();
   window.sphdFrameTimings = [];
   function showSlider() {
