@@ -111,6 +111,12 @@ if(SPH_BUILD_SPEC AND SPH_BUILD_SERVER)
   set_tests_properties(browser.dashboard PROPERTIES LABELS "integration;browser" TIMEOUT 900
                        ENVIRONMENT "SPHD=$<TARGET_FILE:sphd>;SPH_BROWSER_OUT=${CMAKE_CURRENT_BINARY_DIR}/browser")
 endif()
+# The systemd unit's hardening, as systemd itself rates it (offline: no running systemd needed);
+# above 3.0 ("OK") fails.
+find_program(SPH_SYSTEMD_ANALYZE systemd-analyze)
+add_test(NAME deploy.systemd_security
+         COMMAND ${SPH_SYSTEMD_ANALYZE} security --offline=true --threshold=30 ${PROJECT_SOURCE_DIR}/deploy/sphd.service)
+set_tests_properties(deploy.systemd_security PROPERTIES LABELS unit)
 if(SPH_HAVE_CUDA)
   add_subdirectory(gpu)
 endif()
