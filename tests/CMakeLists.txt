@@ -117,6 +117,15 @@ find_program(SPH_SYSTEMD_ANALYZE systemd-analyze)
 add_test(NAME deploy.systemd_security
          COMMAND ${SPH_SYSTEMD_ANALYZE} security --offline=true --threshold=30 ${PROJECT_SOURCE_DIR}/deploy/sphd.service)
 set_tests_properties(deploy.systemd_security PROPERTIES LABELS unit)
+# The Kubernetes manifests against the API's schemas (tools/: kubernetes-models), and the check
+# itself against a manifest it must refuse.
+find_program(SPH_NODE_FOR_DEPLOY node)
+file(GLOB SPH_K8S_MANIFESTS ${PROJECT_SOURCE_DIR}/deploy/kubernetes/*.yaml)
+add_test(NAME deploy.kubernetes_manifests COMMAND ${SPH_NODE_FOR_DEPLOY} ${PROJECT_SOURCE_DIR}/tools/check_kubernetes.mjs ${SPH_K8S_MANIFESTS})
+add_test(NAME deploy.kubernetes_check_refuses COMMAND ${SPH_NODE_FOR_DEPLOY} ${PROJECT_SOURCE_DIR}/tools/check_kubernetes.mjs
+         ${CMAKE_CURRENT_SOURCE_DIR}/deploy/bad_statefulset.yaml)
+set_tests_properties(deploy.kubernetes_manifests deploy.kubernetes_check_refuses PROPERTIES LABELS unit)
+set_tests_properties(deploy.kubernetes_check_refuses PROPERTIES PASS_REGULAR_EXPRESSION "spec/replicas must be integer.*containerPort must be integer")
 if(SPH_HAVE_CUDA)
   add_subdirectory(gpu)
 endif()
