@@ -125,6 +125,11 @@ add_test(NAME deploy.kubernetes_manifests COMMAND ${SPH_NODE_FOR_DEPLOY} ${PROJE
 add_test(NAME deploy.kubernetes_check_refuses COMMAND ${SPH_NODE_FOR_DEPLOY} ${PROJECT_SOURCE_DIR}/tools/check_kubernetes.mjs
          ${CMAKE_CURRENT_SOURCE_DIR}/deploy/bad_statefulset.yaml)
 set_tests_properties(deploy.kubernetes_manifests deploy.kubernetes_check_refuses PROPERTIES LABELS unit)
+if(TARGET sphd)
+  add_test(NAME deploy.kubernetes_settings COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deploy/kubernetes_settings.sh
+           $<TARGET_FILE:sphd> ${SPH_NODE_FOR_DEPLOY} ${CMAKE_CURRENT_BINARY_DIR}/kubernetes_settings)
+  set_tests_properties(deploy.kubernetes_settings PROPERTIES LABELS integration TIMEOUT 60)
+endif()
 set_tests_properties(deploy.kubernetes_check_refuses PROPERTIES PASS_REGULAR_EXPRESSION "spec/replicas must be integer.*containerPort must be integer")
 if(SPH_HAVE_CUDA)
   add_subdirectory(gpu)
