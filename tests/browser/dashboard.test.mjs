@@ -257,7 +257,7 @@ test('a running two-phase job draws by phase and is cancelled from its page', as
     (await page.locator('[data-testid=state]').textContent()) === 'running' && (await frameTime()) >= 0.3 && (await drawnPixels(page)) > 200, 240000);
   await page.selectOption('[data-testid=quantity]', 'phase');
   await page.screenshot({ path: path.join(OUT, 'two_phase_job.png') });
-  await page.click('button:has-text("Cancel")');
+  await page.click('[data-testid=cancel-job]');
   await waitFor('the job cancelled', async () => (await page.locator('[data-testid=state]').textContent()) === 'cancelled', 60000);
   assert.deepEqual(page.errors, []);
   await page.context().close();

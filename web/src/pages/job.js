@@ -64,11 +64,24 @@ export async function jobPage(root, signal, id) {
     ke: new Curve(plots, 'kinetic energy', 'J'),
   };
   let last = {};
+  // One button for the page's life: the line beside it is redrawn with every event, the button
+  // is not, so a click never lands on one that has just been replaced.
+  const cancel = el('button', { type: 'button', 'data-testid': 'cancel-job', onclick: async () => {
+    cancel.disabled = true;
+    try {
+      job = await api.cancelJob(id);
+      renderHead();
+    } catch (e) {
+      alert(e.message);
+    }
+  } }, 'Cancel');
+  const info = el('span', { class: 'job-info' });
+  head.append(info, cancel);
   function renderHead() {
     const live = job.live || {}, r = job.result || {};
     const running = stateName(job.state) === 'running';
-    const cancel = ended(job.state) ? '' : el('button', { type: 'button', onclick: () => api.cancelJob(id).catch((e) => alert(e.message)) }, 'Cancel');
-    head.replaceChildren(
+    cancel.hidden = ended(job.state);
+    info.replaceChildren(
       el('span', { class: `state ${stateName(job.state)}`, 'data-testid': 'state' }, stateName(job.state)),
       el('strong', {}, job.name || ''), job.label ? el('span', { class: 'muted' }, job.label) : '',
       progressBar(job.progress), el('span', { 'data-testid': 'progress' }, `${(num(job.progress) * 100).toFixed(1)} %`),
@@ -77,8 +90,7 @@ export async function jobPage(root, signal, id) {
       el('span', {}, job.device || r.device || ''),
       el('span', {}, (r.particles || last.particles) ? `${count(r.particles || last.particles)} particles` : ''),
       el('span', {}, (running ? last.particleStepsPerS : r.particleStepsPerS) ? si(running ? last.particleStepsPerS : r.particleStepsPerS, 'particle-steps/s') : ''),
-      job.sweepId ? el('a', { href: `#/sweeps/${job.sweepId}` }, `sweep ${job.sweepId}`) : '',
-      cancel);
+      job.sweepId ? el('a', { href: `#/sweeps/${job.sweepId}` }, `sweep ${job.sweepId}`) : '');
   }
   function renderEnd() {
     summary.replaceChildren(job.result ? summaryTable(job.result) : el('p', { class: 'muted' }, 'Once the job has ended.'));
