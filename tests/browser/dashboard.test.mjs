@@ -1,7 +1,8 @@
 // The dashboard in headless Chromium (Debian's, driven by playwright-core) against a real sphd
 // on 127.0.0.1 with a token, started here: a page without the token gets no data; with it, the
 // demo case is checked (a bad override refused per field) and submitted through the page, its
-// progress rises, the particle canvas draws, the job completes and its summary appears; a
+// progress rises, the particle canvas draws, the job completes and its summary appears; the
+// jobs page filters by state and cancels a running job; a
 // two-point sweep's map shows two coloured points; a running two-phase job (Rayleigh–Taylor) is
 // drawn by phase and cancelled from its page. No page may log a console error. Screenshots go to SPH_BROWSER_OUT.
 //   SPHD=build/server/sphd SPH_CASES_DIR=cases SPH_BROWSER_OUT=DIR node --test tests/browser/dashboard.test.mjs
@@ -181,6 +182,23 @@ test('submit the demo case through the page, watch it draw and complete', async 
   await page.screenshot({ path: path.join(OUT, 'job_completed.png'), fullPage: true });
   // The one refusal the test asked for (the bad override) is the browser's only complaint.
   assert.deepEqual(page.errors, ['Failed to load resource: the server responded with a status of 400 (Bad Request)']);
+  await page.context().close();
+});
+
+test('the jobs page filters by state and cancels a running job', async () => {
+  const { job } = await api('POST', 'jobs', { spec: duct(5), label: 'cancelled from the jobs page' });
+  const page = await openPage();
+  await enterToken(page);
+  await page.selectOption('select[aria-label=state]', 'RUNNING');
+  const row = page.locator(`tr[data-job=${job.id}]`);
+  await waitFor('the job listed as running', async () => (await row.count()) === 1 && (await row.locator('.state').textContent()) === 'running', 60000);
+  assert.match(await row.textContent(), /p·steps\/s/, 'its speed, with its unit');
+  await page.click(`[data-testid=cancel-${job.id}]`);
+  // Filtered to running jobs, it leaves the list; all states shown, it is cancelled.
+  await waitFor('the job gone from the running ones', async () => (await row.count()) === 0, 30000);
+  await page.selectOption('select[aria-label=state]', '');
+  await waitFor('the job listed as cancelled', async () => (await row.count()) === 1 && (await row.locator('.state').textContent()) === 'cancelled', 30000);
+  assert.deepEqual(page.errors, []);
   await page.context().close();
 });
 

@@ -5,25 +5,29 @@ import { count, duration, el, ended, num, progressBar, si, stateName, when } fro
 
 const STATES = ['', 'QUEUED', 'RUNNING', 'COMPLETED', 'FAILED', 'CANCELLED'];
 
-export function jobRow(j, refresh) {
+// `buttons`: each job's Cancel button, kept across refreshes (the rows are rebuilt every 2 s; a
+// click whose press and release met two different buttons would be lost).
+export function jobRow(j, refresh, buttons = new Map()) {
   const live = j.live || {}, result = j.result || {};
   const running = stateName(j.state) === 'running';
   const particles = result.particles || live.particles;
   const speed = running ? live.particleStepsPerS : result.particleStepsPerS;
-  const cancel = ended(j.state)
-    ? ''
-    : el('button', {
+  if (!ended(j.state) && !buttons.has(j.id))
+    buttons.set(j.id, el('button', {
         type: 'button', class: 'small', 'data-testid': `cancel-${j.id}`,
         onclick: async (e) => {
-          e.target.disabled = true;
+          const button = e.currentTarget;
+          button.disabled = true;
           try {
             await api.cancelJob(j.id);
           } catch (err) {
+            button.disabled = false;
             alert(err.message);
           }
           refresh();
         },
-      }, 'Cancel');
+      }, 'Cancel'));
+  const cancel = ended(j.state) ? '' : buttons.get(j.id);
   return el('tr', { 'data-job': j.id },
     el('td', {}, el('a', { href: `#/jobs/${j.id}` }, j.id)),
     el('td', {}, j.name || ''),
@@ -39,10 +43,10 @@ export function jobRow(j, refresh) {
     el('td', {}, cancel));
 }
 
-export function jobTable(jobs, refresh) {
+export function jobTable(jobs, refresh, buttons = new Map()) {
   return el('table', { class: 'jobs', 'data-testid': 'jobs-table' },
     el('thead', {}, el('tr', {}, ...['job', 'case', 'label', 'state', 'progress', 'ETA / wall', 'device', 'particles', 'speed', 'sweep', 'submitted', ''].map((h) => el('th', {}, h)))),
-    el('tbody', {}, jobs.map((j) => jobRow(j, refresh))));
+    el('tbody', {}, jobs.map((j) => jobRow(j, refresh, buttons))));
 }
 
 export async function jobsPage(root, signal) {
@@ -51,11 +55,12 @@ export async function jobsPage(root, signal) {
   const sweep = el('input', { placeholder: 'sweep id', size: 14, 'aria-label': 'sweep', value: params.get('sweep') || '' });
   const table = el('div');
   const note = el('p', { class: 'muted' });
+  const buttons = new Map();
   root.append(el('h1', {}, 'Jobs'), el('div', { class: 'filters' }, 'State ', state, ' Sweep ', sweep), table, note);
   async function refresh() {
     try {
       const jobs = await api.listJobs({ states: state.value ? [`JOB_STATE_${state.value}`] : [], sweepId: sweep.value.trim(), limit: 500 });
-      table.replaceChildren(jobs.length ? jobTable(jobs, refresh) : el('p', { class: 'muted' }, 'No jobs yet: submit one.'));
+      table.replaceChildren(jobs.length ? jobTable(jobs, refresh, buttons) : el('p', { class: 'muted' }, 'No jobs yet: submit one.'));
       note.textContent = `${jobs.length} job(s), refreshed ${new Date().toLocaleTimeString()}`;
     } catch (e) {
       table.replaceChildren(el('p', { class: 'error', role: 'alert' }, e.message));

@@ -143,6 +143,7 @@ export async function sweepPage(root, signal, id) {
   root.append(el('h1', {}, `Sweep ${id}`), head, figure, compare, el('h2', {}, 'Points'), table);
   let timer = null;
   let reference = null;
+  const buttons = new Map();
   try {
     reference = sessionStorage.getItem(refKey) ? parseReferenceMap(sessionStorage.getItem(refKey)) : null;
   } catch {
@@ -167,7 +168,7 @@ export async function sweepPage(root, signal, id) {
     else if ((sweep.axes || []).length >= 2) figure.replaceChildren(regimeMap(sweep, jobs, reference));
     else figure.replaceChildren(el('p', { class: 'muted' }, 'A sweep of one field: its points are listed below.'));
     compare.hidden = Boolean(sweep.studyError) || (sweep.axes || []).length < 2;
-    table.replaceChildren(jobTable(jobs, refresh));
+    table.replaceChildren(jobTable(jobs, refresh, buttons));
     if (done + failed >= total && timer) clearInterval(timer), (timer = null);
   }
   await refresh();
