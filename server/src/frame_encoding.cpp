@@ -20,6 +20,7 @@ std::string encode_frame(const Frame& f, std::size_t max_particles, std::int64_t
   const std::size_t stride = max_particles == 0 || f.n <= max_particles ? 1 : (f.n + max_particles - 1) / max_particles;
   const std::size_t n = f.n == 0 ? 0 : (f.n + stride - 1) / stride;
   const bool phased = f.phase.size() == f.n && f.n > 0;
+  const bool with_density = f.rho.size() == f.n;
   const std::size_t bytes_i8 = (n * (phased ? 2 : 1) + 3) / 4 * 4;
   std::string out(kFrameHeaderBytes + 4 * n * 6 + bytes_i8, '\0');
   std::memcpy(out.data(), "SPHF", 4);
@@ -42,7 +43,7 @@ std::string encode_frame(const Frame& f, std::size_t max_particles, std::int64_t
     const float* v = &f.vel[3 * i];
     speed[k] = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     pressure[k] = f.pressure[i];
-    density[k] = f.rho.size() == f.n ? f.rho[i] : 0.0f;
+    density[k] = with_density ? f.rho[i] : 0.0f;
     kind[k] = std::int8_t(f.kind[i]);
     if (phased) phase[k] = std::int8_t(f.phase[i]);
   }

@@ -132,10 +132,6 @@ void answer_frame(httplib::Response& res, std::shared_ptr<const std::string> byt
   secure(res);
 }
 
-}  // namespace
-
-namespace {
-
 std::unique_ptr<httplib::Server> make_server(const std::string& tls_cert, const std::string& tls_key) {
   if (tls_cert.empty() || tls_key.empty()) return std::make_unique<httplib::Server>();
   auto s = std::make_unique<httplib::SSLServer>(tls_cert.c_str(), tls_key.c_str());
@@ -346,9 +342,8 @@ void HttpGateway::frame_routes() {
   server_->Get(R"(/api/v1/jobs/([A-Za-z0-9]+)/frames)", [this](const httplib::Request& req, httplib::Response& res) {
     Caller caller;
     if (!authenticated(service_, req, res, caller)) return;
-    std::string path;
     std::vector<double> times;
-    if (auto r = service_.stored_frames(caller, req.matches[1], path, times)) return refuse_http(res, *r);
+    if (auto r = service_.stored_frames(caller, req.matches[1], times)) return refuse_http(res, *r);
     res.status = 200;
     res.set_content(nlohmann::json{{"times", times}}.dump(), "application/json");
     secure(res);

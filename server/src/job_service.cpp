@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <limits>
+#include <stdexcept>
 #include <random>
 #include <sstream>
 #include <thread>
@@ -142,21 +144,16 @@ Refused JobService::submit_case(const Caller& who, const v1::SubmitCaseRequest* 
   if (auto s = check_label(req->label())) return s;
   AdmittedCase a;
   v1::CaseSpec spec;
+  // A case file's text is parsed here, as sphctl parses a file: errors name lines and columns.
+  spec::CaseLocations where;
   try {
-    // A case file's text is parsed here, as sphctl parses a file: errors name lines and columns.
-    spec::CaseLocations where;
     spec = req->has_spec() ? req->spec() : spec::parse_case(req->case_text(), &where);
     for (const auto& o : req->overrides()) spec::set_field(spec, o.path(), o.value());
-    if (!where.empty()) {
-      auto errors = spec::validate(spec);
-      if (!errors.empty()) {
-        spec::locate(errors, where);
-        throw spec::CaseError(std::move(errors));
-      }
-    }
     a = admit_case(spec, settings_.limits);
   } catch (const spec::CaseError& e) {
-    return invalid(e);
+    auto errors = e.errors();
+    spec::locate(errors, where);
+    return invalid(spec::CaseError(std::move(errors)));
   } catch (const CaseTooLarge& e) {
     return refuse(RefusalCode::kResourceExhausted, "CASE_TOO_LARGE", e.what());
   } catch (const std::bad_alloc&) {
@@ -525,7 +522,7 @@ Refused JobService::live_frame(const Caller& who, const std::string& id, std::in
   return std::nullopt;
 }
 
-Refused JobService::stored_frames(const Caller& who, const std::string& id, std::string& h5_path, std::vector<double>& times) {
+Refused JobService::frames_file(const Caller& who, const std::string& id, std::string& h5_path) {
   const auto j = visible_job(id, who);
   if (!j) return not_found_job(id);
   if (!ended(j->job.state()))
@@ -533,8 +530,14 @@ Refused JobService::stored_frames(const Caller& who, const std::string& id, std:
                                                      ": its frames.h5 is being written; follow its live frame instead");
   h5_path = (settings_.jobs_dir / id / "frames.h5").string();
   if (!std::filesystem::exists(h5_path)) return refuse(RefusalCode::kNotFound, "NOT_FOUND", "job " + id + " wrote no frames");
+  return std::nullopt;
+}
+
+Refused JobService::stored_frames(const Caller& who, const std::string& id, std::vector<double>& times) {
+  std::string path;
+  if (auto r = frames_file(who, id, path)) return r;
   try {
-    times = read_frame_times(h5_path);
+    times = read_frame_times(path);
   } catch (const std::exception& e) {
     return refuse(RefusalCode::kNotFound, "NOT_FOUND", "job " + id + ": frames.h5 cannot be read (" + e.what() + ")");
   }
@@ -543,14 +546,16 @@ Refused JobService::stored_frames(const Caller& who, const std::string& id, std:
 
 Refused JobService::stored_frame(const Caller& who, const std::string& id, std::int64_t index, Frame& out) {
   std::string path;
-  std::vector<double> times;
-  if (auto r = stored_frames(who, id, path, times)) return r;
-  if (index < 0 || index >= std::int64_t(times.size()))
+  if (auto r = frames_file(who, id, path)) return r;
+  try {
+    if (index < 0 || index > std::numeric_limits<int>::max()) throw std::out_of_range("negative or huge");
+    out = read_frame(path, int(index));
+  } catch (const std::out_of_range&) {
+    std::vector<double> times;
+    (void)stored_frames(who, id, times);
     return refuse(RefusalCode::kOutOfRange, "FRAME_OUT_OF_RANGE", "frame: " + std::to_string(index) + " is not in [0, " +
                                                   std::to_string(times.size()) + ") (job " + id + " stored " +
                                                   std::to_string(times.size()) + " frames)");
-  try {
-    out = read_frame(path, int(index));
   } catch (const std::exception& e) {
     return refuse(RefusalCode::kNotFound, "NOT_FOUND", "job " + id + ": frame " + std::to_string(index) + " cannot be read (" + e.what() + ")");
   }

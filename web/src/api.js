@@ -69,7 +69,6 @@ export const api = {
   listJobs: (params = {}) => call('GET', `jobs${query(params)}`).then((r) => r.jobs || []),
   getJob: (id) => call('GET', `jobs/${encodeURIComponent(id)}`).then((r) => r.job),
   submitCase: (request) => call('POST', 'jobs', request),
-  submitSweep: (request) => call('POST', 'sweeps', request),
   cancelJob: (id) => call('POST', `jobs/${encodeURIComponent(id)}:cancel`).then((r) => r.job),
   getSweep: (id) => call('GET', `sweeps/${encodeURIComponent(id)}`).then((r) => r.sweep),
   storedFrames: (id) => call('GET', `jobs/${encodeURIComponent(id)}/frames`).then((r) => r.times || []),
@@ -87,12 +86,6 @@ export async function download(jobId, name) {
   a.click();
   a.remove();
   setTimeout(() => URL.revokeObjectURL(url), 10000);
-}
-
-export async function fileText(jobId, name) {
-  const r = await fetch(`/api/v1/jobs/${encodeURIComponent(jobId)}/files/${encodeURIComponent(name)}`, { headers: headers() });
-  if (!r.ok) throw await refusal(r);
-  return r.text();
 }
 
 // A frame in sphd's binary layout (server/include/sph/server/frame_encoding.hpp) as typed

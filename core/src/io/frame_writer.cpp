@@ -217,10 +217,14 @@ Frame read_frame(const std::string& h5_path, int k) {
   const hid_t file = H5Fopen(h5_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (file < 0) throw std::runtime_error("cannot open " + h5_path);
   const std::string gname = frame_group(k);
+  if (k < 0 || H5Lexists(file, gname.c_str(), H5P_DEFAULT) <= 0) {
+    H5Fclose(file);
+    throw std::out_of_range("no frame " + gname + " in " + h5_path);
+  }
   const hid_t g = H5Gopen2(file, gname.c_str(), H5P_DEFAULT);
   if (g < 0) {
     H5Fclose(file);
-    throw std::runtime_error("no frame " + gname + " in " + h5_path);
+    throw std::runtime_error("cannot open " + gname + " in " + h5_path);
   }
   Frame f;
   const std::size_t n = frame_particles(g);

@@ -44,7 +44,8 @@ class FrameWriter {
 // The group of frame k: "/Step#000042" (zero-padded, so a listing sorts in time order).
 std::string frame_group(int k);
 
-// Reads frame k back (tests, restarts, analysis scripts).
+// Reads frame k back (tests, restarts, analysis scripts). Throws std::out_of_range when the file
+// has no frame k, std::runtime_error when it cannot be read.
 Frame read_frame(const std::string& h5_path, int k);
 // The time (s) of every frame of a file, in order.
 std::vector<double> read_frame_times(const std::string& h5_path);

@@ -64,8 +64,8 @@ class JobService {
   // job is not running (`state` says which: queued, none yet; ended, its frames are stored).
   Refused live_frame(const Caller& who, const std::string& id, std::int64_t after_sequence, std::chrono::milliseconds wait,
                      std::shared_ptr<const HeldFrame>& out, v1::JobState& state);
-  // An ended job's stored frames: the file and the time of each; then one of them.
-  Refused stored_frames(const Caller& who, const std::string& id, std::string& h5_path, std::vector<double>& times);
+  // An ended job's stored frames: the time of each; then one of them.
+  Refused stored_frames(const Caller& who, const std::string& id, std::vector<double>& times);
   Refused stored_frame(const Caller& who, const std::string& id, std::int64_t index, Frame& out);
   using ChunkSink = std::function<bool(const v1::FetchFileResponse&)>;
   Refused fetch_file(const Caller& who, const v1::FetchFileRequest* req, const ChunkSink& write,
@@ -76,6 +76,8 @@ class JobService {
   std::string new_id(char prefix);
   Refused sweep_of(const std::string& id, const Caller& who, v1::Sweep* out);
   std::optional<v1::Job> job_with_live_progress(const std::string& id);
+  // The frames.h5 of an ended job `who` may see, or why there is none to read.
+  Refused frames_file(const Caller& who, const std::string& id, std::string& h5_path);
   // A running job's progress and newest progress event, from its runner.
   void add_live_progress(v1::Job& j);
   // The stored job when `who` may see it (another user's job is NOT_FOUND, as an unknown one).
