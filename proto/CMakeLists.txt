@@ -26,6 +26,13 @@ if(SPH_BUILD_SERVER)
   add_library(sph::service_proto ALIAS sph_service_proto)
   sph_grpc_proto_library(sph_health_proto grpc/health/v1/health.proto)
   add_library(sph::health_proto ALIAS sph_health_proto)
+  # What sphd's cluster backend and its worker on a node hand each other (no RPC of its own).
+  add_library(sph_worker_proto sph/v1/worker.proto)
+  add_library(sph::worker_proto ALIAS sph_worker_proto)
+  target_link_libraries(sph_worker_proto PUBLIC sph::service_proto)
+  target_include_directories(sph_worker_proto PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+  protobuf_generate(TARGET sph_worker_proto LANGUAGE cpp IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
+                    PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
   # google.rpc.Status and the error details sphd attaches to a refused call.
   add_library(sph_rpc_proto google/rpc/status.proto google/rpc/error_details.proto)
   add_library(sph::rpc_proto ALIAS sph_rpc_proto)

@@ -69,6 +69,17 @@ void load_config_file(const std::string& path, DaemonConfig& cfg) {
   read("log_level", cfg.log_level);
   read("insecure", cfg.insecure);
   read("max_run_time_s", cfg.max_run_time_s);
+  read("backend", cfg.backend);
+  read("slurm_partition", cfg.slurm_partition);
+  read("slurm_account", cfg.slurm_account);
+  read("slurm_qos", cfg.slurm_qos);
+  read("slurm_time_limit", cfg.slurm_time_limit);
+  read("slurm_gpu_gres", cfg.slurm_gpu_gres);
+  read("slurm_cpus_per_job", cfg.slurm_cpus_per_job);
+  read("slurm_sbatch_options", cfg.slurm_sbatch_options);
+  read("slurm_worker_command", cfg.slurm_worker_command);
+  read("slurm_poll_interval_s", cfg.slurm_poll_interval_s);
+  read("slurm_max_requeues", cfg.slurm_max_requeues);
   for (const auto& kv : root) {
     const auto key = kv.first.as<std::string>();
     if (!known.count(key)) throw std::runtime_error(path + ": unknown setting '" + key + "'");
@@ -128,6 +139,14 @@ void finalize_config(DaemonConfig& cfg) {
     throw std::runtime_error("listen: '" + cfg.listen +
                              "' is not loopback and no token is set: anyone who reaches it could submit and cancel "
                              "jobs. Give a token_file (or SPHD_TOKEN), or set insecure: true");
+  if (cfg.backend != "local" && cfg.backend != "slurm")
+    throw std::runtime_error("backend: '" + cfg.backend + "' is not one of local, slurm");
+  if (cfg.slurm_cpus_per_job < 1) throw std::runtime_error("slurm_cpus_per_job: must be ≥ 1");
+  if (!(cfg.slurm_poll_interval_s > 0)) throw std::runtime_error("slurm_poll_interval_s: must be > 0");
+  if (cfg.slurm_max_requeues < 0) throw std::runtime_error("slurm_max_requeues: must be ≥ 0");
+  for (const auto& o : cfg.slurm_sbatch_options)
+    if (o.rfind("-", 0) != 0 || o.find('\n') != std::string::npos)
+      throw std::runtime_error("slurm_sbatch_options: '" + o + "' is not one sbatch option (e.g. --constraint=h100)");
   static const char* levels[] = {"trace", "debug", "info", "warn", "error"};
   bool ok = false;
   for (const char* l : levels) ok = ok || cfg.log_level == l;

@@ -16,7 +16,7 @@ namespace {
 // The engine's callbacks → the job's events and log.
 class EventObserver : public RunObserver {
  public:
-  EventObserver(JobEventLog& events, const std::shared_ptr<spdlog::logger>& log,
+  EventObserver(JobEventSink& events, const std::shared_ptr<spdlog::logger>& log,
                 const std::function<void(double)>& on_progress)
       : events_(events), log_(log), on_progress_(on_progress) {}
 
@@ -54,7 +54,7 @@ class EventObserver : public RunObserver {
     else if (std::string(level) == "warn") log_->warn(line);
     else log_->info(line);
   }
-  JobEventLog& events_;
+  JobEventSink& events_;
   std::shared_ptr<spdlog::logger> log_;
   std::function<void(double)> on_progress_;
 };
@@ -125,7 +125,7 @@ std::vector<std::string> result_files(const std::filesystem::path& job_dir) {
 }
 
 JobOutcome run_job(const StoredJob& job, const JobPlacement& where, const RunnerSettings& settings,
-                   JobEventLog& events, JobControl& control, const std::shared_ptr<spdlog::logger>& log,
+                   JobEventSink& events, JobControl& control, const std::shared_ptr<spdlog::logger>& log,
                    const std::function<void(double)>& on_progress) {
   EventObserver obs(events, log, on_progress);
   JobOutcome out;

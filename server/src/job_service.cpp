@@ -11,6 +11,7 @@
 
 #include "sph/io/frame_writer.hpp"
 #include "sph/server/case_admission.hpp"
+#include "sph/server/job_runner.hpp"
 #include "sph/server/wall_clock.hpp"
 #include "sph/spec/case_file.hpp"
 #include "sph/spec/field_label.hpp"
@@ -90,9 +91,9 @@ v1::FrameChunk frame_chunk(const Frame& f, std::size_t stride, std::size_t first
   return c;
 }
 
-JobService::JobService(JobStore& store, JobEventHub& hub, Scheduler& scheduler, ServiceSettings settings,
+JobService::JobService(JobStore& store, JobEventHub& hub, JobBackend& backend, ServiceSettings settings,
                                      std::shared_ptr<spdlog::logger> log)
-    : store_(store), hub_(hub), scheduler_(scheduler), settings_(std::move(settings)), log_(std::move(log)) {}
+    : store_(store), hub_(hub), backend_(backend), settings_(std::move(settings)), log_(std::move(log)) {}
 
 void JobService::begin_shutdown() {
   shutting_down_ = true;
@@ -173,7 +174,7 @@ Refused JobService::submit_case(const Caller& who, const v1::SubmitCaseRequest* 
   *j.job.mutable_submit_time() = timestamp_now();
   store_.insert({j});
   log_->info("job {} queued: {} ({} particles, priority {})", j.job.id(), a.config.name, a.particles, req->priority());
-  scheduler_.wake();
+  backend_.wake();
   *out->mutable_job() = j.job;
   return std::nullopt;
 }
@@ -280,13 +281,13 @@ Refused JobService::submit_sweep(const Caller& who, const v1::SubmitSweepRequest
   }
   store_.insert(jobs, sw);
   log_->info("sweep {} queued: {} jobs", sw.id, jobs.size());
-  scheduler_.wake();
+  backend_.wake();
   return sweep_of(sw.id, who, out->mutable_sweep());
 }
 
 void JobService::add_live_progress(v1::Job& j) {
   if (j.state() != v1::JOB_STATE_RUNNING) return;
-  if (auto p = scheduler_.live_progress(j.id())) j.set_progress(*p);
+  if (auto p = backend_.live_progress(j.id())) j.set_progress(*p);
   if (auto e = hub_.open(j.id())->last_progress()) *j.mutable_live() = *e;
 }
 
@@ -374,14 +375,14 @@ Refused JobService::get_sweep(const Caller& who, const v1::GetSweepRequest* req,
 
 Refused JobService::cancel_job(const Caller& who, const v1::CancelJobRequest* req, v1::CancelJobResponse* out) {
   if (!visible_job(req->id(), who)) return not_found_job(req->id());
-  switch (scheduler_.cancel(req->id())) {
-    case Scheduler::CancelResult::kNotFound: return not_found_job(req->id());
-    case Scheduler::CancelResult::kAlreadyEnded: {
+  switch (backend_.cancel(req->id())) {
+    case JobBackend::CancelResult::kNotFound: return not_found_job(req->id());
+    case JobBackend::CancelResult::kAlreadyEnded: {
       const auto j = store_.get(req->id());
       return refuse(RefusalCode::kFailedPrecondition, "JOB_ENDED",
                     "job " + req->id() + " has already ended (" + (j ? v1::JobState_Name(j->job.state()) : "?") + ")");
     }
-    case Scheduler::CancelResult::kStopping:
+    case JobBackend::CancelResult::kStopping:
       // A running job stops at its next step: wait a little so the answer usually says CANCELLED.
       for (int i = 0; i < 100; ++i) {
         const auto j = store_.get(req->id());
@@ -389,7 +390,7 @@ Refused JobService::cancel_job(const Caller& who, const v1::CancelJobRequest* re
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
       }
       break;
-    case Scheduler::CancelResult::kCancelled: break;
+    case JobBackend::CancelResult::kCancelled: break;
   }
   log_->info("job {}: cancel asked", req->id());
   *out->mutable_job() = job_with_live_progress(req->id()).value_or(v1::Job{});

@@ -25,6 +25,8 @@
 #include "sph/server/job_store.hpp"
 #include "sph/server/scheduler.hpp"
 #include "sph/server/simulation_service.hpp"
+#include "sph/server/slurm_backend.hpp"
+#include "sph/server/worker.hpp"
 
 namespace {
 
@@ -56,6 +58,25 @@ std::string dashboard_root(const std::string& setting, const std::shared_ptr<spd
     if (std::filesystem::is_regular_file(c / "index.html")) return c.string();
   log->warn("no dashboard: its files were not built (npm ci in web/, then build), so / answers 404; the API is served");
   return "";
+}
+
+// A folder the daemon (and, with the Slurm backend, the nodes) must write: refused at start
+// when it cannot, not found out when the first job ends.
+void check_writable(const std::filesystem::path& dir) {
+  const auto probe = dir / (".write-test-" + std::to_string(::getpid()));
+  std::ofstream f(probe);
+  f << "x";
+  f.close();
+  const bool ok = bool(f);
+  std::error_code ec;
+  std::filesystem::remove(probe, ec);
+  if (!ok) throw std::runtime_error("data_dir: '" + dir.string() + "' is not writable by this user");
+}
+
+std::string own_path() {
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string() : exe.string();
 }
 
 }  // namespace
@@ -113,11 +134,19 @@ int main(int argc, char** argv) {
   app.add_option("--max-queued", cfg.max_queued, "Queued + running jobs beyond which submits are refused");
   app.add_option("--max-particles", cfg.max_particles, "Largest case accepted (0: from memory)");
   app.add_option("--log-level", cfg.log_level, "trace, debug, info, warn, error");
+  app.add_option("--backend", cfg.backend, "Where jobs run: local (this machine) or slurm (docs/operations.md)");
+  app.add_option("--slurm-partition", cfg.slurm_partition, "Slurm partition of every job (\"\": the cluster's default)");
+  app.add_option("--slurm-time-limit", cfg.slurm_time_limit, "sbatch --time of every job, e.g. 2:00:00");
+  std::string worker_dir;
+  app.add_option("--worker", worker_dir,
+                 "Run the one job of JOB_DIR/task.pb and exit (what the Slurm backend starts on a node)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
+
+  if (!worker_dir.empty()) return sph::server::run_worker(worker_dir);
 
   auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
   console->set_pattern("%Y-%m-%d %H:%M:%S.%e [%l] [%n] %v");
@@ -128,6 +157,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "sphd: %s\n", e.what());
     return 2;
   }
+  ::unsetenv("SPHD_TOKEN");  // read; the commands sphd runs (sbatch exports its environment) need not see it
   log->set_level(spdlog::level::from_str(cfg.log_level));
   log->flush_on(spdlog::level::info);
 
@@ -146,7 +176,9 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(jobs);
     std::filesystem::permissions(data, std::filesystem::perms::owner_all, std::filesystem::perm_options::replace);
     std::filesystem::permissions(jobs, std::filesystem::perms::owner_all, std::filesystem::perm_options::replace);
-    const int visible = sph::cuda_device_count();
+    check_writable(jobs);
+    const bool on_slurm = cfg.backend == "slurm";
+    const int visible = on_slurm ? 0 : sph::cuda_device_count();
     const int gpus = cfg.gpus < 0 ? visible : std::min(cfg.gpus, visible);
     if (cfg.gpus > visible) log->warn("--gpus {} asked, but only {} GPU(s) are visible: using {}", cfg.gpus, visible, gpus);
     for (int g = 0; g < gpus; ++g) log->info("GPU {}: {}", g, sph::cuda_device_name(g));
@@ -154,9 +186,34 @@ int main(int argc, char** argv) {
     sph::server::JobEventHub hub(jobs);
     sph::server::SchedulerSettings ss{jobs, gpus, cfg.cpu_threads, cfg.cpu_threads_per_job, cfg.checkpoint_interval_s,
                                       cfg.progress_interval_s, cfg.max_run_time_s};
-    sph::server::Scheduler scheduler(store, hub, ss, log, {console});
-    sph::server::JobService jobs_service(store, hub, scheduler,
-                                         {jobs, cfg.access, gpus, cfg.max_queued, {cfg.max_particles}}, log);
+    std::unique_ptr<sph::server::JobBackend> backend;
+    if (on_slurm) {
+      sph::server::SlurmSettings sl;
+      sl.jobs_dir = std::filesystem::absolute(jobs);
+      sl.worker_command = cfg.slurm_worker_command.empty() ? own_path() : cfg.slurm_worker_command;
+      sl.partition = cfg.slurm_partition;
+      sl.account = cfg.slurm_account;
+      sl.qos = cfg.slurm_qos;
+      sl.time_limit = cfg.slurm_time_limit;
+      sl.gpu_gres = cfg.slurm_gpu_gres;
+      sl.cpus_per_job = cfg.slurm_cpus_per_job;
+      sl.sbatch_options = cfg.slurm_sbatch_options;
+      sl.poll_interval_s = cfg.slurm_poll_interval_s;
+      sl.max_requeues = cfg.slurm_max_requeues;
+      sl.checkpoint_interval_s = cfg.checkpoint_interval_s;
+      sl.progress_interval_s = cfg.progress_interval_s;
+      sl.max_run_time_s = cfg.max_run_time_s;
+      sph::server::check_slurm(sl);
+      log->info("backend slurm: jobs go to sbatch{}{}, worker {}", cfg.slurm_partition.empty() ? "" : " -p " + cfg.slurm_partition,
+                cfg.slurm_gpu_gres.empty() ? " (no GPUs)" : " (GPU jobs with --gres=" + cfg.slurm_gpu_gres + ")", sl.worker_command);
+      backend = std::make_unique<sph::server::SlurmBackend>(store, hub, sl, log);
+    } else {
+      backend = std::make_unique<sph::server::Scheduler>(store, hub, ss, log, std::vector<spdlog::sink_ptr>{console});
+    }
+    // With Slurm, the cluster has GPUs when GPU jobs may ask for one.
+    const int service_gpus = on_slurm ? (cfg.slurm_gpu_gres.empty() ? 0 : 1) : gpus;
+    sph::server::JobService jobs_service(store, hub, *backend,
+                                         {jobs, cfg.access, service_gpus, cfg.max_queued, {cfg.max_particles}}, log);
     sph::server::SimulationService service(jobs_service);
     std::unique_ptr<sph::server::HttpGateway> http;
     int http_port = 0;
@@ -198,7 +255,7 @@ int main(int argc, char** argv) {
                                (cfg.tls_cert.empty() ? " (in use, or not an address)"
                                                      : " (in use, not an address, or tls_cert and tls_key are not a "
                                                        "matching certificate and key)"));
-    scheduler.start();
+    backend->start();
     if (http) {
       http->start();
       log->info("HTTP API on {} (port {}): /api/v1/", cfg.http_listen, http_port);
@@ -221,13 +278,14 @@ int main(int argc, char** argv) {
 
     int sig = 0;
     sigwait(&stop_signals, &sig);
-    log->info("{}: stopping; running jobs checkpoint and stay queued",
-              sig == SIGTERM ? "SIGTERM" : sig == SIGHUP ? "SIGHUP" : "SIGINT");
+    const char* signal_name = sig == SIGTERM ? "SIGTERM" : sig == SIGHUP ? "SIGHUP" : "SIGINT";
+    if (on_slurm) log->info("{}: stopping; Slurm jobs go on, and the next start follows them again", signal_name);
+    else log->info("{}: stopping; running jobs checkpoint and stay queued", signal_name);
     server->GetHealthCheckService()->SetServingStatus(false);
     server->GetHealthCheckService()->SetServingStatus(sph::v1::SimulationService::service_full_name(), false);
     jobs_service.begin_shutdown();
     if (http) http->stop();
-    scheduler.shutdown();
+    backend->shutdown();
     server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(2));
     log->info("stopped");
     return 0;

@@ -2,6 +2,7 @@
 // sphd's settings: embedded defaults, then a YAML config file, then command-line flags, each
 // overriding the one before (docs/operations.md lists every key).
 #include <string>
+#include <vector>
 
 #include "sph/server/access.hpp"
 
@@ -27,6 +28,17 @@ struct DaemonConfig {
   long max_particles = 0;                  // largest case accepted; 0: from the machine's memory
   double max_run_time_s = 0;               // wall seconds a job may run before it fails; 0: no limit
   std::string log_level = "info";          // trace, debug, info, warn, error
+  // Where jobs run: "local" (this machine's GPUs and cores) or "slurm" (each job a Slurm job
+  // running `sphd --worker` on a node; data_dir must be on a filesystem the nodes share).
+  std::string backend = "local";
+  std::string slurm_partition, slurm_account, slurm_qos;  // "": the cluster's default
+  std::string slurm_time_limit;            // sbatch --time, e.g. "2:00:00"; "": the partition's
+  std::string slurm_gpu_gres = "gpu:1";    // what a GPU job asks for; "": the cluster has no GPUs
+  int slurm_cpus_per_job = 1;              // cores (and threads) of a CPU job
+  std::vector<std::string> slurm_sbatch_options;  // more sbatch options, e.g. ["--constraint=h100"]
+  std::string slurm_worker_command;        // sphd's path on the nodes; "": this sphd's own path
+  double slurm_poll_interval_s = 1;        // seconds between squeue calls
+  int slurm_max_requeues = 2;              // times a job whose node failed is sent again
 };
 
 // 127.x.x.x, localhost or [::1].

@@ -29,18 +29,27 @@ struct HeldFrame {
   Frame frame;
 };
 
-class JobEventLog {
+// Where a run's events go: the daemon's event log of the job, or, for a job on a cluster node,
+// the files the daemon follows (worker_files.hpp).
+class JobEventSink {
+ public:
+  virtual ~JobEventSink() = default;
+  virtual std::int64_t append(v1::JobEvent event) = 0;
+  virtual void publish_frame(const Frame& f) = 0;
+};
+
+class JobEventLog : public JobEventSink {
  public:
   // Loads what `file` already holds (a job that ran before a restart) and appends after it.
   explicit JobEventLog(std::filesystem::path file);
 
   // Assigns the next sequence number, persists, wakes the watchers. Returns the number.
-  std::int64_t append(v1::JobEvent event);
+  std::int64_t append(v1::JobEvent event) override;
   // The last event: the job with its result. Written once: a second call (the store said the
   // job ended before its runner wrote the event) returns the first one's number.
   std::int64_t append_finished_once(const v1::Job& job);
   // Holds `f` as the newest frame, in place of the one before.
-  void publish_frame(const Frame& f);
+  void publish_frame(const Frame& f) override;
 
   struct Batch {
     std::vector<v1::JobEvent> events;      // sequence > after, in order

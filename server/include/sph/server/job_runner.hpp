@@ -47,7 +47,7 @@ struct JobOutcome {
 
 // Never throws: an engine exception becomes a failed job with its message.
 JobOutcome run_job(const StoredJob& job, const JobPlacement& where, const RunnerSettings& settings,
-                   JobEventLog& events, JobControl& control, const std::shared_ptr<spdlog::logger>& log,
+                   JobEventSink& events, JobControl& control, const std::shared_ptr<spdlog::logger>& log,
                    const std::function<void(double progress)>& on_progress);
 
 // A job that failed on the machine's side (memory, the GPU, the disk): limit "engine_error".

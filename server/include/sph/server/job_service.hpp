@@ -21,7 +21,7 @@
 #include "sph/server/job_events.hpp"
 #include "sph/server/job_store.hpp"
 #include "sph/server/refusal.hpp"
-#include "sph/server/scheduler.hpp"
+#include "sph/server/job_backend.hpp"
 #include "sph/v1/service.pb.h"
 
 namespace sph::server {
@@ -36,7 +36,7 @@ struct ServiceSettings {
 
 class JobService {
  public:
-  JobService(JobStore& store, JobEventHub& hub, Scheduler& scheduler, ServiceSettings settings,
+  JobService(JobStore& store, JobEventHub& hub, JobBackend& backend, ServiceSettings settings,
              std::shared_ptr<spdlog::logger> log);
 
   // The caller an `authorization` value names ("Bearer TOKEN"; nullptr: none sent), or why it
@@ -86,7 +86,7 @@ class JobService {
 
   JobStore& store_;
   JobEventHub& hub_;
-  Scheduler& scheduler_;
+  JobBackend& backend_;
   ServiceSettings settings_;
   std::shared_ptr<spdlog::logger> log_;
   std::atomic<bool> shutting_down_{false};

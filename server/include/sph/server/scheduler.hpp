@@ -19,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "sph/server/job_backend.hpp"
 #include "sph/server/job_events.hpp"
 #include "sph/server/job_runner.hpp"
 #include "sph/server/job_store.hpp"
@@ -35,27 +36,26 @@ struct SchedulerSettings {
   double max_run_time_s = 0;  // wall seconds a job may run; 0: no limit
 };
 
-class Scheduler {
+class Scheduler : public JobBackend {
  public:
   Scheduler(JobStore& store, JobEventHub& hub, SchedulerSettings settings, std::shared_ptr<spdlog::logger> log,
             std::vector<spdlog::sink_ptr> job_log_sinks);
-  ~Scheduler();
+  ~Scheduler() override;
   Scheduler(const Scheduler&) = delete;
   Scheduler& operator=(const Scheduler&) = delete;
 
   // Puts jobs a previous daemon left RUNNING back in the queue (they resume from their
   // checkpoints), then starts placing jobs.
-  void start();
+  void start() override;
   // Something was queued.
-  void wake();
-  enum class CancelResult { kCancelled, kStopping, kAlreadyEnded, kNotFound };
+  void wake() override;
   // A queued job ends now; a running one is asked to stop (it ends CANCELLED within a step).
-  CancelResult cancel(const std::string& id);
+  CancelResult cancel(const std::string& id) override;
   // Progress of a running job, t / end_time, fresher than the stored record.
-  std::optional<double> live_progress(const std::string& id);
+  std::optional<double> live_progress(const std::string& id) override;
   // Stops placing jobs, interrupts the running ones (each writes its checkpoint and stays
   // queued for the next start) and waits for them.
-  void shutdown();
+  void shutdown() override;
 
   int cpu_slots() const { return std::max(1, settings_.cpu_threads / settings_.cpu_threads_per_job); }
 

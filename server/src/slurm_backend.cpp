@@ -1,0 +1,467 @@
+#include "sph/server/slurm_backend.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <deque>
+#include <fstream>
+#include <sstream>
+
+#include "sph/server/subprocess.hpp"
+#include "sph/server/wall_clock.hpp"
+#include "sph/v1/worker.pb.h"
+
+namespace sph::server {
+namespace {
+
+constexpr const char* kOffsetFile = "worker_events.offset";
+constexpr const char* kScriptFile = "job.sbatch";
+// A worker that exited by itself writes outcome.pb first; on a shared filesystem with
+// attribute caching (NFS) the daemon may see the file this much later than Slurm's end.
+constexpr double kOutcomeGraceS = 30;
+
+std::uint64_t read_offset(const std::filesystem::path& dir) {
+  std::ifstream in(dir / kOffsetFile);
+  std::uint64_t v = 0;
+  return in >> v ? v : 0;
+}
+
+void write_offset(const std::filesystem::path& dir, std::uint64_t v) {
+  const auto tmp = dir / (std::string(kOffsetFile) + ".tmp");
+  std::ofstream(tmp) << v << "\n";
+  std::filesystem::rename(tmp, dir / kOffsetFile);
+}
+
+v1::JobEvent log_event(const char* level, const std::string& text) {
+  v1::JobEvent e;
+  e.mutable_log()->set_level(level);
+  e.mutable_log()->set_text(text);
+  return e;
+}
+
+v1::JobResult cluster_failure(const std::string& message) {
+  v1::JobResult r;
+  r.set_status("failed");
+  r.mutable_failure()->set_limit("cluster");
+  r.mutable_failure()->set_message(message);
+  r.mutable_failure()->set_particle(-1);
+  return r;
+}
+
+}  // namespace
+
+void check_slurm(const SlurmSettings& s) {
+  const CommandResult r = run_command({"sinfo", "-h", "-o", "%R"}, s.command_timeout_s);
+  if (r.exit_code != 0)
+    throw std::runtime_error("backend: slurm, but sinfo failed (is slurmctld up, and SLURM_CONF right?): " + r.message());
+  if (!s.partition.empty()) {
+    std::istringstream in(r.out);
+    std::string p, all;
+    bool found = false;
+    while (in >> p) {
+      found = found || p == s.partition;
+      all += (all.empty() ? "" : ", ") + p;
+    }
+    if (!found)
+      throw std::runtime_error("slurm_partition: '" + s.partition + "' is not a partition of this cluster (sinfo lists: " +
+                               all + ")");
+  }
+  if (::access(s.worker_command.c_str(), X_OK) != 0)
+    throw std::runtime_error("slurm_worker_command: '" + s.worker_command + "' is not an executable file");
+}
+
+SlurmBackend::SlurmBackend(JobStore& store, JobEventHub& hub, SlurmSettings settings, std::shared_ptr<spdlog::logger> log)
+    : store_(store), hub_(hub), settings_(std::move(settings)), log_(std::move(log)) {}
+
+SlurmBackend::~SlurmBackend() { shutdown(); }
+
+void SlurmBackend::start() {
+  for (v1::Job j : store_.running()) {
+    if (j.cluster_job().empty()) {
+      // Left running by a daemon with the local backend: it goes to Slurm and resumes from its checkpoint.
+      j.set_state(v1::JOB_STATE_QUEUED);
+      store_.update(j);
+      continue;
+    }
+    Tracked t;
+    t.slurm_id = j.cluster_job();
+    t.events = hub_.open(j.id());
+    t.reader = std::make_unique<WorkerEventReader>(dir_of(j.id()), read_offset(dir_of(j.id())));
+    t.progress = j.progress();
+    log_->info("job {}: following Slurm job {} again", j.id(), t.slurm_id);
+    tracked_.emplace(j.id(), std::move(t));
+  }
+  for (const QueuedJob& q : store_.queued()) {
+    auto j = store_.get(q.id);
+    if (!j) continue;
+    if (j->job.cluster_job().empty()) {
+      maybe_submitted_.insert(q.id);
+      continue;
+    }
+    Tracked t;
+    t.slurm_id = j->job.cluster_job();
+    t.events = hub_.open(q.id);
+    t.reader = std::make_unique<WorkerEventReader>(dir_of(q.id), read_offset(dir_of(q.id)));
+    log_->info("job {}: following Slurm job {} (pending) again", q.id, t.slurm_id);
+    tracked_.emplace(q.id, std::move(t));
+  }
+  follower_ = std::thread([this] { follow_loop(); });
+}
+
+void SlurmBackend::wake() {
+  {
+    std::lock_guard lock(mu_);
+    woken_ = true;
+  }
+  cv_.notify_all();
+}
+
+void SlurmBackend::follow_loop() {
+  std::unique_lock lock(mu_);
+  while (!stopping_) {
+    lock.unlock();
+    try {
+      submit_queued();
+      poll();
+    } catch (const std::exception& e) {
+      log_->error("following the Slurm jobs failed: {} (trying again)", e.what());
+    }
+    lock.lock();
+    cv_.wait_for(lock, std::chrono::duration<double>(settings_.poll_interval_s), [&] { return woken_ || stopping_; });
+    woken_ = false;
+  }
+}
+
+void SlurmBackend::submit_queued() {
+  for (const QueuedJob& q : store_.queued()) {
+    std::optional<StoredJob> j;
+    {
+      std::lock_guard lock(mu_);
+      if (stopping_) return;
+      if (tracked_.count(q.id)) continue;
+      j = store_.get(q.id);
+      if (!j || j->job.state() != v1::JOB_STATE_QUEUED) continue;
+      submitting_ = q.id;
+      cancel_while_submitting_ = false;
+    }
+    submit(std::move(*j));
+    std::lock_guard lock(mu_);
+    submitting_.clear();
+  }
+}
+
+void SlurmBackend::fail_queued(v1::Job record, const std::string& message) {
+  record.set_state(v1::JOB_STATE_FAILED);
+  *record.mutable_end_time() = timestamp_now();
+  *record.mutable_result() = cluster_failure(message);
+  store_.update(record);
+  auto events = hub_.open(record.id());
+  events->append(log_event("error", message));
+  events->append_finished_once(record);
+  log_->warn("job {}: {}", record.id(), message);
+}
+
+void SlurmBackend::submit(StoredJob j) {
+  v1::Job record = j.job;
+  const std::string& id = record.id();
+  const std::filesystem::path dir = dir_of(id);
+  const bool automatic = j.device == v1::DEVICE_AUTO || j.device == v1::DEVICE_UNSPECIFIED;
+  const bool gpu = j.device == v1::DEVICE_CUDA || (automatic && !settings_.gpu_gres.empty());
+  SlurmRequest req;
+  req.job_name = "sph-" + id;
+  req.partition = settings_.partition;
+  req.account = settings_.account;
+  req.qos = settings_.qos;
+  req.time_limit = settings_.time_limit;
+  req.gres = gpu ? settings_.gpu_gres : "";
+  req.cpus_per_task = gpu ? 1 : settings_.cpus_per_job;
+  req.extra = settings_.sbatch_options;
+  try {
+    std::filesystem::create_directories(dir);
+    // What an earlier attempt (a node that failed) left: its outcome and frame are not this run's.
+    std::filesystem::remove(dir / kOutcomeFile);
+    std::filesystem::remove(dir / kLiveFrameFile);
+    v1::WorkerTask task;
+    *task.mutable_job() = record;
+    *task.mutable_spec() = j.spec;
+    task.set_cuda(gpu);
+    task.set_threads(req.cpus_per_task);
+    task.set_checkpoint_interval_s(settings_.checkpoint_interval_s);
+    task.set_progress_interval_s(settings_.progress_interval_s);
+    task.set_max_run_time_s(settings_.max_run_time_s);
+    write_message_file(dir / kTaskFile, task);
+    std::ofstream(dir / kScriptFile) << sbatch_script(req, dir.string(), settings_.worker_command,
+                                                       "sphd job " + id + " (" + record.name() + ")");
+  } catch (const std::exception& e) {
+    fail_queued(record, std::string("cannot prepare the job's folder for Slurm: ") + e.what());
+    return;
+  }
+
+  std::string slurm_id;
+  if (maybe_submitted_.erase(id)) {
+    // A daemon stopped between sbatch and recording its answer: the job may be in Slurm already.
+    const CommandResult q =
+        run_command({"squeue", "--me", "-h", "--states=all", "--name=" + req.job_name, "-o", "%i"}, settings_.command_timeout_s);
+    if (q.exit_code == 0) slurm_id = q.out.substr(0, q.out.find('\n'));
+  }
+  if (slurm_id.empty()) {
+    const CommandResult r = run_command({"sbatch", "--parsable", (dir / kScriptFile).string()}, settings_.command_timeout_s);
+    if (r.exit_code < 0) {
+      // No answer (slurmctld down or slow): it may have been taken; ask by name next time.
+      maybe_submitted_.insert(id);
+      log_->warn("job {}: sbatch gave no answer ({}); trying again", id, r.message());
+      return;
+    }
+    const auto parsed = parse_sbatch_id(r.out);
+    if (r.exit_code != 0 || !parsed) {
+      fail_queued(record, "Slurm refused the job: " + r.message());
+      return;
+    }
+    slurm_id = *parsed;
+  }
+  record.set_cluster_job(slurm_id);
+  record.set_device("slurm");
+  store_.update(record);
+  Tracked t;
+  t.slurm_id = slurm_id;
+  t.events = hub_.open(id);
+  t.reader = std::make_unique<WorkerEventReader>(dir, read_offset(dir));
+  t.progress = record.progress();
+  t.events->append(log_event("info", "handed to Slurm as job " + slurm_id + (req.partition.empty() ? "" : " in partition " + req.partition) +
+                                         (gpu ? " with " + req.gres : " with " + std::to_string(req.cpus_per_task) + " CPU(s)")));
+  log_->info("job {} ({}) handed to Slurm as job {}", id, record.name(), slurm_id);
+  bool cancel_now = false;
+  {
+    std::lock_guard lock(mu_);
+    t.cancel_requested = cancel_now = cancel_while_submitting_;
+    tracked_.emplace(id, std::move(t));
+  }
+  if (cancel_now) run_command({"scancel", slurm_id}, settings_.command_timeout_s);
+}
+
+void SlurmBackend::poll() {
+  std::vector<std::string> ids;
+  {
+    std::lock_guard lock(mu_);
+    for (const auto& [id, t] : tracked_) ids.push_back(id);
+  }
+  if (ids.empty()) return;
+  const CommandResult q = run_command({"squeue", "--me", "-h", "--states=all", "-o", kSqueueFormat}, settings_.command_timeout_s);
+  const bool known = q.exit_code == 0;
+  if (!known && q.message() != squeue_error_) {
+    squeue_error_ = q.message();
+    log_->warn("squeue failed: {}; the jobs' events are still relayed, their states wait for Slurm", squeue_error_);
+  } else if (known && !squeue_error_.empty()) {
+    squeue_error_.clear();
+    log_->info("squeue answers again");
+  }
+  const auto slurm = parse_squeue(q.out);
+  for (const auto& id : ids) {
+    Tracked* t = nullptr;
+    {
+      std::lock_guard lock(mu_);
+      auto it = tracked_.find(id);
+      if (it == tracked_.end()) continue;
+      t = &it->second;  // only this thread erases from tracked_
+    }
+    auto stored = store_.get(id);
+    if (!stored) continue;
+    v1::Job record = stored->job;
+    relay(id, *t, record);
+    const auto s = slurm.find(t->slurm_id);
+    if (!known) {
+      settle(id, *t, record, nullptr, false);
+    } else {
+      settle(id, *t, record, s == slurm.end() ? nullptr : &s->second, true);
+    }
+  }
+}
+
+bool SlurmBackend::relay(const std::string& id, Tracked& t, v1::Job& record) {
+  std::vector<v1::JobEvent> events = t.reader->read_new();
+  bool progressed = false;
+  for (auto& e : events) {
+    if (e.has_finished() || e.has_frame()) continue;  // the daemon writes its own
+    if (e.has_progress() && e.progress().end_time() > 0) {
+      std::lock_guard lock(mu_);
+      t.progress = std::min(1.0, e.progress().time() / e.progress().end_time());
+      progressed = true;
+    }
+    e.clear_sequence();
+    t.events->append(std::move(e));
+  }
+  if (!events.empty()) write_offset(dir_of(id), t.reader->offset());
+  if (auto f = t.reader->new_frame()) t.events->publish_frame(*f);
+  if (!events.empty() && record.state() == v1::JOB_STATE_QUEUED) {
+    // The worker has started: the job runs, whatever squeue says yet.
+    record.set_state(v1::JOB_STATE_RUNNING);
+    if (!record.has_start_time()) *record.mutable_start_time() = timestamp_now();
+    store_.update(record);
+    t.last_saved = std::chrono::steady_clock::now();
+  }
+  if (progressed) {
+    record.set_progress(t.progress);
+    if (std::chrono::steady_clock::now() - t.last_saved > std::chrono::seconds(5)) {
+      store_.update(record);
+      t.last_saved = std::chrono::steady_clock::now();
+    }
+  }
+  return !events.empty();
+}
+
+std::string SlurmBackend::slurm_output_tail(const std::string& id, const std::string& slurm_id) const {
+  std::ifstream in(dir_of(id) / ("slurm-" + slurm_id + ".out"));
+  std::deque<std::string> lines;
+  for (std::string line; std::getline(in, line);) {
+    lines.push_back(line);
+    if (lines.size() > 5) lines.pop_front();
+  }
+  std::string out;
+  for (const auto& l : lines) out += (out.empty() ? "" : " | ") + l;
+  return out;
+}
+
+void SlurmBackend::settle(const std::string& id, Tracked& t, v1::Job record, const SlurmJobState* slurm, bool known) {
+  v1::WorkerOutcome outcome;
+  const bool has_outcome = read_message_file(dir_of(id) / kOutcomeFile, outcome);
+  if (has_outcome && (outcome.end() == v1::WorkerOutcome::END_COMPLETED || outcome.end() == v1::WorkerOutcome::END_FAILED)) {
+    relay(id, t, record);  // the events the worker wrote before its outcome
+    end_job(id, t, record, outcome.end() == v1::WorkerOutcome::END_COMPLETED ? v1::JOB_STATE_COMPLETED : v1::JOB_STATE_FAILED,
+            outcome.result(), {outcome.files().begin(), outcome.files().end()});
+    return;
+  }
+  if (!known) return;
+  const std::string state = slurm ? slurm->state : "";
+  if (slurm && !slurm_state_ended(state)) {
+    t.ended_since.reset();
+    if (state == "PENDING") {
+      if (slurm_reason_never_runs(slurm->reason)) {
+        run_command({"scancel", t.slurm_id}, settings_.command_timeout_s);
+        end_job(id, t, record, v1::JOB_STATE_FAILED,
+                cluster_failure("Slurm will not start job " + t.slurm_id + ": " + slurm->reason +
+                                " (the partition, account or QOS does not allow what the settings ask)"),
+                {});
+      }
+      return;
+    }
+    const std::string device = "slurm:" + slurm->nodes;
+    if (record.state() == v1::JOB_STATE_QUEUED || (record.device() != device && !slurm->nodes.empty())) {
+      if (record.state() == v1::JOB_STATE_QUEUED) log_->info("job {}: Slurm job {} runs on {}", id, t.slurm_id, slurm->nodes);
+      record.set_state(v1::JOB_STATE_RUNNING);
+      if (!record.has_start_time()) *record.mutable_start_time() = timestamp_now();
+      if (!slurm->nodes.empty()) record.set_device(device);
+      store_.update(record);
+    }
+    return;
+  }
+
+  // Slurm says it ended (or has forgotten it) and the worker left no completed or failed outcome.
+  bool cancel_requested;
+  {
+    std::lock_guard lock(mu_);
+    cancel_requested = t.cancel_requested;
+  }
+  const std::string how = slurm ? state + (slurm->reason.empty() || slurm->reason == "None" ? "" : " (" + slurm->reason + ")")
+                                : "unknown (Slurm no longer lists it)";
+  if (cancel_requested || state == "CANCELLED") {
+    v1::JobResult r = has_outcome ? outcome.result() : v1::JobResult();
+    r.set_status("cancelled");
+    relay(id, t, record);
+    t.events->append(log_event("info", cancel_requested ? "cancelled (Slurm job " + t.slurm_id + " ended " + how + ")"
+                                                        : "cancelled in Slurm (job " + t.slurm_id + ")"));
+    end_job(id, t, record, v1::JOB_STATE_CANCELLED, r,
+            has_outcome ? std::vector<std::string>(outcome.files().begin(), outcome.files().end()) : std::vector<std::string>{});
+    return;
+  }
+  if (!has_outcome && (state == "COMPLETED" || state == "FAILED")) {
+    // The worker ended by itself: its outcome may be on its way through the shared filesystem.
+    if (!t.ended_since) t.ended_since = std::chrono::steady_clock::now();
+    if (std::chrono::steady_clock::now() - *t.ended_since < std::chrono::duration<double>(kOutcomeGraceS)) return;
+  }
+  if ((!slurm || slurm_end_is_cluster_fault(state)) && record.requeues() < settings_.max_requeues) {
+    relay(id, t, record);
+    const std::string text = "Slurm job " + t.slurm_id + " ended " + how + ": sent to Slurm again (attempt " +
+                             std::to_string(record.requeues() + 2) + " of " + std::to_string(settings_.max_requeues + 1) +
+                             "); it resumes from its last checkpoint";
+    t.events->append(log_event("warn", text));
+    log_->warn("job {}: {}", id, text);
+    record.set_requeues(record.requeues() + 1);
+    record.clear_cluster_job();
+    record.set_device("");
+    record.set_state(v1::JOB_STATE_QUEUED);
+    store_.update(record);
+    std::lock_guard lock(mu_);
+    tracked_.erase(id);
+    woken_ = true;
+    return;
+  }
+  std::string message = "Slurm job " + t.slurm_id + " ended " + how + " without a result";
+  if (record.requeues() > 0) message += " after " + std::to_string(record.requeues()) + " requeue(s)";
+  const std::string tail = slurm_output_tail(id, t.slurm_id);
+  if (!tail.empty()) message += "; its output ends: " + tail;
+  relay(id, t, record);
+  t.events->append(log_event("error", message));
+  end_job(id, t, record, v1::JOB_STATE_FAILED, cluster_failure(message), {});
+}
+
+void SlurmBackend::end_job(const std::string& id, Tracked& t, v1::Job record, v1::JobState state,
+                           const v1::JobResult& result, const std::vector<std::string>& files) {
+  record.set_state(state);
+  *record.mutable_end_time() = timestamp_now();
+  *record.mutable_result() = result;
+  if (state == v1::JOB_STATE_COMPLETED) record.set_progress(1);
+  record.clear_files();
+  for (const auto& f : files) record.add_files(f);
+  store_.update(record);  // before the final event: a watcher that sees it finds the job ended
+  t.events->append_finished_once(record);
+  log_->info("job {} {} (Slurm job {})", id, v1::JobState_Name(state), t.slurm_id);
+  std::lock_guard lock(mu_);
+  tracked_.erase(id);
+}
+
+JobBackend::CancelResult SlurmBackend::cancel(const std::string& id) {
+  std::unique_lock lock(mu_);
+  if (auto it = tracked_.find(id); it != tracked_.end()) {
+    it->second.cancel_requested = true;
+    const std::string slurm_id = it->second.slurm_id;
+    lock.unlock();
+    const CommandResult r = run_command({"scancel", slurm_id}, settings_.command_timeout_s);
+    if (r.exit_code != 0) log_->warn("job {}: scancel {} failed: {} (it is cancelled when Slurm answers)", id, slurm_id, r.message());
+    wake();
+    return CancelResult::kStopping;
+  }
+  if (submitting_ == id) {
+    cancel_while_submitting_ = true;
+    return CancelResult::kStopping;
+  }
+  auto j = store_.get(id);
+  if (!j) return CancelResult::kNotFound;
+  if (j->job.state() != v1::JOB_STATE_QUEUED) return CancelResult::kAlreadyEnded;
+  v1::Job record = j->job;
+  record.set_state(v1::JOB_STATE_CANCELLED);
+  *record.mutable_end_time() = timestamp_now();
+  record.mutable_result()->set_status("cancelled");
+  store_.update(record);
+  lock.unlock();
+  hub_.open(id)->append_finished_once(record);
+  log_->info("job {} cancelled before it reached Slurm", id);
+  return CancelResult::kCancelled;
+}
+
+std::optional<double> SlurmBackend::live_progress(const std::string& id) {
+  std::lock_guard lock(mu_);
+  auto it = tracked_.find(id);
+  if (it == tracked_.end()) return std::nullopt;
+  return it->second.progress;
+}
+
+void SlurmBackend::shutdown() {
+  {
+    std::lock_guard lock(mu_);
+    stopping_ = true;
+  }
+  cv_.notify_all();
+  if (follower_.joinable()) follower_.join();
+}
+
+}  // namespace sph::server
