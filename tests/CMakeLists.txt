@@ -53,7 +53,7 @@ if(SPH_BUILD_SPEC AND SPH_BUILD_SERVER)
   # sphd as a client meets it: each test starts a real daemon on 127.0.0.1 (integration/).
   # The daemon's parts on their own: the job store and the event log.
   add_executable(sph_server_unit_tests unit/job_store_test.cpp unit/job_events_test.cpp unit/job_service_test.cpp
-                 unit/frame_encoding_test.cpp)
+                 unit/frame_encoding_test.cpp unit/slurm_cli_test.cpp unit/worker_files_test.cpp)
   target_link_libraries(sph_server_unit_tests PRIVATE sph::server GTest::gtest_main)
   target_compile_definitions(sph_server_unit_tests PRIVATE SPH_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
   gtest_discover_tests(sph_server_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
@@ -101,6 +101,13 @@ if(SPH_BUILD_SPEC AND SPH_BUILD_SERVER)
   add_test(NAME sphctl.remote COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sphctl_remote.sh
            $<TARGET_FILE:sphctl> $<TARGET_FILE:sphd> ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/sphctl_remote)
   set_tests_properties(sphctl.remote PROPERTIES LABELS integration TIMEOUT 600)
+
+  # sphd's Slurm backend against a real slurmctld and slurmd that the test starts on this host
+  # (skipped, with the reason, where slurm-wlm cannot start).
+  add_test(NAME slurm.backend COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_backend.sh
+           $<TARGET_FILE:sphctl> $<TARGET_FILE:sphd> ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/slurm_backend)
+  set_tests_properties(slurm.backend PROPERTIES LABELS "integration;slurm" TIMEOUT 900 SKIP_RETURN_CODE 77
+                       RUN_SERIAL TRUE)
 
   # The dashboard in headless Chromium (Debian's, driven by web/'s playwright-core) against a
   # real sphd; screenshots in browser/. Fails, saying why, where Chromium or web/node_modules

@@ -414,6 +414,8 @@ void SlurmBackend::end_job(const std::string& id, Tracked& t, v1::Job record, v1
   for (const auto& f : files) record.add_files(f);
   store_.update(record);  // before the final event: a watcher that sees it finds the job ended
   t.events->append_finished_once(record);
+  std::error_code ec;
+  std::filesystem::remove(dir_of(id) / kLiveFrameFile, ec);  // a copy of the last frame, which frames.h5 holds
   log_->info("job {} {} (Slurm job {})", id, v1::JobState_Name(state), t.slurm_id);
   std::lock_guard lock(mu_);
   tracked_.erase(id);

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "sph/server/job_service.hpp"
+#include "sph/server/scheduler.hpp"
 #include "sph/spec/case_file.hpp"
 
 namespace sph::server {
