@@ -137,6 +137,7 @@ int main(int argc, char** argv) {
   app.add_option("--backend", cfg.backend, "Where jobs run: local (this machine) or slurm (docs/operations.md)");
   app.add_option("--slurm-partition", cfg.slurm_partition, "Slurm partition of every job (\"\": the cluster's default)");
   app.add_option("--slurm-time-limit", cfg.slurm_time_limit, "sbatch --time of every job, e.g. 2:00:00");
+  app.add_option("--slurm-gpu-gres", cfg.slurm_gpu_gres, "What a GPU job asks Slurm for (\"\": the cluster has no GPUs)");
   std::string worker_dir;
   app.add_option("--worker", worker_dir,
                  "Run the one job of JOB_DIR/task.pb and exit (what the Slurm backend starts on a node)");
