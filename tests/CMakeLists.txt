@@ -53,7 +53,8 @@ if(SPH_BUILD_SPEC AND SPH_BUILD_SERVER)
   # sphd as a client meets it: each test starts a real daemon on 127.0.0.1 (integration/).
   # The daemon's parts on their own: the job store and the event log.
   add_executable(sph_server_unit_tests unit/job_store_test.cpp unit/job_events_test.cpp unit/job_service_test.cpp
-                 unit/frame_encoding_test.cpp unit/slurm_cli_test.cpp unit/worker_files_test.cpp)
+                 unit/frame_encoding_test.cpp unit/slurm_cli_test.cpp unit/worker_files_test.cpp
+                 unit/daemon_config_test.cpp)
   target_link_libraries(sph_server_unit_tests PRIVATE sph::server GTest::gtest_main)
   target_compile_definitions(sph_server_unit_tests PRIVATE SPH_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
   gtest_discover_tests(sph_server_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

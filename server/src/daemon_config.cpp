@@ -5,6 +5,7 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <fstream>
 #include <set>
@@ -36,20 +37,11 @@ bool is_loopback(const std::string& listen) {
   return listen.rfind("127.", 0) == 0 || listen.rfind("localhost:", 0) == 0 || listen.rfind("[::1]:", 0) == 0;
 }
 
-void load_config_file(const std::string& path, DaemonConfig& cfg) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
-  }
-  if (!root.IsMap()) throw std::runtime_error(path + ": expected a map of settings");
-  // Each key read is a known one; whatever else the file holds is refused by name.
-  std::set<std::string> known;
-  auto read = [&](const char* key, auto& out) {
-    known.insert(key);
-    read_key(root, key, out, path);
-  };
+namespace {
+
+// Every setting by its key, once: the settings file and the environment both read through this.
+template <class Read>
+void each_setting(DaemonConfig& cfg, Read&& read) {
   read("listen", cfg.listen);
   read("data_dir", cfg.data_dir);
   read("port_file", cfg.port_file);
@@ -80,10 +72,50 @@ void load_config_file(const std::string& path, DaemonConfig& cfg) {
   read("slurm_worker_command", cfg.slurm_worker_command);
   read("slurm_poll_interval_s", cfg.slurm_poll_interval_s);
   read("slurm_max_requeues", cfg.slurm_max_requeues);
+}
+
+}  // namespace
+
+void load_config_file(const std::string& path, DaemonConfig& cfg) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  if (!root.IsMap()) throw std::runtime_error(path + ": expected a map of settings");
+  // Each key read is a known one; whatever else the file holds is refused by name.
+  std::set<std::string> known;
+  each_setting(cfg, [&](const char* key, auto& out) {
+    known.insert(key);
+    read_key(root, key, out, path);
+  });
   for (const auto& kv : root) {
     const auto key = kv.first.as<std::string>();
     if (!known.count(key)) throw std::runtime_error(path + ": unknown setting '" + key + "'");
   }
+}
+
+std::string environment_name(const std::string& key) {
+  std::string name = "SPHD_";
+  for (char c : key) name += char(std::toupper(static_cast<unsigned char>(c)));
+  return name;
+}
+
+void load_environment(DaemonConfig& cfg) {
+  each_setting(cfg, [&](const char* key, auto& out) {
+    const std::string name = environment_name(key);
+    const char* v = std::getenv(name.c_str());
+    if (!v) return;
+    // A value as a YAML scalar or flow list: SPHD_GPUS=1, SPHD_SLURM_SBATCH_OPTIONS='[--exclusive]'.
+    YAML::Node root;
+    try {
+      root[key] = *v == '[' ? YAML::Load(v) : YAML::Node(std::string(v));
+    } catch (const YAML::Exception& e) {
+      throw std::runtime_error("environment " + name + ": " + e.what());
+    }
+    read_key(root, key, out, "environment " + name);
+  });
 }
 
 void finalize_config(DaemonConfig& cfg) {

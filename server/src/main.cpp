@@ -108,6 +108,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (!config_file.empty()) sph::server::load_config_file(config_file, cfg);
+    sph::server::load_environment(cfg);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sphd: %s\n", e.what());
     return 2;

@@ -1,5 +1,6 @@
 #pragma once
-// sphd's settings: embedded defaults, then a YAML config file, then command-line flags, each
+// sphd's settings: embedded defaults, then a YAML config file, then the environment, then
+// command-line flags, each
 // overriding the one before (docs/operations.md lists every key).
 #include <string>
 #include <vector>
@@ -47,6 +48,11 @@ bool is_loopback(const std::string& listen);
 // Reads a YAML file into `cfg` (keys as the field names above). Throws std::runtime_error
 // naming the key and why.
 void load_config_file(const std::string& path, DaemonConfig& cfg);
+
+// Settings from the environment, SPHD_ and the key in capitals (SPHD_DATA_DIR, SPHD_GPUS, ...),
+// over those of the file (containers are configured so). SPHD_TOKEN is the token, not a setting.
+void load_environment(DaemonConfig& cfg);
+std::string environment_name(const std::string& key);
 
 // Fills what the defaults leave to the machine (threads, particle limit, token from its file or
 // SPHD_TOKEN) and checks the whole. Throws std::runtime_error naming the setting and why.
