@@ -110,6 +110,13 @@ if(SPH_BUILD_SPEC AND SPH_BUILD_SERVER)
   set_tests_properties(slurm.backend PROPERTIES LABELS "integration;slurm" TIMEOUT 900 SKIP_RETURN_CODE 77
                        RUN_SERIAL TRUE)
 
+  # The container image, built with podman on a Debian root filesystem from mmdebstrap, run as a
+  # user would (skipped, with the reason, where podman cannot run a container).
+  add_test(NAME deploy.container COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deploy/container_smoke.sh ${CMAKE_BINARY_DIR}
+           $<TARGET_FILE:sphctl> ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/container_smoke)
+  set_tests_properties(deploy.container PROPERTIES LABELS "integration;container" TIMEOUT 900 SKIP_RETURN_CODE 77
+                       RUN_SERIAL TRUE)
+
   # The dashboard in headless Chromium (Debian's, driven by web/'s playwright-core) against a
   # real sphd; screenshots in browser/. Fails, saying why, where Chromium or web/node_modules
   # is missing (deploy/install-deps installs both).
