@@ -3,8 +3,9 @@
 # one Service, the token from a Secret, probes on the gRPC health service.
 #   kubectl create secret generic sphd-token --from-literal=token="$(head -c 32 /dev/urandom | base64)"
 #   kubectl apply -f deploy/kubernetes/sphd.yaml
-# The image: sphd and sphctl with the dashboard, running as user 1000 (deploy/ builds none yet:
-# tag your own build as sphd:0.1.0). tests/run checks this file against the Kubernetes API schemas.
+# The image: deploy/container/build-image (sphd, sphctl and the dashboard, user 10001), pushed to
+# a registry the cluster pulls from as sphd:0.1.0. tests/run checks this file against the
+# Kubernetes API schemas.
 apiVersion: v1
 kind: ConfigMap
 metadata:
@@ -48,9 +49,9 @@ spec:
       terminationGracePeriodSeconds: 120
       securityContext:
         runAsNonRoot: true
-        runAsUser: 1000
-        runAsGroup: 1000
-        fsGroup: 1000
+        runAsUser: 10001
+        runAsGroup: 10001
+        fsGroup: 10001
         seccompProfile: { type: RuntimeDefault }
       containers:
         - name: sphd
