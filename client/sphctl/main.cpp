@@ -192,6 +192,15 @@ int main(int argc, char** argv) {
   };
   int priority = 0;
   std::string label, fetch_dir;
+  sph::v1::ClusterRequest cluster;
+  std::string partition, account, qos, time_limit;
+  // What a job asks of a daemon's Slurm cluster; each left unset takes the daemon's setting.
+  auto cluster_flags = [&](CLI::App* c) {
+    c->add_option("--partition", partition, "Slurm partition (a daemon with the Slurm backend)");
+    c->add_option("--account", account, "Slurm account");
+    c->add_option("--qos", qos, "Slurm QOS");
+    c->add_option("--time-limit", time_limit, "Slurm time limit, e.g. 4:00:00 or 1-00:00:00");
+  };
   bool watch = false;
   long frame_budget = 0;
   double reconnect_s = 120;
@@ -204,10 +213,12 @@ int main(int argc, char** argv) {
   submit->add_flag("--watch,-w", watch, "Follow the job to its end");
   submit->add_option("--fetch", fetch_dir, "With --watch: fetch the result files into this folder at the end");
   submit->add_flag("--plain", plain, "Plain progress lines even on a terminal");
+  cluster_flags(submit);
   remote_flags(submit);
   run->add_option("--server", remote.server, "Without --local: sphd's host:port");
   run->add_option("--token", remote.token, "Without --local: bearer token (default: SPH_TOKEN)");
   run->add_option("--priority", priority, "Without --local: higher runs first");
+  cluster_flags(run);
 
   std::string sweep_file;
   std::vector<std::string> varies;
@@ -221,6 +232,7 @@ int main(int argc, char** argv) {
   device_option(sweep, "auto (a GPU when the daemon has one), cpu or cuda");
   sweep->add_option("--label", label, "Free text shown by list");
   sweep->add_flag("--watch,-w", watch, "Wait for every job and print the totals");
+  cluster_flags(sweep);
   remote_flags(sweep);
 
   std::string job_id;
@@ -302,8 +314,13 @@ int main(int argc, char** argv) {
       sph::cli::WatchOptions wopt;
       wopt.reconnect_timeout_s = reconnect_s;
       wopt.frame_budget = frame_budget;
+      if (!partition.empty()) cluster.set_partition(partition);
+      if (!account.empty()) cluster.set_account(account);
+      if (!qos.empty()) cluster.set_qos(qos);
+      if (!time_limit.empty()) cluster.set_time_limit(time_limit);
       if (*submit || *run) {
         sph::cli::SubmitOptions so;
+        so.cluster = cluster;
         so.priority = priority;
         so.device = sph::cli::parse_device(device);
         so.label = label;
@@ -324,6 +341,11 @@ int main(int argc, char** argv) {
         if (*sweep->get_option("--priority")) req.set_priority(priority);
         if (*sweep->get_option("--device")) req.set_device(sph::cli::parse_device(device));
         if (!label.empty()) req.set_label(label);
+        // Flags over the sweep file's `cluster:`, field by field.
+        if (!partition.empty()) req.mutable_cluster()->set_partition(partition);
+        if (!account.empty()) req.mutable_cluster()->set_account(account);
+        if (!qos.empty()) req.mutable_cluster()->set_qos(qos);
+        if (!time_limit.empty()) req.mutable_cluster()->set_time_limit(time_limit);
         return sph::cli::remote_sweep(remote, req, watch);
       }
       if (*watch_cmd) return sph::cli::remote_watch(remote, job_id, wopt);

@@ -324,6 +324,7 @@ int remote_submit(const RemoteOptions& r, const v1::CaseSpec& spec, const Submit
   req.set_priority(s.priority);
   req.set_device(s.device);
   req.set_label(s.label);
+  if (s.cluster.ByteSizeLong() > 0) *req.mutable_cluster() = s.cluster;
   grpc::ClientContext ctx;
   prepare(ctx, r, 60);
   v1::SubmitCaseResponse resp;
@@ -435,6 +436,9 @@ int remote_show(const RemoteOptions& r, const std::string& id) {
               state_name(j.state()).c_str(), 100 * j.progress(), j.name().c_str(), j.label().c_str(), j.priority(),
               j.sweep_id().empty() ? "-" : j.sweep_id().c_str(), j.owner().empty() ? "-" : j.owner().c_str());
   for (const auto& o : j.overrides()) std::printf("override: %s = %s\n", o.path().c_str(), o.value().c_str());
+  if (!j.cluster_job().empty())
+    std::printf("Slurm job: %s%s\n", j.cluster_job().c_str(),
+                j.requeues() ? ("  (sent again " + std::to_string(j.requeues()) + " time(s))").c_str() : "");
   std::printf("submitted: %s  started: %s  finished: %s\n", when(j.submit_time()).c_str(),
               when(j.start_time()).c_str(), when(j.end_time()).c_str());
   if (j.has_result()) print_result(j);
@@ -576,8 +580,9 @@ v1::SubmitSweepRequest load_sweep_file(const std::string& path) {
   for (const auto& kv : root) {
     const auto k = kv.first.as<std::string>();
     if (k != "case" && k != "grid" && k != "points" && k != "label" && k != "priority" && k != "device" &&
-        k != "study_error")
-      throw spec::CaseError({{k, "", "unknown key of a sweep file (case, grid, points, label, priority, device, study_error)"}});
+        k != "study_error" && k != "cluster")
+      throw spec::CaseError(
+          {{k, "", "unknown key of a sweep file (case, grid, points, label, priority, device, study_error, cluster)"}});
   }
   if (!root["case"]) throw spec::CaseError({{"case", "", "required: the base case file (relative to the sweep file)"}});
   auto case_path = std::filesystem::path(root["case"].as<std::string>());
@@ -615,6 +620,20 @@ v1::SubmitSweepRequest load_sweep_file(const std::string& path) {
   if (root["priority"]) req.set_priority(root["priority"].as<int>());
   if (root["device"]) req.set_device(parse_device(root["device"].as<std::string>()));
   if (root["study_error"]) req.set_study_error(root["study_error"].as<std::string>());
+  if (const auto c = root["cluster"]) {
+    if (!c.IsMap()) throw spec::CaseError({{"cluster", "", "a map: partition, account, qos, time_limit"}});
+    for (const auto& kv : c) {
+      const auto k = kv.first.as<std::string>();
+      if (!kv.second.IsScalar()) throw spec::CaseError({{"cluster." + k, "", "a single value"}});
+      const auto v = kv.second.as<std::string>();
+      auto* cl = req.mutable_cluster();
+      if (k == "partition") cl->set_partition(v);
+      else if (k == "account") cl->set_account(v);
+      else if (k == "qos") cl->set_qos(v);
+      else if (k == "time_limit") cl->set_time_limit(v);
+      else throw spec::CaseError({{"cluster." + k, "", "unknown key (partition, account, qos, time_limit)"}});
+    }
+  }
   return req;
 }
 

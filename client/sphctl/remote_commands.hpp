@@ -20,6 +20,7 @@ struct SubmitOptions {
   std::string label;
   bool watch = false;
   std::string fetch_dir;  // with watch: fetch the result files here at the end
+  v1::ClusterRequest cluster;  // partition, account, QOS, time limit (a daemon with the Slurm backend)
 };
 
 struct WatchOptions {

@@ -6,6 +6,9 @@
 #include <limits>
 #include <stdexcept>
 #include <random>
+#include <regex>
+#include <algorithm>
+#include <cctype>
 #include <sstream>
 #include <thread>
 
@@ -127,6 +130,33 @@ Refused JobService::check_device(v1::Device d) const {
   return std::nullopt;
 }
 
+Refused JobService::check_cluster(const v1::ClusterRequest& c) const {
+  const std::pair<const char*, const std::string*> fields[] = {
+      {"partition", &c.partition()}, {"account", &c.account()}, {"qos", &c.qos()}, {"time_limit", &c.time_limit()}};
+  bool any = false;
+  for (const auto& [name, value] : fields) any = any || !value->empty();
+  if (!any) return std::nullopt;
+  if (!settings_.cluster)
+    return bad_field("cluster: this daemon runs jobs on its own machine (backend local); partition, account, qos and "
+                     "time_limit need backend slurm");
+  for (const auto& [name, value] : fields) {
+    // What sbatch takes as one word: names (a partition list with commas), never an option.
+    const bool ok = value->size() <= 64 && (value->empty() || (*value)[0] != '-') &&
+                    std::all_of(value->begin(), value->end(), [](char ch) {
+                      return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.' ||
+                             ch == ',' || ch == ':';
+                    });
+    if (!ok)
+      return bad_field(std::string("cluster.") + name + ": '" + spec::clamp_echo(*value, spec::kMaxEchoedChars) +
+                       "' is not a Slurm name (letters, digits, _ - . , : and at most 64 of them)");
+  }
+  static const std::regex time_limit(R"(^(UNLIMITED|INFINITE|\d+|\d+:\d{1,2}|\d+:\d{1,2}:\d{1,2}|\d+-\d+(:\d{1,2}(:\d{1,2})?)?)$)");
+  if (!c.time_limit().empty() && !std::regex_match(c.time_limit(), time_limit))
+    return bad_field("cluster.time_limit: '" + c.time_limit() +
+                     "' is not a Slurm time (MINUTES, MM:SS, H:MM:SS, D-HH, D-HH:MM, D-HH:MM:SS or UNLIMITED)");
+  return std::nullopt;
+}
+
 std::string JobService::new_id(char prefix) {
   thread_local std::mt19937_64 rng{std::random_device{}()};
   for (;;) {
@@ -143,6 +173,7 @@ Refused JobService::submit_case(const Caller& who, const v1::SubmitCaseRequest* 
     return bad_field("overrides: " + std::to_string(req->overrides_size()) + "; at most " + std::to_string(kMaxOverridesPerPoint));
   if (auto s = check_device(req->device())) return s;
   if (auto s = check_label(req->label())) return s;
+  if (auto s = check_cluster(req->cluster())) return s;
   AdmittedCase a;
   v1::CaseSpec spec;
   // A case file's text is parsed here, as sphctl parses a file: errors name lines and columns.
@@ -170,6 +201,7 @@ Refused JobService::submit_case(const Caller& who, const v1::SubmitCaseRequest* 
                                                       " jobs queued or running; the daemon's max_queued)");
   StoredJob j = queued_job(std::move(spec), a.config.name, req->device(), req->label(), req->priority());
   j.job.set_owner(who.user);
+  if (req->has_cluster()) *j.job.mutable_cluster() = req->cluster();
   j.job.set_id(new_id('j'));
   *j.job.mutable_submit_time() = timestamp_now();
   store_.insert({j});
@@ -183,6 +215,7 @@ Refused JobService::submit_sweep(const Caller& who, const v1::SubmitSweepRequest
   if (!req->has_base()) return bad_field("base: required (the case the sweep varies)");
   if (auto s = check_device(req->device())) return s;
   if (auto s = check_label(req->label())) return s;
+  if (auto s = check_cluster(req->cluster())) return s;
   // The number of points, from the request's sizes alone, before any is built.
   double count = req->has_grid() ? 1 : double(req->list().points_size());
   if (req->has_grid()) {
@@ -264,6 +297,7 @@ Refused JobService::submit_sweep(const Caller& who, const v1::SubmitSweepRequest
     }
     StoredJob j = queued_job(std::move(point), name, req->device(), req->label(), req->priority());
     j.job.set_owner(who.user);
+    if (req->has_cluster()) *j.job.mutable_cluster() = req->cluster();
     for (const auto& o : points[k]) *j.job.add_overrides() = o;
     jobs.push_back(std::move(j));
   }

@@ -215,7 +215,7 @@ int main(int argc, char** argv) {
     // With Slurm, the cluster has GPUs when GPU jobs may ask for one.
     const int service_gpus = on_slurm ? (cfg.slurm_gpu_gres.empty() ? 0 : 1) : gpus;
     sph::server::JobService jobs_service(store, hub, *backend,
-                                         {jobs, cfg.access, service_gpus, cfg.max_queued, {cfg.max_particles}}, log);
+                                         {jobs, cfg.access, service_gpus, cfg.max_queued, {cfg.max_particles}, on_slurm}, log);
     sph::server::SimulationService service(jobs_service);
     std::unique_ptr<sph::server::HttpGateway> http;
     int http_port = 0;

@@ -169,10 +169,12 @@ void SlurmBackend::submit(StoredJob j) {
   const bool gpu = j.device == v1::DEVICE_CUDA || (automatic && !settings_.gpu_gres.empty());
   SlurmRequest req;
   req.job_name = "sph-" + id;
-  req.partition = settings_.partition;
-  req.account = settings_.account;
-  req.qos = settings_.qos;
-  req.time_limit = settings_.time_limit;
+  // What the submission asked (checked at admission), else the daemon's settings.
+  const v1::ClusterRequest& asked = record.cluster();
+  req.partition = asked.partition().empty() ? settings_.partition : asked.partition();
+  req.account = asked.account().empty() ? settings_.account : asked.account();
+  req.qos = asked.qos().empty() ? settings_.qos : asked.qos();
+  req.time_limit = asked.time_limit().empty() ? settings_.time_limit : asked.time_limit();
   req.gres = gpu ? settings_.gpu_gres : "";
   req.cpus_per_task = gpu ? 1 : settings_.cpus_per_job;
   req.extra = settings_.sbatch_options;
@@ -206,10 +208,11 @@ void SlurmBackend::submit(StoredJob j) {
   }
   if (slurm_id.empty()) {
     const CommandResult r = run_command({"sbatch", "--parsable", (dir / kScriptFile).string()}, settings_.command_timeout_s);
-    if (r.exit_code < 0) {
-      // No answer (slurmctld down or slow): it may have been taken; ask by name next time.
+    if (r.exit_code < 0 || slurm_error_is_transient(r.message())) {
+      // No answer, or slurmctld down or busy: it may have been taken; ask by name next time.
       maybe_submitted_.insert(id);
-      log_->warn("job {}: sbatch gave no answer ({}); trying again", id, r.message());
+      if (r.message() != sbatch_error_) log_->warn("job {}: sbatch: {}; trying again", id, r.message());
+      sbatch_error_ = r.message();
       return;
     }
     const auto parsed = parse_sbatch_id(r.out);
@@ -218,6 +221,7 @@ void SlurmBackend::submit(StoredJob j) {
       return;
     }
     slurm_id = *parsed;
+    sbatch_error_.clear();
   }
   record.set_cluster_job(slurm_id);
   record.set_device("slurm");

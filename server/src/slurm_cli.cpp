@@ -82,4 +82,11 @@ bool slurm_reason_never_runs(const std::string& r) {
   return std::any_of(std::begin(never), std::end(never), [&](const char* e) { return r == e; });
 }
 
+bool slurm_error_is_transient(const std::string& m) {
+  static const char* transient[] = {"Unable to contact slurm controller", "Socket timed out", "temporarily unavailable",
+                                    "Slurm temporarily unable", "Zero Bytes were transmitted", "Connection refused",
+                                    "Communication connection failure"};
+  return std::any_of(std::begin(transient), std::end(transient), [&](const char* t) { return m.find(t) != std::string::npos; });
+}
+
 }  // namespace sph::server

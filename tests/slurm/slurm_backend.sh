@@ -5,8 +5,11 @@
 #   3. a node killed mid-run (slurmd, its steps and the worker, SIGKILL): the job is sent to Slurm
 #      again and, once the node is back, completes from its checkpoint;
 #   4. sphd killed (-9) while a Slurm job runs, and restarted: it follows the job to its end;
+#      slurmctld stopped while a job runs and another is submitted, then started: both complete;
 #   5. refusals: a partition Slurm lacks (at start), a time limit over the partition's (the job
-#      fails with Slurm's reason, it does not stay queued), a data folder sphd cannot write.
+#      fails with Slurm's reason, it does not stay queued), a data folder sphd cannot write;
+#      what one job asks (its time limit in its batch script; a partition Slurm lacks: the job
+#      fails with sbatch's message).
 # Exit 77 (ctest: skipped) with the reason where Slurm cannot start here.
 #   slurm_backend.sh SPHCTL SPHD CASES_DIR WORK_DIR
 set -euo pipefail
@@ -116,7 +119,7 @@ slurmd_kill
 requeued() { [ "$(job_field "$job" '.get("requeues", 0)')" = 1 ]; }
 wait_for 120 "$job to be sent to Slurm again after its node failed" requeued
 slurmd_start || fail "slurmd did not come back"
-completed() { [ "$(job_field "$job" '["state"]')" = JOB_STATE_COMPLETED ]; }
+completed() { [ "$(job_field "${1:-$job}" '["state"]')" = JOB_STATE_COMPLETED ]; }
 wait_for 120 "$job to complete after its requeue" completed
 grep -q "Slurm job $sid ended NODE_FAIL" "$work/sphd-slurm.log" || fail "no NODE_FAIL in the log"
 grep -q "resum" "$work/slurm-data/jobs/$job/job.log" || fail "the second attempt did not resume from a checkpoint: $(cat "$work/slurm-data/jobs/$job/job.log")"
@@ -133,6 +136,19 @@ grep -q ": completed$" <<< "$out" || fail "not completed after the restart: $out
 grep -q "following Slurm job .* again" "$work/sphd-slurm.log" || fail "the restarted sphd did not say it follows the job"
 n_progress=$(grep -c "^progress " <<< "$out" || true)
 echo "ok 4: sphd killed and restarted mid-run: job $job completed, watched to its end ($n_progress progress events)"
+
+# 4b. slurmctld stops while a job runs, a job is submitted meanwhile, and slurmctld comes back.
+job=$(long_job 0.3)
+wait_for 60 "$job to run" running_with_progress "$job" 0.05
+kill -TERM "$(cat "$CLUSTER_DIR/slurmctld.pid")"
+for _ in $(seq 50); do sinfo > /dev/null 2>&1 || break; sleep 0.2; done
+late=$(long_job 0.02)
+sleep 3
+[ "$(job_field "$late" '["state"]')" = JOB_STATE_QUEUED ] || fail "a job submitted while slurmctld was down did not stay queued: $(job_field "$late" '["state"]')"
+slurmctld -f "$SLURM_CONF" || fail "slurmctld did not start again"
+wait_for 120 "$job to complete across the slurmctld restart" completed "$job"
+wait_for 120 "$late, submitted while slurmctld was down, to complete" completed "$late"
+echo "ok 4b: slurmctld stopped and started: the running job $job and the one submitted meanwhile ($late) completed"
 stop_daemon
 
 # 5. Refusals.
@@ -156,4 +172,13 @@ out=$(setpriv --reuid=nobody --regid=nogroup --clear-groups "$sphd" --listen 127
   --http-listen "" --backend slurm 2>&1); rc=$?
 set -e
 [ $rc -ne 0 ] && grep -q "$work/ro/data" <<< "$out" || fail "an unwritable data_dir: rc $rc: $out"
-echo "ok 5: refused: unknown partition at start; a time limit over the partition's fails the job ($msg); unwritable data_dir"
+slurm_daemon
+job=$("$sphctl" submit "$cases/demo.yaml" --set particle_spacing=0.05 --set time.end_time=0.01 --time-limit 5)
+wait_for 60 "$job, with its own time limit, to complete" completed "$job"
+grep -q "^#SBATCH --time=5$" "$work/slurm-data/jobs/$job/job.sbatch" || fail "the job's time limit is not in its batch script"
+job=$("$sphctl" submit "$cases/demo.yaml" --set particle_spacing=0.05 --set time.end_time=0.01 --partition nosuch)
+wait_for 30 "$job, in a partition Slurm lacks, to fail" failed
+msg2=$(job_field "$job" '["result"]["failure"]["message"]')
+grep -q "Slurm refused the job: .*Invalid partition name" <<< "$msg2" || fail "unknown partition of one job: $msg2"
+stop_daemon
+echo "ok 5: refused: unknown partition at start; a time limit over the partition's fails the job ($msg); unwritable data_dir; a job's own time limit reaches sbatch, and its unknown partition fails it ($msg2)"

@@ -5,6 +5,7 @@
 #include <spdlog/sinks/null_sink.h>
 
 #include <filesystem>
+#include <functional>
 #include <set>
 
 #include "sph/server/job_service.hpp"
@@ -28,7 +29,7 @@ struct Daemon {
     std::filesystem::create_directories(d / "jobs");
     return d;
   }
-  explicit Daemon(const std::string& name)
+  explicit Daemon(const std::string& name, bool cluster = false)
       : dir(fresh(name)),
         log(std::make_shared<spdlog::logger>("test", std::make_shared<spdlog::sinks::null_sink_mt>())),
         store(dir / "jobs.db"),
@@ -36,7 +37,7 @@ struct Daemon {
         scheduler(store, hub, {dir / "jobs", 0, 1, 1, 0, 0.05, 0}, log, {}),
         service(store, hub, scheduler,
                 {dir / "jobs", AccessTable::parse("alice-token-0123456789 alice\nbob-token-0123456789ab bob\n", "tokens"),
-                 0, 10, {}},
+                 0, 10, {}, cluster},
                 log) {
     scheduler.start();
   }
@@ -73,6 +74,57 @@ TEST(JobService, TokensNameTheCaller) {
   ASSERT_TRUE(r);
   EXPECT_EQ(r->reason, "TOKEN_INVALID");
   EXPECT_EQ(d.as("alice-token-0123456789").user, "alice");
+}
+
+TEST(JobService, ClusterOptionsNeedADaemonWithACluster) {
+  Daemon d("cluster_local");
+  auto req = small_demo();
+  req.mutable_cluster()->set_partition("gpu");
+  v1::SubmitCaseResponse out;
+  auto r = d.service.submit_case(d.as("alice-token-0123456789"), &req, &out);
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->violations.size(), 1u);
+  EXPECT_EQ(r->violations[0].first, "cluster");
+  EXPECT_NE(r->message.find("backend local"), std::string::npos) << r->message;
+}
+
+TEST(JobService, ClusterOptionsAreSlurmWordsAndTimes) {
+  Daemon d("cluster_slurm", true);
+  const Caller alice = d.as("alice-token-0123456789");
+  struct Bad {
+    const char* field;
+    std::function<void(v1::ClusterRequest&)> set;
+  };
+  const Bad bad[] = {
+      {"cluster.partition", [](v1::ClusterRequest& c) { c.set_partition("--exclusive"); }},
+      {"cluster.account", [](v1::ClusterRequest& c) { c.set_account("cfd team"); }},
+      {"cluster.qos", [](v1::ClusterRequest& c) { c.set_qos("normal\n#SBATCH --exclusive"); }},
+      {"cluster.time_limit", [](v1::ClusterRequest& c) { c.set_time_limit("4 hours"); }},
+      {"cluster.time_limit", [](v1::ClusterRequest& c) { c.set_time_limit("1:2:3:4"); }},
+  };
+  for (const auto& b : bad) {
+    auto req = small_demo();
+    b.set(*req.mutable_cluster());
+    v1::SubmitCaseResponse out;
+    auto r = d.service.submit_case(alice, &req, &out);
+    ASSERT_TRUE(r) << b.field;
+    ASSERT_EQ(r->violations.size(), 1u);
+    EXPECT_EQ(r->violations[0].first, b.field) << r->message;
+  }
+  for (const char* t : {"90", "30:00", "4:00:00", "1-00", "2-12:30", "1-00:00:00", "UNLIMITED"}) {
+    auto req = small_demo();
+    req.mutable_cluster()->set_time_limit(t);
+    req.mutable_cluster()->set_partition("gpu,gpu-long");
+    req.set_validate_only(true);
+    v1::SubmitCaseResponse out;
+    EXPECT_FALSE(d.service.submit_case(alice, &req, &out)) << t;
+  }
+  // What was asked stays on the job's record.
+  auto req = small_demo();
+  req.mutable_cluster()->set_qos("high");
+  v1::SubmitCaseResponse out;
+  ASSERT_FALSE(d.service.submit_case(alice, &req, &out));
+  EXPECT_EQ(out.job().cluster().qos(), "high");
 }
 
 TEST(JobService, ABadCaseIsRefusedWithEveryField) {

@@ -63,5 +63,13 @@ TEST(SlurmCli, WhatEachStateAndReasonMeans) {
     EXPECT_FALSE(slurm_reason_never_runs(r)) << r;
 }
 
+TEST(SlurmCli, AControllerThatIsDownIsNotARefusal) {
+  EXPECT_TRUE(slurm_error_is_transient(
+      "sbatch: error: Batch job submission failed: Unable to contact slurm controller (connect failure)"));
+  EXPECT_TRUE(slurm_error_is_transient("sbatch: error: Batch job submission failed: Socket timed out on send/recv operation"));
+  EXPECT_FALSE(slurm_error_is_transient("sbatch: error: Batch job submission failed: Invalid partition name specified"));
+  EXPECT_FALSE(slurm_error_is_transient("sbatch: error: Batch job submission failed: Invalid account or account/partition combination specified"));
+}
+
 }  // namespace
 }  // namespace sph::server

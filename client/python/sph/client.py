@@ -190,6 +190,16 @@ def load_case(case: CaseLike, overrides: Optional[Mapping[str, Any]] = None) -> 
 _DEVICES = {"auto": service_pb2.DEVICE_AUTO, "cpu": service_pb2.DEVICE_CPU, "cuda": service_pb2.DEVICE_CUDA}
 
 
+def _cluster(cluster: Optional[Mapping[str, str]]) -> Optional[service_pb2.ClusterRequest]:
+    if not cluster:
+        return None
+    known = {"partition", "account", "qos", "time_limit"}
+    unknown = set(cluster) - known
+    if unknown:
+        raise ValueError(f"cluster: {sorted(unknown)} not among {sorted(known)}")
+    return service_pb2.ClusterRequest(**{k: str(v) for k, v in cluster.items()})
+
+
 def _device(device: str) -> int:
     if device not in _DEVICES:
         raise ValueError(f"device: {device!r} is not one of auto, cpu, cuda")
@@ -251,14 +261,16 @@ class Client:
         return health_pb2.HealthCheckResponse.ServingStatus.Name(r.status)
 
     def submit(self, case: CaseLike, overrides: Optional[Mapping[str, Any]] = None, device: str = "auto",
-               priority: int = 0, label: str = "") -> service_pb2.Job:
-        """Validates and queues one case; returns the queued job (its id is job.id)."""
+               priority: int = 0, label: str = "", cluster: Optional[Mapping[str, str]] = None) -> service_pb2.Job:
+        """Validates and queues one case; returns the queued job (its id is job.id). `cluster`
+        ({"partition": ..., "account": ..., "qos": ..., "time_limit": ...}) is what the job asks of a
+        daemon's Slurm cluster; each key left out takes the daemon's setting."""
         req = service_pb2.SubmitCaseRequest(spec=load_case(case, overrides), device=_device(device),
-                                            priority=priority, label=label)
+                                            priority=priority, label=label, cluster=_cluster(cluster))
         return self._call(self._stub.SubmitCase, req).job
 
     def sweep(self, case: CaseLike, grid: Mapping[str, Sequence[Any]], device: str = "auto", priority: int = 0,
-              label: str = "", study_error: str = "") -> service_pb2.Sweep:
+              label: str = "", study_error: str = "", cluster: Optional[Mapping[str, str]] = None) -> service_pb2.Sweep:
         """One job per point of the product of `grid` {path: [values]}; returns the sweep."""
         if not grid:
             raise ValueError("grid: give at least one {path: [values]}")
@@ -270,7 +282,7 @@ class Client:
                                                                   for v in values]))
         req = service_pb2.SubmitSweepRequest(base=load_case(case), grid=service_pb2.SweepGrid(axes=axes),
                                              device=_device(device), priority=priority, label=label,
-                                             study_error=study_error)
+                                             study_error=study_error, cluster=_cluster(cluster))
         return self._call(self._stub.SubmitSweep, req).sweep
 
     def get(self, job_id: str) -> service_pb2.Job:

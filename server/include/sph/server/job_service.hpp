@@ -32,6 +32,7 @@ struct ServiceSettings {
   int gpus = 0;
   int max_queued = 1000;
   AdmissionLimits limits;
+  bool cluster = false;  // jobs go to a cluster (the Slurm backend): a request may carry a ClusterRequest
 };
 
 class JobService {
@@ -47,6 +48,8 @@ class JobService {
   // From now on every call is refused (kUnavailable) and open watches end.
   void begin_shutdown();
 
+  // A ClusterRequest's fields, or why not (a daemon without a cluster, a value sbatch would misread).
+  Refused check_cluster(const v1::ClusterRequest& c) const;
   Refused submit_case(const Caller& who, const v1::SubmitCaseRequest* req, v1::SubmitCaseResponse* out);
   Refused submit_sweep(const Caller& who, const v1::SubmitSweepRequest* req, v1::SubmitSweepResponse* out);
   Refused get_job(const Caller& who, const v1::GetJobRequest* req, v1::GetJobResponse* out);

@@ -107,6 +107,7 @@ class SlurmBackend : public JobBackend {
   bool cancel_while_submitting_ = false;   // and a cancel of it came meanwhile
   std::set<std::string> maybe_submitted_;  // queued at start with no Slurm id: squeue is asked by name first
   std::string squeue_error_;               // the last squeue failure, logged once
+  std::string sbatch_error_;               // the last sbatch failure worth a retry, logged once
   std::thread follower_;
 };
 

@@ -43,6 +43,10 @@ bool slurm_end_is_cluster_fault(const std::string& state);
 // A reason a pending job will wait for forever (a limit it exceeds, an account it may not use).
 bool slurm_reason_never_runs(const std::string& reason);
 
+// An error of a Slurm command that says the controller could not be reached or was busy (worth
+// trying again), not that it refused the request.
+bool slurm_error_is_transient(const std::string& message);
+
 // `s` quoted for a POSIX shell.
 std::string shell_quote(const std::string& s);
 
