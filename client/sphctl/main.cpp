@@ -361,6 +361,9 @@ int main(int argc, char** argv) {
       return 2;
 #endif
     }
+    if (!partition.empty() || !account.empty() || !qos.empty() || !time_limit.empty())
+      throw sph::spec::CaseError({{"--partition", "", "--partition, --account, --qos and --time-limit ask a daemon's "
+                                                      "Slurm cluster; run --local runs here (drop them, or drop --local)"}});
     const auto spec = load_with_overrides(case_path, sets);
     const sph::SimulationConfig cfg = sph::spec::to_config(spec);
     if (out_dir.empty()) out_dir = "runs/" + cfg.name;

@@ -343,7 +343,7 @@ void SlurmBackend::settle(const std::string& id, Tracked& t, v1::Job record, con
         run_command({"scancel", t.slurm_id}, settings_.command_timeout_s);
         end_job(id, t, record, v1::JOB_STATE_FAILED,
                 cluster_failure("Slurm will not start job " + t.slurm_id + ": " + slurm->reason +
-                                " (the partition, account or QOS does not allow what the settings ask)"),
+                                " (the partition, account or QOS does not allow what the job asks)"),
                 {});
       }
       return;

@@ -18,6 +18,8 @@ namespace sph::server {
 std::string CommandResult::message() const {
   std::string m = err.empty() ? out : err;
   while (!m.empty() && (m.back() == '\n' || m.back() == ' ')) m.pop_back();
+  // One line, for a job's failure message and the log: "sbatch: error: ...; sbatch: error: ...".
+  for (std::size_t at = m.find('\n'); at != std::string::npos; at = m.find('\n', at)) m.replace(at, 1, "; ");
   if (m.empty()) m = exit_code < 0 ? "it did not run to its end" : "exit status " + std::to_string(exit_code);
   return m;
 }

@@ -10,7 +10,7 @@ namespace sph::server {
 struct CommandResult {
   int exit_code = -1;  // -1: could not start it, or killed by a signal / the timeout
   std::string out, err;
-  // "sbatch: error: ..." or why it could not run: what a user is shown.
+  // "sbatch: error: ..." (its lines joined by "; ") or why it could not run: what a user is shown.
   std::string message() const;
 };
 
