@@ -122,6 +122,15 @@ class ClientAgainstSphd(unittest.TestCase):
         with self.assertRaises(ValueError):
             sph.connect(self.server, tls_ca=os.path.join(CASES, "demo.yaml"))
 
+    def test_cluster_options_need_a_daemon_on_a_cluster(self):
+        with sph.connect(self.server, token=ALICE) as c:
+            with self.assertRaises(ValueError):
+                c.submit(os.path.join(CASES, "demo.yaml"), device="cpu", cluster={"partion": "gpu"})
+            # This daemon runs jobs itself: a job's Slurm request is refused by its field.
+            with self.assertRaises(sph.CaseError) as e:
+                c.submit(os.path.join(CASES, "demo.yaml"), device="cpu", cluster={"partition": "gpu", "time_limit": "1:00:00"})
+            self.assertEqual([v.path for v in e.exception.violations], ["cluster"])
+
     def test_a_refusal_names_its_reason(self):
         with sph.connect(self.server, token=ALICE) as c:
             with self.assertRaises(sph.NotFound) as e:
