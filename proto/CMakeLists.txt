@@ -1,18 +1,21 @@
 # The wire contract, package sph.v1. Generated C++ in one library linked by spec/, client/, server/.
-add_library(sph_proto sph/v1/case.proto)
-add_library(sph::proto ALIAS sph_proto)
-target_link_libraries(sph_proto PUBLIC protobuf::libprotobuf)
-target_include_directories(sph_proto PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
-protobuf_generate(TARGET sph_proto LANGUAGE cpp IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
-                  PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
 
-# A library of one .proto with its gRPC stubs.
-function(sph_grpc_proto_library name proto)
-  add_library(${name} ${proto})
-  target_link_libraries(${name} PUBLIC protobuf::libprotobuf gRPC::grpc++ ${ARGN})
+# A library of .proto files' messages (no RPC stubs), linking `deps`.
+function(sph_proto_library name)
+  cmake_parse_arguments(P "" "" "PROTOS;DEPS" ${ARGN})
+  add_library(${name} ${P_PROTOS})
+  target_link_libraries(${name} PUBLIC protobuf::libprotobuf ${P_DEPS})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
   protobuf_generate(TARGET ${name} LANGUAGE cpp IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
                     PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()
+
+sph_proto_library(sph_proto PROTOS sph/v1/case.proto)
+add_library(sph::proto ALIAS sph_proto)
+
+# A library of one .proto with its gRPC stubs.
+function(sph_grpc_proto_library name proto)
+  sph_proto_library(${name} PROTOS ${proto} DEPS gRPC::grpc++ ${ARGN})
   protobuf_generate(TARGET ${name} LANGUAGE grpc GENERATE_EXTENSIONS .grpc.pb.h .grpc.pb.cc
                     PLUGIN "protoc-gen-grpc=$<TARGET_FILE:gRPC::grpc_cpp_plugin>"
                     IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR} PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
@@ -27,17 +30,9 @@ if(SPH_BUILD_SERVER)
   sph_grpc_proto_library(sph_health_proto grpc/health/v1/health.proto)
   add_library(sph::health_proto ALIAS sph_health_proto)
   # What sphd's cluster backend and its worker on a node hand each other (no RPC of its own).
-  add_library(sph_worker_proto sph/v1/worker.proto)
+  sph_proto_library(sph_worker_proto PROTOS sph/v1/worker.proto DEPS sph::service_proto)
   add_library(sph::worker_proto ALIAS sph_worker_proto)
-  target_link_libraries(sph_worker_proto PUBLIC sph::service_proto)
-  target_include_directories(sph_worker_proto PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
-  protobuf_generate(TARGET sph_worker_proto LANGUAGE cpp IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
-                    PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
   # google.rpc.Status and the error details sphd attaches to a refused call.
-  add_library(sph_rpc_proto google/rpc/status.proto google/rpc/error_details.proto)
+  sph_proto_library(sph_rpc_proto PROTOS google/rpc/status.proto google/rpc/error_details.proto)
   add_library(sph::rpc_proto ALIAS sph_rpc_proto)
-  target_link_libraries(sph_rpc_proto PUBLIC protobuf::libprotobuf)
-  target_include_directories(sph_rpc_proto PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
-  protobuf_generate(TARGET sph_rpc_proto LANGUAGE cpp IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
-                    PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
 endif()

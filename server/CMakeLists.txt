@@ -9,6 +9,7 @@ add_library(sph_server
   src/job_events.cpp
   src/case_admission.cpp
   src/job_runner.cpp
+  src/job_backend.cpp
   src/scheduler.cpp
   src/job_service.cpp
   src/simulation_service.cpp

@@ -14,16 +14,11 @@ JobEventLog::JobEventLog(std::filesystem::path file) : file_(std::move(file)) {
   std::int64_t good_bytes = 0;
   {
     std::ifstream in(file_, std::ios::binary);
-    std::string buf;
-    while (in) {
-      unsigned char len[4];
-      if (!in.read(reinterpret_cast<char*>(len), 4)) break;
-      const std::uint32_t n = len[0] | (len[1] << 8) | (len[2] << 16) | (std::uint32_t(len[3]) << 24);
-      buf.resize(n);
-      if (!in.read(buf.data(), n)) break;
+    for (;;) {
       v1::JobEvent e;
-      if (!e.ParseFromString(buf)) break;
-      good_bytes += 4 + n;
+      const std::size_t bytes = read_event_record(in, e);
+      if (bytes == 0) break;
+      good_bytes += std::int64_t(bytes);
       next_sequence_ = std::max(next_sequence_, e.sequence() + 1);
       if (e.has_frame()) frames_ = std::max(frames_, e.frame().frame() + 1);
       if (e.has_finished()) finished_ = true;
@@ -36,13 +31,26 @@ JobEventLog::JobEventLog(std::filesystem::path file) : file_(std::move(file)) {
   out_.open(file_, std::ios::binary | std::ios::app);
 }
 
-void JobEventLog::persist(const v1::JobEvent& e) {
+std::string event_record(const v1::JobEvent& e) {
   const std::string bytes = e.SerializeAsString();
   const std::uint32_t n = std::uint32_t(bytes.size());
-  const unsigned char len[4] = {static_cast<unsigned char>(n), static_cast<unsigned char>(n >> 8),
-                                static_cast<unsigned char>(n >> 16), static_cast<unsigned char>(n >> 24)};
-  out_.write(reinterpret_cast<const char*>(len), 4);
-  out_.write(bytes.data(), std::streamsize(bytes.size()));
+  std::string record = {char(n & 0xff), char((n >> 8) & 0xff), char((n >> 16) & 0xff), char((n >> 24) & 0xff)};
+  return record + bytes;
+}
+
+std::size_t read_event_record(std::istream& in, v1::JobEvent& e) {
+  unsigned char len[4];
+  if (!in.read(reinterpret_cast<char*>(len), 4)) return 0;
+  const std::uint32_t n = len[0] | (len[1] << 8) | (len[2] << 16) | (std::uint32_t(len[3]) << 24);
+  std::string buf(n, '\0');
+  if (!in.read(buf.data(), n) || !e.ParseFromString(buf)) return 0;
+  return 4 + std::size_t(n);
+}
+
+void JobEventLog::persist(const v1::JobEvent& e) {
+  // One write per record, so that a reader never finds a length without its bytes for long.
+  const std::string record = event_record(e);
+  out_.write(record.data(), std::streamsize(record.size()));
   out_.flush();
 }
 

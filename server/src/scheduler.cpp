@@ -175,18 +175,9 @@ Scheduler::CancelResult Scheduler::cancel(const std::string& id) {
     it->second.control->stop = true;
     return CancelResult::kStopping;
   }
-  auto j = store_.get(id);
-  if (!j) return CancelResult::kNotFound;
-  if (j->job.state() != v1::JOB_STATE_QUEUED) return CancelResult::kAlreadyEnded;
-  v1::Job record = j->job;
-  record.set_state(v1::JOB_STATE_CANCELLED);
-  *record.mutable_end_time() = timestamp_now();
-  record.mutable_result()->set_status("cancelled");
-  store_.update(record);
-  lock.unlock();
-  hub_.open(id)->append_finished_once(record);
-  log_->info("job {} cancelled while queued", id);
-  return CancelResult::kCancelled;
+  const CancelResult r = cancel_queued(store_, hub_, id, lock);
+  if (r == CancelResult::kCancelled) log_->info("job {} cancelled while queued", id);
+  return r;
 }
 
 std::optional<double> Scheduler::live_progress(const std::string& id) {

@@ -113,17 +113,8 @@ std::optional<Frame> read_frame_file(const std::filesystem::path& path) {
 std::uint64_t whole_event_bytes(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::uint64_t good = 0;
-  std::string buf;
-  while (in) {
-    unsigned char len[4];
-    if (!in.read(reinterpret_cast<char*>(len), 4)) break;
-    const std::uint32_t n = len[0] | (len[1] << 8) | (len[2] << 16) | (std::uint32_t(len[3]) << 24);
-    buf.resize(n);
-    if (!in.read(buf.data(), n)) break;
-    v1::JobEvent e;
-    if (!e.ParseFromString(buf)) break;
-    good += 4 + n;
-  }
+  v1::JobEvent e;
+  while (const std::size_t bytes = read_event_record(in, e)) good += bytes;
   return good;
 }
 
@@ -141,13 +132,7 @@ WorkerEventWriter::WorkerEventWriter(const std::filesystem::path& job_dir) : dir
 std::int64_t WorkerEventWriter::append(v1::JobEvent event) {
   const std::int64_t seq = next_++;
   event.set_sequence(seq);
-  const std::string bytes = event.SerializeAsString();
-  const std::uint32_t n = std::uint32_t(bytes.size());
-  const unsigned char len[4] = {static_cast<unsigned char>(n), static_cast<unsigned char>(n >> 8),
-                                static_cast<unsigned char>(n >> 16), static_cast<unsigned char>(n >> 24)};
-  // One write per record, so a follower never reads a length without its bytes for long.
-  std::string record(reinterpret_cast<const char*>(len), 4);
-  record += bytes;
+  const std::string record = event_record(event);
   out_.write(record.data(), std::streamsize(record.size()));
   out_.flush();
   return seq;
@@ -163,16 +148,11 @@ std::vector<v1::JobEvent> WorkerEventReader::read_new() {
   std::ifstream in(dir_ / kWorkerEventsFile, std::ios::binary);
   if (!in) return out;
   in.seekg(std::streamoff(offset_));
-  std::string buf;
-  while (in) {
-    unsigned char len[4];
-    if (!in.read(reinterpret_cast<char*>(len), 4)) break;
-    const std::uint32_t n = len[0] | (len[1] << 8) | (len[2] << 16) | (std::uint32_t(len[3]) << 24);
-    buf.resize(n);
-    if (!in.read(buf.data(), n)) break;  // still being written: taken next time
+  for (;;) {
     v1::JobEvent e;
-    if (!e.ParseFromString(buf)) break;
-    offset_ += 4 + n;
+    const std::size_t bytes = read_event_record(in, e);  // 0 also for one still being written: taken next time
+    if (bytes == 0) break;
+    offset_ += bytes;
     out.push_back(std::move(e));
   }
   return out;

@@ -2,6 +2,7 @@
 // Where accepted jobs go to run. The local backend (scheduler.hpp) runs them on this machine's
 // GPUs and cores; the Slurm backend (slurm_backend.hpp) hands each to a cluster's scheduler and
 // follows it there. Both take the jobs the store holds as QUEUED and record every end in it.
+#include <mutex>
 #include <optional>
 #include <string>
 
@@ -23,5 +24,14 @@ class JobBackend {
   // go on, and the next start follows them again.
   virtual void shutdown() = 0;
 };
+
+class JobStore;
+class JobEventHub;
+
+// Ends a job the store holds as QUEUED and no runner has taken: CANCELLED, recorded, then its
+// final event (after `lock`, which keeps the backend from taking it meanwhile, is released).
+// kNotFound or kAlreadyEnded (lock kept) when it is not such a job.
+JobBackend::CancelResult cancel_queued(JobStore& store, JobEventHub& hub, const std::string& id,
+                                       std::unique_lock<std::mutex>& lock);
 
 }  // namespace sph::server

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <istream>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -28,6 +29,13 @@ struct HeldFrame {
   std::int64_t index = 0;  // 0, 1, ... in output order
   Frame frame;
 };
+
+// A record of events.pb (and of a cluster worker's worker_events.pb): a 4-byte little-endian
+// length, then a serialized JobEvent.
+std::string event_record(const v1::JobEvent& e);
+// The next whole record of `in` into `e`: its size in bytes, or 0 at the end or at a record cut
+// short or unreadable (a kill mid-write).
+std::size_t read_event_record(std::istream& in, v1::JobEvent& e);
 
 // Where a run's events go: the daemon's event log of the job, or, for a job on a cluster node,
 // the files the daemon follows (worker_files.hpp).
