@@ -72,9 +72,10 @@ static int run_bench(int argc, char** argv) {
   const sph::RunSummary s = sph::run_case(cfg, opt, &last);
   std::printf("%-22s %10s %9s %9s %9s %12s %s\n", "case", "particles", "steps", "t_end_s", "wall_s",
               "p_steps_s", "device / status / regime");
-  std::printf("%-22s %10zu %9ld %9.4g %9.4g %12.4g %s / %s / %s\n", cfg.name.c_str(), s.particles, s.steps, s.t_end,
-              s.wall_s, s.wall_s > 0 ? double(s.particles) * double(s.steps) / s.wall_s : 0.0, s.device.c_str(),
-              s.status.c_str(), s.regime.empty() ? "-" : s.regime.c_str());
+  std::printf(
+      "%-22s %10zu %9ld %9.4g %9.4g %12.4g %s / %s / %s\n", cfg.name.c_str(), s.particles, s.steps,
+      s.t_end, s.wall_s, s.wall_s > 0 ? double(s.particles) * double(s.steps) / s.wall_s : 0.0,
+      s.device.c_str(), sph::run_status_name(s.status), s.regime.empty() ? "-" : s.regime.c_str());
   std::printf("  neighbours: %s\n", s.neighbour_search.c_str());
   // With open boundaries the fluid between the planes is fed and drained, not conserved: its
   // change is what the inlet let in less what the outlet let out, and the line says so.
@@ -116,8 +117,9 @@ static int run_bench(int argc, char** argv) {
     });
     for (std::size_t k = 0; k < top; ++k) show("largest density error", order[k]);
   }
-  if (s.status == "cancelled") std::printf("  cancelled at the --wall-limit of %.0f s\n", wall_limit_s);
-  return s.status == "completed" ? 0 : 1;
+  if (s.status == sph::RunStatus::kCancelled)
+    std::printf("  cancelled at the --wall-limit of %.0f s\n", wall_limit_s);
+  return s.status == sph::RunStatus::kCompleted ? 0 : 1;
 }
 
 int main(int argc, char** argv) { return sph::bench::guarded_main(run_bench, argc, argv); }

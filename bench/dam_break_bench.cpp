@@ -53,9 +53,11 @@ static int run_bench(int argc, char** argv) {
     opt.device = device;
     opt.progress_interval_s = 1e9;  // no diagnostics during the timed run
     const sph::RunSummary s = sph::run_case(c, opt);
-    std::printf("%-22s %10.5g %10zu %8ld %10.4g %10.4g %14.4g %s on %s (%.1f steps/s, threads %d)\n", name, c.dp,
-                s.particles, s.steps, s.t_end, s.wall_s, s.particle_steps_per_s, s.status.c_str(), s.device.c_str(),
-                s.steps / s.wall_s, omp_get_max_threads());
+    std::printf(
+        "%-22s %10.5g %10zu %8ld %10.4g %10.4g %14.4g %s on %s (%.1f steps/s, threads %d)\n", name,
+        c.dp, s.particles, s.steps, s.t_end, s.wall_s, s.particle_steps_per_s,
+        sph::run_status_name(s.status), s.device.c_str(), s.steps / s.wall_s,
+        omp_get_max_threads());
     std::printf("  neighbours: %s\n", s.neighbour_search.c_str());
     if (s.failure)
       std::printf("  stopped by %s at t = %.4g s: %s (particle %lld)\n", s.failure->limit.c_str(),

@@ -101,8 +101,9 @@ static int run_bench(int argc, char** argv) {
     opt.device = device;
     opt.progress_interval_s = 1e9;
     const sph::RunSummary s = sph::run_case(c, opt);
-    std::printf("%-26s %10.5g %10zu %8ld %10.4g %10.4g %14.4g %s on %s (%.1f steps/s, limit %s)\n", c.name.c_str(), c.dp,
-                s.particles, s.steps, s.t_end, s.wall_s, s.particle_steps_per_s, s.status.c_str(), s.device.c_str(),
+    std::printf("%-26s %10.5g %10zu %8ld %10.4g %10.4g %14.4g %s on %s (%.1f steps/s, limit %s)\n",
+                c.name.c_str(), c.dp, s.particles, s.steps, s.t_end, s.wall_s,
+                s.particle_steps_per_s, sph::run_status_name(s.status), s.device.c_str(),
                 s.steps / s.wall_s, s.governing_dt_limit.c_str());
     std::printf("  neighbours: %s\n", s.neighbour_search.c_str());
     if (s.failure) std::printf("  stopped by %s: %s\n", s.failure->limit.c_str(), s.failure->message.c_str());

@@ -109,20 +109,25 @@ int run_study_command(const std::string& case_path, const std::vector<std::strin
     j["csv"] = r.csv_path;
     j["svg"] = r.svg_path;
     for (const auto& p : r.points)
-      j["points"].push_back({{"value", p.value}, {"status", p.summary.status}, {"particles", p.summary.particles},
-                             {"steps", p.summary.steps}, {"wall_s", p.summary.wall_s}, {"error", p.error}});
+      j["points"].push_back({{"value", p.value},
+                             {"status", sph::run_status_name(p.summary.status)},
+                             {"particles", p.summary.particles},
+                             {"steps", p.summary.steps},
+                             {"wall_s", p.summary.wall_s},
+                             {"error", p.error}});
     std::cout << j.dump(2) << "\n";
   } else {
     std::printf("%-14s %-10s %10s %8s %10s %12s\n", opt.parameter.c_str(), "status", "particles", "steps", "wall_s",
                 opt.error.c_str());
     for (const auto& p : r.points)
-      std::printf("%-14s %-10s %10zu %8ld %10.2f %12.5g\n", p.value.c_str(), p.summary.status.c_str(),
-                  p.summary.particles, p.summary.steps, p.summary.wall_s, p.error);
+      std::printf("%-14s %-10s %10zu %8ld %10.2f %12.5g\n", p.value.c_str(),
+                  sph::run_status_name(p.summary.status), p.summary.particles, p.summary.steps,
+                  p.summary.wall_s, p.error);
     std::printf("observed order: %.3f   d log error / d log wall time: %.3f\n", r.order, r.error_per_wall_slope);
     std::printf("table: %s\nplot: %s\n", r.csv_path.c_str(), r.svg_path.c_str());
   }
   bool all = true;
-  for (const auto& p : r.points) all = all && p.summary.status == "completed";
+  for (const auto& p : r.points) all = all && p.summary.status == sph::RunStatus::kCompleted;
   return all ? 0 : 1;
 }
 
@@ -383,7 +388,7 @@ int main(int argc, char** argv) {
     if (json) {
       std::cout << sph::summary_json(s) << "\n";
     } else {
-      std::printf("status: %s\n", s.status.c_str());
+      std::printf("status: %s\n", sph::run_status_name(s.status));
       if (s.resumed_from) std::printf("resumed from: t = %.6g s\n", *s.resumed_from);
       if (s.failure) std::printf("stopped by: %s (%s)\n", s.failure->limit.c_str(), s.failure->message.c_str());
       std::printf("device: %s\n", s.device.c_str());
@@ -397,7 +402,7 @@ int main(int argc, char** argv) {
       std::printf("summary: %s/summary.json\n", abs_out.c_str());
       std::printf("ParaView: open %s/frames.xdmf\n", abs_out.c_str());
     }
-    return s.status == "completed" ? 0 : 1;
+    return s.status == sph::RunStatus::kCompleted ? 0 : 1;
   } catch (const sph::spec::CaseError& e) {
     print_case_errors(e, case_path, json);
     return 2;

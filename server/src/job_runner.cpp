@@ -61,7 +61,7 @@ class EventObserver : public RunObserver {
 
 v1::JobResult to_result(const RunSummary& s) {
   v1::JobResult r;
-  r.set_status(s.status);
+  r.set_status(run_status_name(s.status));
   r.set_device(s.device);
   r.set_particles(std::int64_t(s.particles));
   r.set_steps(s.steps);
@@ -148,18 +148,20 @@ JobOutcome run_job(const StoredJob& job, const JobPlacement& where, const Runner
     obs.info(where_text.str());
     const RunSummary s = run_case(cfg, opt, &obs);
     out.result = to_result(s);
-    if (s.status == "completed") {
+    if (s.status == sph::RunStatus::kCompleted) {
       out.end = JobEnd::kCompleted;
       obs.info("completed: " + std::to_string(s.steps) + " steps, t = " + std::to_string(s.t_end) + " s, wall " +
                std::to_string(s.wall_s) + " s");
-    } else if (s.status == "cancelled") {
+    } else if (s.status == sph::RunStatus::kCancelled) {
       out.end = control.shutdown.load() ? JobEnd::kInterrupted : JobEnd::kCancelled;
       obs.info(out.end == JobEnd::kInterrupted ? "interrupted by the daemon's shutdown at t = " + std::to_string(s.t_end) +
                                                      " s; it goes on from its checkpoint when the daemon restarts"
                                                : "cancelled at t = " + std::to_string(s.t_end) + " s");
     } else {
       out.end = JobEnd::kFailed;
-      obs.warn("stopped by the stability guard: " + (s.failure ? s.failure->limit + ": " + s.failure->message : s.status));
+      obs.warn("stopped by the stability guard: " +
+               (s.failure ? s.failure->limit + ": " + s.failure->message
+                          : std::string(sph::run_status_name(s.status))));
     }
   } catch (const std::exception& e) {
     // The case passed admission, so this is the machine's side: memory, the GPU, the disk.

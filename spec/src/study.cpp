@@ -72,7 +72,7 @@ StudyResult run_study(const v1::CaseSpec& base, const StudyOptions& opt, RunObse
       throw CaseError({{"--error", opt.error, "the reference gives no such error; it gives: " + names}});
     }
     r.points[k].error = it->second;
-    if (r.points[k].summary.status == "completed" && it->second > 0) {
+    if (r.points[k].summary.status == sph::RunStatus::kCompleted && it->second > 0) {
       lp.push_back(std::log(r.points[k].parameter));
       le.push_back(std::log(it->second));
       lw.push_back(std::log(std::max(r.points[k].summary.wall_s, 1e-6)));
@@ -93,8 +93,9 @@ void write_study_csv(const StudyResult& r, const StudyOptions& opt, const std::s
   f << opt.parameter << ",status,particles,steps,wall_s,particle_steps_per_s," << opt.error << "\n";
   for (const auto& p : r.points) {
     char line[512];
-    std::snprintf(line, sizeof line, "%s,%s,%zu,%ld,%.6g,%.6g,%.6g\n", p.value.c_str(), p.summary.status.c_str(),
-                  p.summary.particles, p.summary.steps, p.summary.wall_s, p.summary.particle_steps_per_s, p.error);
+    std::snprintf(line, sizeof line, "%s,%s,%zu,%ld,%.6g,%.6g,%.6g\n", p.value.c_str(),
+                  sph::run_status_name(p.summary.status), p.summary.particles, p.summary.steps,
+                  p.summary.wall_s, p.summary.particle_steps_per_s, p.error);
     f << line;
   }
   // Rows only, so pandas and spreadsheets read it without options; the fitted slopes go to

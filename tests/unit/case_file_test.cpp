@@ -471,7 +471,7 @@ TEST(CaseFileRun, SampleTimesAndFrameTimesDoNotLoseEachOther) {
   o.out_dir = out.string();
   o.threads = 1;
   const sph::RunSummary s = sph::run_case(sph::spec::to_config(c), o);
-  ASSERT_EQ(s.status, "completed");
+  ASSERT_EQ(s.status, sph::RunStatus::kCompleted);
   EXPECT_EQ(s.frames, 6) << "frames at 0, 0.1, ..., 0.5";
   EXPECT_FALSE(s.errors.empty());
   std::filesystem::remove_all(out);

@@ -45,7 +45,7 @@ TEST(Engine, PeriodicBoxConservesMomentum) {
         c.fluid[0].velocity = {0.3, -0.2, 0.1};
         sph::RunOptions o;
         const sph::RunSummary s = sph::run_case(c, o);
-        ASSERT_EQ(s.status, "completed");
+        ASSERT_EQ(s.status, sph::RunStatus::kCompleted);
         const double p0 = s.initial_mass * 0.3;
         // Uniform flow in a periodic box stays uniform; the momentum must stay put to round-off.
         EXPECT_NEAR(s.momentum[0], p0, 1e-5 * std::abs(p0)) << dims << "D";
@@ -66,7 +66,7 @@ TEST(Engine, PeriodicBoxConservesMomentumUnderRandomForces) {
   c.max_density_error = 0.2;
   c.end_time = 0.02;
   const sph::RunSummary s = sph::run_case(c, {});
-  ASSERT_EQ(s.status, "completed");
+  ASSERT_EQ(s.status, sph::RunStatus::kCompleted);
   const double scale = s.initial_mass * 0.2;
   EXPECT_NEAR(s.momentum[0], 0.0, 1e-5 * scale);
   EXPECT_NEAR(s.momentum[1], 0.0, 1e-5 * scale);
@@ -98,7 +98,7 @@ TEST(Engine, GuardStopsLowSoundSpeed) {
   sph::RunOptions o;
   o.out_dir = dir.string();
   const sph::RunSummary s = sph::run_case(c, o);
-  EXPECT_EQ(s.status, "failed");
+  EXPECT_EQ(s.status, sph::RunStatus::kFailed);
   ASSERT_TRUE(s.failure.has_value());
   EXPECT_EQ(s.failure->limit, "density_error");
   EXPECT_GE(s.failure->particle, 0);
@@ -132,7 +132,7 @@ TEST(Engine, GuardRefusesInitialStateBeyondLimit) {
   c.containers.push_back(t);
   c.end_time = 1.0;
   const sph::RunSummary s = sph::run_case(c, {});
-  EXPECT_EQ(s.status, "failed");
+  EXPECT_EQ(s.status, sph::RunStatus::kFailed);
   ASSERT_TRUE(s.failure.has_value());
   EXPECT_EQ(s.failure->limit, "density_error");
   EXPECT_EQ(s.steps, 0);
@@ -155,7 +155,7 @@ TEST(Engine, GuardStopsParticlesLeavingTheDomain) {
   c.end_time = 1.0;
   c.output_interval = 0;
   const sph::RunSummary s = sph::run_case(c, {});
-  EXPECT_EQ(s.status, "failed");
+  EXPECT_EQ(s.status, sph::RunStatus::kFailed);
   ASSERT_TRUE(s.failure.has_value());
   EXPECT_EQ(s.failure->limit, "left_domain");
   EXPECT_NEAR(s.t_end, 0.2 / 5, 0.02);
@@ -239,17 +239,17 @@ TEST(Engine, CheckpointResumeMatchesUninterruptedRun) {
     sph::RunOptions straight;
     straight.out_dir = (base / "straight").string();
     const sph::RunSummary a = sph::run_case(c, straight);
-    ASSERT_EQ(a.status, "completed");
+    ASSERT_EQ(a.status, sph::RunStatus::kCompleted);
 
     sph::SimulationConfig first = c;
     first.end_time = 0.03;
     sph::RunOptions o;
     o.out_dir = (base / "resumed").string();
     o.checkpoint_interval_s = 1e9;  // only the closing checkpoint
-    ASSERT_EQ(sph::run_case(first, o).status, "completed");
+    ASSERT_EQ(sph::run_case(first, o).status, sph::RunStatus::kCompleted);
     o.resume = true;
     const sph::RunSummary b = sph::run_case(c, o);
-    ASSERT_EQ(b.status, "completed");
+    ASSERT_EQ(b.status, sph::RunStatus::kCompleted);
     ASSERT_TRUE(b.resumed_from.has_value());
     EXPECT_NEAR(*b.resumed_from, 0.03, 1e-12);
     EXPECT_EQ(b.steps, a.steps);
@@ -272,7 +272,7 @@ TEST(Engine, FramesRoundTripAndXdmf) {
   sph::RunOptions o;
   o.out_dir = dir.string();
   const sph::RunSummary s = sph::run_case(c, o);
-  ASSERT_EQ(s.status, "completed");
+  ASSERT_EQ(s.status, sph::RunStatus::kCompleted);
   EXPECT_EQ(s.frames, 3);
   const sph::Frame f = sph::read_frame(s.frames_h5, 2);
   EXPECT_NEAR(f.time, 0.004, 1e-12);

@@ -211,7 +211,7 @@ TEST(OpenBoundary, RecyclingKeepsTheBudget) {
     c.end_time = 0.2;  // the inlet feeds 0.02 m: ten buffer lengths, the whole duct once
     const CpuRun run = run_on_cpu(c);
     const sph::RunSummary& s = run.summary;
-    ASSERT_EQ(s.status, "completed") << (s.failure ? s.failure->message : "");
+    ASSERT_EQ(s.status, sph::RunStatus::kCompleted) << (s.failure ? s.failure->message : "");
     ASSERT_GE(run.frames.size(), 2u);
     const sph::Frame& last = run.frames.back();
     std::map<int, std::size_t> types;
@@ -256,7 +256,7 @@ TEST(OpenBoundary, OutletAloneDrainsTheDuct) {
   EXPECT_EQ(start[int(Zone::kOutlet)], 40u);
   const CpuRun run = run_on_cpu(c);
   const sph::RunSummary& s = run.summary;
-  ASSERT_EQ(s.status, "completed") << (s.failure ? s.failure->message : "");
+  ASSERT_EQ(s.status, sph::RunStatus::kCompleted) << (s.failure ? s.failure->message : "");
   ASSERT_FALSE(run.frames.empty());
   const sph::Frame& last = run.frames.back();
   std::map<int, std::size_t> types;

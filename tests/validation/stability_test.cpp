@@ -41,9 +41,13 @@ void check(const Extreme& e) {
   const double mass_change = s.initial_mass > 0 ? std::abs(s.final_mass - s.initial_mass) / s.initial_mass : 0;
   double p = 0;
   for (double m : s.momentum) p += m * m;
-  std::printf("[stability] | %s | %s | %ld | %.3g | %.3g | %.2e | %s |\n", e.name, s.governing_dt_limit.c_str(), s.steps,
-              s.t_end, s.max_density_error, mass_change,
-              s.status == "completed" ? "completed" : ("stopped: " + (s.failure ? s.failure->limit : s.status)).c_str());
+  std::printf("[stability] | %s | %s | %ld | %.3g | %.3g | %.2e | %s |\n", e.name,
+              s.governing_dt_limit.c_str(), s.steps, s.t_end, s.max_density_error, mass_change,
+              s.status == sph::RunStatus::kCompleted
+                  ? "completed"
+                  : ("stopped: " +
+                     (s.failure ? s.failure->limit : std::string(sph::run_status_name(s.status))))
+                        .c_str());
   // Never NaN: the summary and the last frame written.
   EXPECT_TRUE(std::isfinite(s.max_density_error));
   EXPECT_TRUE(std::isfinite(s.kinetic_energy));
@@ -54,11 +58,13 @@ void check(const Extreme& e) {
   all_finite(f.vel, "velocity");
   all_finite(f.rho, "density");
   all_finite(f.pressure, "pressure");
-  if (s.status == "completed") {
+  if (s.status == sph::RunStatus::kCompleted) {
     EXPECT_LE(s.max_density_error, cfg.max_density_error);
     EXPECT_LT(mass_change, 1e-12);  // particles carry fixed masses: none is lost
   } else {
-    EXPECT_FALSE(e.must_complete) << e.name << " stopped: " << (s.failure ? s.failure->message : s.status);
+    EXPECT_FALSE(e.must_complete) << e.name << " stopped: "
+                                  << (s.failure ? s.failure->message
+                                                : std::string(sph::run_status_name(s.status)));
     ASSERT_TRUE(s.failure.has_value());
     const std::set<std::string> named{"density_error", "left_domain", "dt_floor", "non_finite"};
     EXPECT_TRUE(named.count(s.failure->limit)) << s.failure->limit;

@@ -49,8 +49,11 @@ sph::RunSummary run_case_file(const std::string& file, const Overrides& sets) {
   opt.device = test_device();
   opt.out_dir = (std::filesystem::temp_directory_path() / ("sph_validation_" + cfg.name)).string();
   const sph::RunSummary s = sph::run_case(cfg, opt);
-  std::printf("[validation] %s on %s: dp %g, %zu particles (%zu fluid), %ld steps, wall %.2f s, status %s\n",
-              file.c_str(), s.device.c_str(), cfg.dp, s.particles, s.fluid_particles, s.steps, s.wall_s, s.status.c_str());
+  std::printf(
+      "[validation] %s on %s: dp %g, %zu particles (%zu fluid), %ld steps, wall %.2f s, status "
+      "%s\n",
+      file.c_str(), s.device.c_str(), cfg.dp, s.particles, s.fluid_particles, s.steps, s.wall_s,
+      sph::run_status_name(s.status));
   for (const auto& [k, v] : s.errors) std::printf("[validation]   %s = %.6g\n", k.c_str(), v);
   return s;
 }
@@ -66,7 +69,7 @@ double err(const sph::RunSummary& s, const std::string& key) {
 TEST(Validation, Hydrostatic2D) {
   SKIP_IF_NO_DEVICE();
   const auto s = run_case_file("hydrostatic_2d.yaml", SPH_FINE ? Overrides{} : Overrides{{"particle_spacing", "0.02"}});
-  ASSERT_EQ(s.status, "completed");
+  ASSERT_EQ(s.status, sph::RunStatus::kCompleted);
   EXPECT_LT(err(s, "pressure_rel_l2"), SPH_FINE ? 0.02 : 0.03);
   EXPECT_LT(err(s, "pressure_max_abs_over_rho_g_H"), SPH_FINE ? 0.03 : 0.045);
 }
@@ -76,7 +79,7 @@ TEST(Validation, Hydrostatic2D) {
 TEST(Validation, Hydrostatic3D) {
   SKIP_IF_NO_DEVICE();
   const auto s = run_case_file("hydrostatic_3d.yaml", SPH_FINE ? Overrides{} : Overrides{{"particle_spacing", "0.02"}});
-  ASSERT_EQ(s.status, "completed");
+  ASSERT_EQ(s.status, sph::RunStatus::kCompleted);
   EXPECT_LT(err(s, "pressure_rel_l2"), 0.033);
   EXPECT_LT(err(s, "pressure_max_abs_over_rho_g_H"), 0.036);
 }
@@ -88,7 +91,7 @@ TEST(Validation, Hydrostatic3D) {
 TEST(Validation, Poiseuille2D) {
   SKIP_IF_NO_DEVICE();
   const auto s = run_case_file("poiseuille_2d.yaml", SPH_FINE ? Overrides{{"particle_spacing", "2.5e-5"}} : Overrides{});
-  ASSERT_EQ(s.status, "completed");
+  ASSERT_EQ(s.status, sph::RunStatus::kCompleted);
   EXPECT_LT(err(s, "velocity_rel_l2_max"), 0.035);
   EXPECT_LT(err(s, "velocity_rel_l2_t0.0225"), 0.03);
 }
@@ -98,7 +101,7 @@ TEST(Validation, Poiseuille2D) {
 TEST(Validation, Couette2D) {
   SKIP_IF_NO_DEVICE();
   const auto s = run_case_file("couette_2d.yaml", SPH_FINE ? Overrides{} : Overrides{{"particle_spacing", "1e-4"}});
-  ASSERT_EQ(s.status, "completed");
+  ASSERT_EQ(s.status, sph::RunStatus::kCompleted);
   EXPECT_LT(err(s, "velocity_rel_l2_max"), 0.036);
   EXPECT_LT(err(s, "velocity_rel_l2_t1"), 0.002);
 }
@@ -111,7 +114,7 @@ TEST(Validation, DamBreak2D) {
   SKIP_IF_NO_DEVICE();
   const auto s = run_case_file("dam_break_2d.yaml", SPH_FINE ? Overrides{{"time.end_time", "0.67"}}
                                                              : Overrides{{"particle_spacing", "0.02"}, {"time.end_time", "0.67"}});
-  ASSERT_EQ(s.status, "completed");
+  ASSERT_EQ(s.status, sph::RunStatus::kCompleted);
   EXPECT_EQ(err(s, "front_points"), 12);
   EXPECT_LT(err(s, "front_mean_abs_error_m"), 0.3);
   EXPECT_LT(err(s, "front_max_abs_error_m"), 0.4);
@@ -128,7 +131,7 @@ TEST(Validation, DamBreak2D) {
 TEST(Validation, CouetteTwoPhase2D) {
   SKIP_IF_NO_DEVICE();
   const auto s = run_case_file("couette_two_phase_2d.yaml", SPH_FINE ? Overrides{{"particle_spacing", "2.5e-5"}} : Overrides{});
-  ASSERT_EQ(s.status, "completed");
+  ASSERT_EQ(s.status, sph::RunStatus::kCompleted);
   EXPECT_LT(err(s, "velocity_rel_l2"), 0.0026);
   EXPECT_LT(err(s, "seed_percent_rmse"), 2e-4);
 }
@@ -141,7 +144,7 @@ TEST(Validation, PoiseuilleTwoPhase2D) {
   SKIP_IF_NO_DEVICE();
   const auto s = run_case_file("poiseuille_two_phase_2d.yaml",
                                SPH_FINE ? Overrides{} : Overrides{{"particle_spacing", "1e-4"}});
-  ASSERT_EQ(s.status, "completed");
+  ASSERT_EQ(s.status, sph::RunStatus::kCompleted);
   EXPECT_LT(err(s, "velocity_rel_l2"), SPH_FINE ? 0.044 : 0.12);
 }
 
@@ -151,7 +154,7 @@ TEST(Validation, PoiseuilleTwoPhase2D) {
 TEST(Validation, LayersOilWater2D) {
   SKIP_IF_NO_DEVICE();
   const auto s = run_case_file("layers_oil_water_2d.yaml", SPH_FINE ? Overrides{} : Overrides{{"particle_spacing", "0.02"}});
-  ASSERT_EQ(s.status, "completed");
+  ASSERT_EQ(s.status, sph::RunStatus::kCompleted);
   EXPECT_LT(err(s, "pressure_rel_l2"), 0.028);
   EXPECT_LT(err(s, "pressure_max_abs_over_rho_g_H"), 0.037);
   EXPECT_LT(err(s, "velocity_max_m_s"), 0.04);
@@ -163,7 +166,7 @@ TEST(Validation, LayersOilWater2D) {
 TEST(Validation, LayersAirWater2D) {
   SKIP_IF_NO_DEVICE();
   const auto s = run_case_file("layers_air_water_2d.yaml", SPH_FINE ? Overrides{} : Overrides{{"particle_spacing", "0.02"}});
-  ASSERT_EQ(s.status, "completed");
+  ASSERT_EQ(s.status, sph::RunStatus::kCompleted);
   EXPECT_LT(err(s, "pressure_rel_l2"), SPH_FINE ? 0.023 : 0.057);
   EXPECT_LT(err(s, "pressure_max_abs_over_rho_g_H"), SPH_FINE ? 0.028 : 0.046);
   EXPECT_LT(err(s, "velocity_max_m_s"), 0.06);
@@ -178,7 +181,7 @@ TEST(Validation, Droplet2D) {
     Overrides o{{"fluid_blocks[0].sphere.radius", radius}, {"fluid_blocks[1].sphere.radius", radius}};
     if (!SPH_FINE) o.push_back({"particle_spacing", "2.5e-4"});
     const auto s = run_case_file("droplet_2d.yaml", o);
-    ASSERT_EQ(s.status, "completed");
+    ASSERT_EQ(s.status, sph::RunStatus::kCompleted);
     EXPECT_LT(err(s, "laplace_rel_error"), 0.05) << "R = " << radius;
     EXPECT_LT(err(s, "velocity_max_m_s"), 2e-3) << "R = " << radius;
   }
@@ -190,7 +193,7 @@ TEST(Validation, Droplet2D) {
 TEST(Validation, RayleighTaylor2D) {
   SKIP_IF_NO_DEVICE();
   const auto s = run_case_file("rayleigh_taylor_2d.yaml", SPH_FINE ? Overrides{{"particle_spacing", "6.25e-4"}} : Overrides{});
-  ASSERT_EQ(s.status, "completed");
+  ASSERT_EQ(s.status, sph::RunStatus::kCompleted);
   EXPECT_LT(err(s, "growth_rate_rel_error"), 0.05);
 }
 
@@ -213,8 +216,8 @@ TEST(Validation, DuctInterfaceAgainstTheKelvinHelmholtzThreshold) {
     return run_case_file("duct_periodic_2d.yaml", o);
   };
   const auto stable = with("0.16", "0.085"), unstable = with("1.0", "0.085");
-  ASSERT_EQ(stable.status, "completed");
-  ASSERT_EQ(unstable.status, "completed");
+  ASSERT_EQ(stable.status, sph::RunStatus::kCompleted);
+  ASSERT_EQ(unstable.status, sph::RunStatus::kCompleted);
   ASSERT_TRUE(stable.regime_measures && unstable.regime_measures);
   const double dp = 5e-4;
   EXPECT_LT(stable.regime_measures->interface_std, 0.1 * dp);
@@ -233,7 +236,7 @@ TEST(Validation, DuctInterfaceAgainstTheKelvinHelmholtzThreshold) {
 TEST(Validation, ChannelInletCarriesTheLaminarProfile) {
   SKIP_IF_NO_DEVICE();
   const sph::RunSummary s = run_case_file("channel_inlet_2d.yaml", {});
-  ASSERT_EQ(s.status, "completed");
+  ASSERT_EQ(s.status, sph::RunStatus::kCompleted);
   EXPECT_LT(err(s, "u_rel_l2_t0.3"), 0.012);
   EXPECT_LT(err(s, "u_rel_l2_t0.6"), 0.013);
   EXPECT_NEAR(err(s, "mean_u_over_U_t0.3"), 1.0, 0.008);
@@ -253,7 +256,7 @@ TEST(Validation, StratifiedInletKeepsTheHoldup) {
                              {"fluid_blocks[1].box.max.x", "0.05"}, {"containers[0].inner.max.x", "0.055"},
                              {"domain.box.max.x", "0.056"}, {"open_boundaries.outlet_x", "0.05"},
                              {"time.end_time", "0.3"}});
-  ASSERT_EQ(s.status, "completed");
+  ASSERT_EQ(s.status, sph::RunStatus::kCompleted);
   ASSERT_TRUE(s.regime_measures);
   EXPECT_EQ(s.regime, "stratified_smooth") << s.regime_reason;
   EXPECT_NEAR(s.regime_measures->holdup_heavy, 0.5, 0.05);

@@ -119,6 +119,22 @@ ResolvedParams resolve_params(const SimulationConfig& cfg, const InitialParticle
   return r;
 }
 
+const char* run_status_name(RunStatus s) {
+  switch (s) {
+    case RunStatus::kCompleted:
+      return "completed";
+    case RunStatus::kFailed:
+      return "failed";
+    case RunStatus::kCancelled:
+      return "cancelled";
+  }
+  return "failed";
+}
+
+std::ostream& operator<<(std::ostream& os, RunStatus s) {
+  return os << run_status_name(s);
+}
+
 RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObserver* obs) {
   // nthreads-var is per calling thread in OpenMP, so this does not touch other runs' threads.
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
@@ -252,10 +268,10 @@ RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObser
   Progress p;
   p.particles = long(s.particles);
   p.end_time = cfg.end_time;
-  s.status = "completed";
+  s.status = RunStatus::kCompleted;
   if (d0.max_density_error > cfg.max_density_error) {
     // E.g. a hydrostatic start whose c0 is too low for the depth: P = ρ0 g H needs B ≫ ρ0 g H.
-    s.status = "failed";
+    s.status = RunStatus::kFailed;
     s.failure = GuardFailure{"density_error",
                              "initial state: |rho/rho0 - 1| = " + std::to_string(d0.max_density_error) +
                                  " exceeds the case's limit " + std::to_string(cfg.max_density_error) +
@@ -266,9 +282,9 @@ RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObser
     log(s.failure->message);
   }
   auto next_stop = stops.begin();
-  while (s.status == "completed" && solver->time() < cfg.end_time * (1 - 1e-12)) {
+  while (s.status == RunStatus::kCompleted && solver->time() < cfg.end_time * (1 - 1e-12)) {
     if (opt.cancel && opt.cancel->load()) {
-      s.status = "cancelled";
+      s.status = RunStatus::kCancelled;
       break;
     }
     if (cfg.max_steps > 0 && solver->steps() >= cfg.max_steps) break;
@@ -277,7 +293,7 @@ RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObser
     const double cap = target - solver->time();
     const StepResult r = solver->step(cap);
     if (r.failure) {
-      s.status = "failed";
+      s.status = RunStatus::kFailed;
       s.failure = r.failure;
       s.failure_time = solver->time();
       s.failure_step = solver->steps() + 1;
@@ -303,7 +319,7 @@ RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObser
     }
     const double w = wall();
     if (opt.max_wall_s > 0 && w > opt.max_wall_s && solver->time() < cfg.end_time * (1 - 1e-12)) {
-      s.status = "failed";
+      s.status = RunStatus::kFailed;
       s.failure = GuardFailure{"wall_time",
                                "ran " + std::to_string(w) + " s of wall time, over the limit of " +
                                    std::to_string(opt.max_wall_s) + " s, at t = " + std::to_string(solver->time()) + " s",
@@ -333,8 +349,10 @@ RunSummary run_case(const SimulationConfig& cfg, const RunOptions& opt, RunObser
 
   // The last good state is always the last frame (a failed step was never applied); an observer
   // without a writer gets it too when the run failed, so it can see where.
-  const bool short_of_end = s.status != "completed" || solver->time() < cfg.end_time * (1 - 1e-12);
-  if (writer ? (short_of_end || writer->frames() == 0) : (obs && s.status == "failed")) emit_frame(solver->frame());
+  const bool short_of_end =
+      s.status != RunStatus::kCompleted || solver->time() < cfg.end_time * (1 - 1e-12);
+  if (writer ? (short_of_end || writer->frames() == 0) : (obs && s.status == RunStatus::kFailed))
+    emit_frame(solver->frame());
   write_cp();
   const Diagnostics dg = solver->diagnostics();
   max_rho_err = std::max(max_rho_err, dg.max_density_error);

@@ -14,7 +14,7 @@ std::string summary_json(const RunSummary& s) {
   auto num = [](double v) -> json { return std::isfinite(v) ? json(v) : json(nullptr); };
   json j;
   j["name"] = s.name;
-  j["status"] = s.status;
+  j["status"] = run_status_name(s.status);
   j["device"] = s.device;
   j["dims"] = s.dims;
   j["particles"] = s.particles;

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <map>
 #include <optional>
+#include <ostream>
 #include <string>
 
 #include "sph/analysis/flow_regime.hpp"
@@ -26,9 +27,16 @@ struct Progress {
   long particles = 0;         // of the run (walls and open-boundary buffers included)
 };
 
+// How a run ended: it reached end_time, the stability guard (or the engine) stopped it, or it was
+// asked to stop (RunOptions::cancel, the wall-time limit).
+enum class RunStatus { kCompleted, kFailed, kCancelled };
+// "completed", "failed", "cancelled": the word summary.json and the API's JobResult.status use.
+const char* run_status_name(RunStatus s);
+std::ostream& operator<<(std::ostream& os, RunStatus s);
+
 struct RunSummary {
   std::string name;
-  std::string status;  // "completed", "failed", "cancelled"
+  RunStatus status = RunStatus::kCompleted;
   std::string device;
   std::string neighbour_search;  // Solver::neighbour_search() at the end of the run
   int dims = 0;
