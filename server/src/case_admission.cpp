@@ -18,6 +18,38 @@ std::string approx(double v) {
   return buf;
 }
 
+// Weak compressibility holds the density within about 1 % only while c0 ≥ 10 |u|max (Monaghan
+// 1994, J. Comput. Phys. 110, §2): a flow fed faster than c0 / 10 by an inlet band or a piston
+// is refused here, not found out hours into the run as a density-error stop.
+void check_sound_speed_against_feeds(const SimulationConfig& cfg, const std::vector<double>& c0) {
+  const auto phase_field = [&](std::size_t p) {
+    return cfg.phases.size() > 1 ? "phases[" + std::to_string(p) + "].sound_speed" : std::string("fluid.sound_speed");
+  };
+  if (cfg.open_boundary.enabled)
+    for (std::size_t k = 0; k < cfg.open_boundary.inlet.size(); ++k) {
+      const InletBand& b = cfg.open_boundary.inlet[k];
+      const std::size_t p = std::min(std::size_t(std::max(b.phase, 0)), c0.size() - 1);
+      if (c0[p] < 10 * b.velocity)
+        throw spec::CaseError({{"open_boundaries.inlet[" + std::to_string(k) + "].velocity", approx(b.velocity),
+                                "is over a tenth of its phase's sound speed c0 = " + approx(c0[p]) +
+                                    " m/s: weak compressibility needs c0 >= 10 x the fastest inlet, so give " +
+                                    phase_field(p) + " at least " + approx(10 * b.velocity) + " m/s"}});
+    }
+  // A piston pushes whichever phase is before it: held to the slowest sound speed.
+  const double c_min = *std::min_element(c0.begin(), c0.end());
+  for (std::size_t k = 0; k < cfg.walls.size(); ++k) {
+    const WallBlock& w = cfg.walls[k];
+    if (!w.moving) continue;
+    const Vec3d& v = w.motion.velocity;
+    const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (c_min < 10 * speed)
+      throw spec::CaseError({{"walls[" + std::to_string(k) + "].motion.velocity", approx(speed),
+                              "is over a tenth of the sound speed c0 = " + approx(c_min) +
+                                  " m/s: weak compressibility needs c0 >= 10 x the fastest piston, so raise the sound speed "
+                                  "to at least " + approx(10 * speed) + " m/s"}});
+  }
+}
+
 }  // namespace
 
 AdmittedCase admit_case(const v1::CaseSpec& spec, const AdmissionLimits& limits) {
@@ -38,6 +70,7 @@ AdmittedCase admit_case(const v1::CaseSpec& spec, const AdmissionLimits& limits)
                        " (shrink the domain or the boxes)");
   const std::vector<double> c0 = scene_sound_speeds(cfg);
   const double c_max = *std::max_element(c0.begin(), c0.end());
+  check_sound_speed_against_feeds(cfg, c0);
   const double largest_dt = cfg.dt_fixed > 0 ? cfg.dt_fixed : cfg.cfl * h / c_max;
   const double steps = cfg.end_time / largest_dt;
   if (!(steps <= limits.max_steps))

@@ -127,6 +127,36 @@ TEST(JobService, ClusterOptionsAreSlurmWordsAndTimes) {
   EXPECT_EQ(out.job().cluster().qos(), "high");
 }
 
+TEST(JobService, AFeedFasterThanATenthOfTheSoundSpeedIsRefusedAtAdmission) {
+  Daemon d("feed_speed");
+  const Caller alice = d.as("alice-token-0123456789");
+  struct Fast {
+    const char* file;
+    const char* path;
+    const char* value;
+    const char* field;
+  };
+  // duct_inlet_2d: c0 = 4 m/s, so an inlet of 0.5 m/s is over c0 / 10; y_junction_2d: c0 = 15 m/s
+  // and walls[2] is the oil piston.
+  const Fast fast[] = {{"duct_inlet_2d.yaml", "open_boundaries.inlet[0].velocity", "0.5", "open_boundaries.inlet[0].velocity"},
+                       {"y_junction_2d.yaml", "walls[2].motion.velocity.x", "2", "walls[2].motion.velocity"}};
+  for (const auto& f : fast) {
+    v1::SubmitCaseRequest req;
+    *req.mutable_spec() = spec::load_case_file(std::string(SPH_CASES_DIR) + "/" + f.file);
+    auto* o = req.add_overrides();
+    o->set_path(f.path);
+    o->set_value(f.value);
+    req.set_device(v1::DEVICE_CPU);
+    req.set_validate_only(true);
+    v1::SubmitCaseResponse out;
+    auto r = d.service.submit_case(alice, &req, &out);
+    ASSERT_TRUE(r) << f.file;
+    ASSERT_EQ(r->violations.size(), 1u) << r->message;
+    EXPECT_EQ(r->violations[0].first, f.field) << r->message;
+    EXPECT_NE(r->message.find("c0 >= 10 x"), std::string::npos) << r->message;
+  }
+}
+
 TEST(JobService, ABadCaseIsRefusedWithEveryField) {
   Daemon d("bad_case");
   auto req = small_demo();
