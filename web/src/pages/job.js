@@ -88,6 +88,8 @@ export async function jobPage(root, signal, id) {
       el('span', {}, `t = ${si(last.time ?? r.tEnd, 's', 4)} of ${si(last.endTime, 's', 4)}`),
       el('span', {}, running ? `ETA ${duration(last.etaS)}` : ended(job.state) ? `wall ${duration(r.wallS)}` : ''),
       el('span', {}, job.device || r.device || ''),
+      job.clusterJob ? el('span', { class: 'muted', 'data-testid': 'cluster-job' },
+        `Slurm job ${job.clusterJob}${job.requeues ? `, sent again ${job.requeues}×` : ''}`) : '',
       el('span', {}, (r.particles || last.particles) ? `${count(r.particles || last.particles)} particles` : ''),
       el('span', {}, (running ? last.particleStepsPerS : r.particleStepsPerS) ? si(running ? last.particleStepsPerS : r.particleStepsPerS, 'particle-steps/s') : ''),
       job.sweepId ? el('a', { href: `#/sweeps/${job.sweepId}` }, `sweep ${job.sweepId}`) : '');
