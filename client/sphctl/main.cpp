@@ -346,11 +346,8 @@ int main(int argc, char** argv) {
         if (*sweep->get_option("--priority")) req.set_priority(priority);
         if (*sweep->get_option("--device")) req.set_device(sph::cli::parse_device(device));
         if (!label.empty()) req.set_label(label);
-        // Flags over the sweep file's `cluster:`, field by field.
-        if (!partition.empty()) req.mutable_cluster()->set_partition(partition);
-        if (!account.empty()) req.mutable_cluster()->set_account(account);
-        if (!qos.empty()) req.mutable_cluster()->set_qos(qos);
-        if (!time_limit.empty()) req.mutable_cluster()->set_time_limit(time_limit);
+        // Flags over the sweep file's `cluster:`, field by field (a merge takes only the fields set).
+        if (cluster.ByteSizeLong() > 0) req.mutable_cluster()->MergeFrom(cluster);
         return sph::cli::remote_sweep(remote, req, watch);
       }
       if (*watch_cmd) return sph::cli::remote_watch(remote, job_id, wopt);

@@ -31,6 +31,13 @@ JobEventLog::JobEventLog(std::filesystem::path file) : file_(std::move(file)) {
   out_.open(file_, std::ios::binary | std::ios::app);
 }
 
+v1::JobEvent log_event(const char* level, const std::string& text) {
+  v1::JobEvent e;
+  e.mutable_log()->set_level(level);
+  e.mutable_log()->set_text(text);
+  return e;
+}
+
 std::string event_record(const v1::JobEvent& e) {
   const std::string bytes = e.SerializeAsString();
   const std::uint32_t n = std::uint32_t(bytes.size());

@@ -46,10 +46,7 @@ class EventObserver : public RunObserver {
 
  private:
   void emit(const char* level, const std::string& line) {
-    v1::JobEvent e;
-    e.mutable_log()->set_level(level);
-    e.mutable_log()->set_text(line);
-    events_.append(std::move(e));
+    events_.append(log_event(level, line));
     if (std::string(level) == "error") log_->error(line);
     else if (std::string(level) == "warn") log_->warn(line);
     else log_->info(line);
@@ -87,13 +84,19 @@ v1::JobResult to_result(const RunSummary& s) {
 
 }  // namespace
 
+v1::JobResult failure_result(const std::string& limit, const std::string& message) {
+  v1::JobResult r;
+  r.set_status("failed");
+  r.mutable_failure()->set_limit(limit);
+  r.mutable_failure()->set_message(message);
+  r.mutable_failure()->set_particle(-1);
+  return r;
+}
+
 JobOutcome engine_failure(const std::string& what) {
   JobOutcome out;
   out.end = JobEnd::kFailed;
-  out.result.set_status("failed");
-  out.result.mutable_failure()->set_limit("engine_error");
-  out.result.mutable_failure()->set_message(what);
-  out.result.mutable_failure()->set_particle(-1);
+  out.result = failure_result("engine_error", what);
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "sph/server/job_runner.hpp"
 #include "sph/server/subprocess.hpp"
 #include "sph/server/wall_clock.hpp"
 #include "sph/v1/worker.pb.h"
@@ -32,20 +33,20 @@ void write_offset(const std::filesystem::path& dir, std::uint64_t v) {
   std::filesystem::rename(tmp, dir / kOffsetFile);
 }
 
-v1::JobEvent log_event(const char* level, const std::string& text) {
-  v1::JobEvent e;
-  e.mutable_log()->set_level(level);
-  e.mutable_log()->set_text(text);
-  return e;
-}
+v1::JobResult cluster_failure(const std::string& message) { return failure_result("cluster", message); }
 
-v1::JobResult cluster_failure(const std::string& message) {
-  v1::JobResult r;
-  r.set_status("failed");
-  r.mutable_failure()->set_limit("cluster");
-  r.mutable_failure()->set_message(message);
-  r.mutable_failure()->set_particle(-1);
-  return r;
+// The job's end in its record (state, time, result, files), then its final event: a watcher that
+// sees the event finds the job ended.
+void record_end(JobStore& store, JobEventLog& events, v1::Job& record, v1::JobState state, const v1::JobResult& result,
+                const std::vector<std::string>& files) {
+  record.set_state(state);
+  *record.mutable_end_time() = timestamp_now();
+  *record.mutable_result() = result;
+  if (state == v1::JOB_STATE_COMPLETED) record.set_progress(1);
+  record.clear_files();
+  for (const auto& f : files) record.add_files(f);
+  store.update(record);
+  events.append_finished_once(record);
 }
 
 }  // namespace
@@ -75,6 +76,15 @@ SlurmBackend::SlurmBackend(JobStore& store, JobEventHub& hub, SlurmSettings sett
 
 SlurmBackend::~SlurmBackend() { shutdown(); }
 
+SlurmBackend::Tracked SlurmBackend::track(const v1::Job& record) {
+  Tracked t;
+  t.record = record;
+  t.events = hub_.open(record.id());
+  t.reader = std::make_unique<WorkerEventReader>(dir_of(record.id()), read_offset(dir_of(record.id())));
+  t.progress = record.progress();
+  return t;
+}
+
 void SlurmBackend::start() {
   for (v1::Job j : store_.running()) {
     if (j.cluster_job().empty()) {
@@ -83,13 +93,8 @@ void SlurmBackend::start() {
       store_.update(j);
       continue;
     }
-    Tracked t;
-    t.slurm_id = j.cluster_job();
-    t.events = hub_.open(j.id());
-    t.reader = std::make_unique<WorkerEventReader>(dir_of(j.id()), read_offset(dir_of(j.id())));
-    t.progress = j.progress();
-    log_->info("job {}: following Slurm job {} again", j.id(), t.slurm_id);
-    tracked_.emplace(j.id(), std::move(t));
+    log_->info("job {}: following Slurm job {} again", j.id(), j.cluster_job());
+    tracked_.emplace(j.id(), track(j));
   }
   for (const QueuedJob& q : store_.queued()) {
     auto j = store_.get(q.id);
@@ -98,12 +103,8 @@ void SlurmBackend::start() {
       maybe_submitted_.insert(q.id);
       continue;
     }
-    Tracked t;
-    t.slurm_id = j->job.cluster_job();
-    t.events = hub_.open(q.id);
-    t.reader = std::make_unique<WorkerEventReader>(dir_of(q.id), read_offset(dir_of(q.id)));
-    log_->info("job {}: following Slurm job {} (pending) again", q.id, t.slurm_id);
-    tracked_.emplace(q.id, std::move(t));
+    log_->info("job {}: following Slurm job {} (pending) again", q.id, j->job.cluster_job());
+    tracked_.emplace(q.id, track(j->job));
   }
   follower_ = std::thread([this] { follow_loop(); });
 }
@@ -151,13 +152,9 @@ void SlurmBackend::submit_queued() {
 }
 
 void SlurmBackend::fail_queued(v1::Job record, const std::string& message) {
-  record.set_state(v1::JOB_STATE_FAILED);
-  *record.mutable_end_time() = timestamp_now();
-  *record.mutable_result() = cluster_failure(message);
-  store_.update(record);
   auto events = hub_.open(record.id());
   events->append(log_event("error", message));
-  events->append_finished_once(record);
+  record_end(store_, *events, record, v1::JOB_STATE_FAILED, cluster_failure(message), {});
   log_->warn("job {}: {}", record.id(), message);
 }
 
@@ -226,11 +223,7 @@ void SlurmBackend::submit(StoredJob j) {
   record.set_cluster_job(slurm_id);
   record.set_device("slurm");
   store_.update(record);
-  Tracked t;
-  t.slurm_id = slurm_id;
-  t.events = hub_.open(id);
-  t.reader = std::make_unique<WorkerEventReader>(dir, read_offset(dir));
-  t.progress = record.progress();
+  Tracked t = track(record);
   t.events->append(log_event("info", "handed to Slurm as job " + slurm_id + (req.partition.empty() ? "" : " in partition " + req.partition) +
                                          (gpu ? " with " + req.gres : " with " + std::to_string(req.cpus_per_task) + " CPU(s)")));
   log_->info("job {} ({}) handed to Slurm as job {}", id, record.name(), slurm_id);
@@ -268,20 +261,14 @@ void SlurmBackend::poll() {
       if (it == tracked_.end()) continue;
       t = &it->second;  // only this thread erases from tracked_
     }
-    auto stored = store_.get(id);
-    if (!stored) continue;
-    v1::Job record = stored->job;
-    relay(id, *t, record);
-    const auto s = slurm.find(t->slurm_id);
-    if (!known) {
-      settle(id, *t, record, nullptr, false);
-    } else {
-      settle(id, *t, record, s == slurm.end() ? nullptr : &s->second, true);
-    }
+    relay(*t);
+    const auto s = slurm.find(t->record.cluster_job());
+    settle(*t, known && s != slurm.end() ? &s->second : nullptr, known);
   }
 }
 
-bool SlurmBackend::relay(const std::string& id, Tracked& t, v1::Job& record) {
+void SlurmBackend::relay(Tracked& t) {
+  v1::Job& record = t.record;
   std::vector<v1::JobEvent> events = t.reader->read_new();
   bool progressed = false;
   for (auto& e : events) {
@@ -294,7 +281,7 @@ bool SlurmBackend::relay(const std::string& id, Tracked& t, v1::Job& record) {
     e.clear_sequence();
     t.events->append(std::move(e));
   }
-  if (!events.empty()) write_offset(dir_of(id), t.reader->offset());
+  if (!events.empty()) write_offset(dir_of(record.id()), t.reader->offset());
   if (auto f = t.reader->new_frame()) t.events->publish_frame(*f);
   if (!events.empty() && record.state() == v1::JOB_STATE_QUEUED) {
     // The worker has started: the job runs, whatever squeue says yet.
@@ -310,7 +297,6 @@ bool SlurmBackend::relay(const std::string& id, Tracked& t, v1::Job& record) {
       t.last_saved = std::chrono::steady_clock::now();
     }
   }
-  return !events.empty();
 }
 
 std::string SlurmBackend::slurm_output_tail(const std::string& id, const std::string& slurm_id) const {
@@ -325,12 +311,15 @@ std::string SlurmBackend::slurm_output_tail(const std::string& id, const std::st
   return out;
 }
 
-void SlurmBackend::settle(const std::string& id, Tracked& t, v1::Job record, const SlurmJobState* slurm, bool known) {
+void SlurmBackend::settle(Tracked& t, const SlurmJobState* slurm, bool known) {
+  v1::Job& record = t.record;
+  const std::string& id = record.id();
+  const std::string& slurm_id = record.cluster_job();
   v1::WorkerOutcome outcome;
   const bool has_outcome = read_message_file(dir_of(id) / kOutcomeFile, outcome);
   if (has_outcome && (outcome.end() == v1::WorkerOutcome::END_COMPLETED || outcome.end() == v1::WorkerOutcome::END_FAILED)) {
-    relay(id, t, record);  // the events the worker wrote before its outcome
-    end_job(id, t, record, outcome.end() == v1::WorkerOutcome::END_COMPLETED ? v1::JOB_STATE_COMPLETED : v1::JOB_STATE_FAILED,
+    relay(t);  // the events the worker wrote before its outcome
+    end_job(t, outcome.end() == v1::WorkerOutcome::END_COMPLETED ? v1::JOB_STATE_COMPLETED : v1::JOB_STATE_FAILED,
             outcome.result(), {outcome.files().begin(), outcome.files().end()});
     return;
   }
@@ -340,9 +329,9 @@ void SlurmBackend::settle(const std::string& id, Tracked& t, v1::Job record, con
     t.ended_since.reset();
     if (state == "PENDING") {
       if (slurm_reason_never_runs(slurm->reason)) {
-        run_command({"scancel", t.slurm_id}, settings_.command_timeout_s);
-        end_job(id, t, record, v1::JOB_STATE_FAILED,
-                cluster_failure("Slurm will not start job " + t.slurm_id + ": " + slurm->reason +
+        run_command({"scancel", slurm_id}, settings_.command_timeout_s);
+        end_job(t, v1::JOB_STATE_FAILED,
+                cluster_failure("Slurm will not start job " + slurm_id + ": " + slurm->reason +
                                 " (the partition, account or QOS does not allow what the job asks)"),
                 {});
       }
@@ -350,7 +339,7 @@ void SlurmBackend::settle(const std::string& id, Tracked& t, v1::Job record, con
     }
     const std::string device = "slurm:" + slurm->nodes;
     if (record.state() == v1::JOB_STATE_QUEUED || (record.device() != device && !slurm->nodes.empty())) {
-      if (record.state() == v1::JOB_STATE_QUEUED) log_->info("job {}: Slurm job {} runs on {}", id, t.slurm_id, slurm->nodes);
+      if (record.state() == v1::JOB_STATE_QUEUED) log_->info("job {}: Slurm job {} runs on {}", id, slurm_id, slurm->nodes);
       record.set_state(v1::JOB_STATE_RUNNING);
       if (!record.has_start_time()) *record.mutable_start_time() = timestamp_now();
       if (!slurm->nodes.empty()) record.set_device(device);
@@ -360,6 +349,7 @@ void SlurmBackend::settle(const std::string& id, Tracked& t, v1::Job record, con
   }
 
   // Slurm says it ended (or has forgotten it) and the worker left no completed or failed outcome.
+  relay(t);  // what the worker wrote before it stopped
   bool cancel_requested;
   {
     std::lock_guard lock(mu_);
@@ -370,10 +360,9 @@ void SlurmBackend::settle(const std::string& id, Tracked& t, v1::Job record, con
   if (cancel_requested || state == "CANCELLED") {
     v1::JobResult r = has_outcome ? outcome.result() : v1::JobResult();
     r.set_status("cancelled");
-    relay(id, t, record);
-    t.events->append(log_event("info", cancel_requested ? "cancelled (Slurm job " + t.slurm_id + " ended " + how + ")"
-                                                        : "cancelled in Slurm (job " + t.slurm_id + ")"));
-    end_job(id, t, record, v1::JOB_STATE_CANCELLED, r,
+    t.events->append(log_event("info", cancel_requested ? "cancelled (Slurm job " + slurm_id + " ended " + how + ")"
+                                                        : "cancelled in Slurm (job " + slurm_id + ")"));
+    end_job(t, v1::JOB_STATE_CANCELLED, r,
             has_outcome ? std::vector<std::string>(outcome.files().begin(), outcome.files().end()) : std::vector<std::string>{});
     return;
   }
@@ -383,44 +372,37 @@ void SlurmBackend::settle(const std::string& id, Tracked& t, v1::Job record, con
     if (std::chrono::steady_clock::now() - *t.ended_since < std::chrono::duration<double>(kOutcomeGraceS)) return;
   }
   if ((!slurm || slurm_end_is_cluster_fault(state)) && record.requeues() < settings_.max_requeues) {
-    relay(id, t, record);
-    const std::string text = "Slurm job " + t.slurm_id + " ended " + how + ": sent to Slurm again (attempt " +
+    const std::string text = "Slurm job " + slurm_id + " ended " + how + ": sent to Slurm again (attempt " +
                              std::to_string(record.requeues() + 2) + " of " + std::to_string(settings_.max_requeues + 1) +
                              "); it resumes from its last checkpoint";
     t.events->append(log_event("warn", text));
     log_->warn("job {}: {}", id, text);
-    record.set_requeues(record.requeues() + 1);
-    record.clear_cluster_job();
-    record.set_device("");
-    record.set_state(v1::JOB_STATE_QUEUED);
-    store_.update(record);
+    v1::Job again = record;
+    again.set_requeues(again.requeues() + 1);
+    again.clear_cluster_job();
+    again.set_device("");
+    again.set_state(v1::JOB_STATE_QUEUED);
+    store_.update(again);
     std::lock_guard lock(mu_);
-    tracked_.erase(id);
+    tracked_.erase(again.id());  // `t` and `record` go with it
     woken_ = true;
     return;
   }
-  std::string message = "Slurm job " + t.slurm_id + " ended " + how + " without a result";
+  std::string message = "Slurm job " + slurm_id + " ended " + how + " without a result";
   if (record.requeues() > 0) message += " after " + std::to_string(record.requeues()) + " requeue(s)";
-  const std::string tail = slurm_output_tail(id, t.slurm_id);
+  const std::string tail = slurm_output_tail(id, slurm_id);
   if (!tail.empty()) message += "; its output ends: " + tail;
-  relay(id, t, record);
   t.events->append(log_event("error", message));
-  end_job(id, t, record, v1::JOB_STATE_FAILED, cluster_failure(message), {});
+  end_job(t, v1::JOB_STATE_FAILED, cluster_failure(message), {});
 }
 
-void SlurmBackend::end_job(const std::string& id, Tracked& t, v1::Job record, v1::JobState state,
-                           const v1::JobResult& result, const std::vector<std::string>& files) {
-  record.set_state(state);
-  *record.mutable_end_time() = timestamp_now();
-  *record.mutable_result() = result;
-  if (state == v1::JOB_STATE_COMPLETED) record.set_progress(1);
-  record.clear_files();
-  for (const auto& f : files) record.add_files(f);
-  store_.update(record);  // before the final event: a watcher that sees it finds the job ended
-  t.events->append_finished_once(record);
+void SlurmBackend::end_job(Tracked& t, v1::JobState state, const v1::JobResult& result,
+                           const std::vector<std::string>& files) {
+  const std::string id = t.record.id(), slurm_id = t.record.cluster_job();
+  record_end(store_, *t.events, t.record, state, result, files);
   std::error_code ec;
   std::filesystem::remove(dir_of(id) / kLiveFrameFile, ec);  // a copy of the last frame, which frames.h5 holds
-  log_->info("job {} {} (Slurm job {})", id, v1::JobState_Name(state), t.slurm_id);
+  log_->info("job {} {} (Slurm job {})", id, v1::JobState_Name(state), slurm_id);
   std::lock_guard lock(mu_);
   tracked_.erase(id);
 }
@@ -429,7 +411,7 @@ JobBackend::CancelResult SlurmBackend::cancel(const std::string& id) {
   std::unique_lock lock(mu_);
   if (auto it = tracked_.find(id); it != tracked_.end()) {
     it->second.cancel_requested = true;
-    const std::string slurm_id = it->second.slurm_id;
+    const std::string slurm_id = it->second.record.cluster_job();
     lock.unlock();
     const CommandResult r = run_command({"scancel", slurm_id}, settings_.command_timeout_s);
     if (r.exit_code != 0) log_->warn("job {}: scancel {} failed: {} (it is cancelled when Slurm answers)", id, slurm_id, r.message());

@@ -61,11 +61,8 @@ int run_worker(const std::filesystem::path& job_dir) {
   v1::WorkerOutcome outcome;
   try {
     WorkerEventWriter events(job_dir);
-    v1::JobEvent hello;
-    hello.mutable_log()->set_level("info");
-    hello.mutable_log()->set_text(std::string("worker started on ") + host +
-                                  (slurm_id ? std::string(" as Slurm job ") + slurm_id : std::string()));
-    events.append(std::move(hello));
+    events.append(log_event("info", std::string("worker started on ") + host +
+                                        (slurm_id ? std::string(" as Slurm job ") + slurm_id : std::string())));
     const JobOutcome o = run_job(job, where, rs, events, control, log, nullptr);
     switch (o.end) {
       case JobEnd::kCompleted: outcome.set_end(v1::WorkerOutcome::END_COMPLETED); break;

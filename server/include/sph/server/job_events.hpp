@@ -37,6 +37,9 @@ std::string event_record(const v1::JobEvent& e);
 // short or unreadable (a kill mid-write).
 std::size_t read_event_record(std::istream& in, v1::JobEvent& e);
 
+// A log line as an event ("info", "warn" or "error").
+v1::JobEvent log_event(const char* level, const std::string& text);
+
 // Where a run's events go: the daemon's event log of the job, or, for a job on a cluster node,
 // the files the daemon follows (worker_files.hpp).
 class JobEventSink {

@@ -50,6 +50,8 @@ JobOutcome run_job(const StoredJob& job, const JobPlacement& where, const Runner
                    JobEventSink& events, JobControl& control, const std::shared_ptr<spdlog::logger>& log,
                    const std::function<void(double progress)>& on_progress);
 
+// A failed job's result: the limit that stopped it ("engine_error", "cluster", ...) and why.
+v1::JobResult failure_result(const std::string& limit, const std::string& message);
 // A job that failed on the machine's side (memory, the GPU, the disk): limit "engine_error".
 JobOutcome engine_failure(const std::string& what);
 

@@ -68,7 +68,7 @@ class SlurmBackend : public JobBackend {
 
  private:
   struct Tracked {
-    std::string slurm_id;
+    v1::Job record;  // as stored; this thread is its only writer while the job is followed
     std::shared_ptr<JobEventLog> events;
     std::unique_ptr<WorkerEventReader> reader;
     double progress = 0;
@@ -76,17 +76,18 @@ class SlurmBackend : public JobBackend {
     std::chrono::steady_clock::time_point last_saved;
     std::optional<std::chrono::steady_clock::time_point> ended_since;  // Slurm's end seen, no outcome yet
   };
+  Tracked track(const v1::Job& record);  // its event log and the worker's files, from the offset kept
   void follow_loop();
   void submit_queued();
   void submit(StoredJob job);
   void poll();
-  // Relays what the worker wrote since the last call; true when it wrote anything.
-  bool relay(const std::string& id, Tracked& t, v1::Job& record);
+  // Relays what the worker wrote since the last call.
+  void relay(Tracked& t);
   // Acts on where the job stands: `slurm` is squeue's line for it (nullptr: not listed), `known`
-  // false when squeue did not answer (then only the worker's outcome counts).
-  void settle(const std::string& id, Tracked& t, v1::Job record, const SlurmJobState* slurm, bool known);
-  void end_job(const std::string& id, Tracked& t, v1::Job record, v1::JobState state, const v1::JobResult& result,
-               const std::vector<std::string>& files);
+  // false when squeue did not answer (then only the worker's outcome counts). A job that ends
+  // leaves tracked_, and `t` with it.
+  void settle(Tracked& t, const SlurmJobState* slurm, bool known);
+  void end_job(Tracked& t, v1::JobState state, const v1::JobResult& result, const std::vector<std::string>& files);
   void fail_queued(v1::Job record, const std::string& message);
   std::filesystem::path dir_of(const std::string& id) const { return settings_.jobs_dir / id; }
   std::string slurm_output_tail(const std::string& id, const std::string& slurm_id) const;
