@@ -1,11 +1,15 @@
 #pragma once
-// The CPU backend's solver for one combination of features (private to core/).
+// The CPU backend's solver in D dimensions (private to core/): the particle state, the sort, the
+// integrators, the guard and the open boundaries' zone changes. It is compiled once per
+// dimension; what depends on the scene's features comes from its passes (feature_passes.hpp).
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
+#include "engine/cpu/feature_passes.hpp"
 #include "sph/engine/cell_list.hpp"
 #include "sph/engine/cpu/interaction_loop.hpp"
 #include "sph/engine/guard.hpp"
@@ -16,14 +20,12 @@
 
 namespace sph::cpu {
 
-template <class F>
+template <int D>
 class CpuSolver final : public Solver {
-  static constexpr int D = F::dim;
-
  public:
-  CpuSolver(const SimulationConfig& cfg, const ResolvedParams& prm, const InitialParticles& scene)
-      : cfg_(cfg), prm_(prm), pair_(make_pair_params<F>(cfg, prm)),
-        eos_(float(cfg.rho0), float(prm.c0), float(cfg.gamma)) {
+  CpuSolver(const SimulationConfig& cfg, const ResolvedParams& prm, const InitialParticles& scene,
+            std::unique_ptr<const CpuPasses<D>> passes)
+      : cfg_(cfg), prm_(prm), passes_(std::move(passes)) {
     const std::size_t n = scene.size();
     for (int d = 0; d < D; ++d) {
       s_.pos[d].resize(n);
@@ -33,7 +35,7 @@ class CpuSolver final : public Solver {
     s_.rho = scene.rho;
     s_.kind = scene.kind;
     s_.body = scene.body;
-    if constexpr (F::multiphase) {
+    if (passes_->multiphase) {
       if (scene.phase.size() != n) throw std::invalid_argument("a two-phase solver needs each particle's phase");
       s_.phase = scene.phase;
       scene_phase_ = scene.phase;
@@ -62,7 +64,6 @@ class CpuSolver final : public Solver {
       for (int d = 0; d < D; ++d) s_.pos_old[d] = s_.pos[d];
 
     cells_.grid = CellGrid<D>::make(limits_, 2.0 * prm.h);
-    nu_max_ = max_kinematic_viscosity<F>(cfg);
   }
 
   double time() const override { return t_; }
@@ -83,7 +84,7 @@ class CpuSolver final : public Solver {
     f.rho.resize(n);
     f.pressure.resize(n);
     f.kind.resize(n);
-    if constexpr (F::multiphase) f.phase.resize(n);
+    if (passes_->multiphase) f.phase.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t k = s_.id[i];
       for (int d = 0; d < D; ++d) {
@@ -92,12 +93,8 @@ class CpuSolver final : public Solver {
       }
       f.rho[k] = s_.rho[i];
       f.kind[k] = frame_type(s_.kind[i] == std::uint8_t(ParticleKind::kFluid), zone(i));
-      if constexpr (F::multiphase) {
-        f.phase[k] = s_.phase[i];
-        f.pressure[k] = frame_pressure(pair_, s_.rho[i], is_fluid(i), s_.phase[i]);
-      } else {
-        f.pressure[k] = eos_.pressure(s_.rho[i]);
-      }
+      if (passes_->multiphase) f.phase[k] = s_.phase[i];
+      f.pressure[k] = passes_->frame_pressure(s_.rho[i], is_fluid(i), phase_of(i));
     }
     if (open()) drop_parked(f);
     return f;
@@ -110,12 +107,12 @@ class CpuSolver final : public Solver {
     f.n = n;
     f.acc.assign(3 * n, 0.f);
     f.drho.resize(n);
-    if constexpr (F::shifting) f.shift.assign(3 * n, 0.f);
+    if (passes_->shifting) f.shift.assign(3 * n, 0.f);
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t k = s_.id[i];
       for (int d = 0; d < D; ++d) f.acc[3 * k + d] = der_.acc[d][i];
       f.drho[k] = der_.drho[i];
-      if constexpr (F::shifting)
+      if (passes_->shifting)
         for (int d = 0; d < D; ++d) f.shift[3 * k + d] = is_fluid(i) ? der_.shift_dr[d][i] : 0.f;
     }
     return f;
@@ -170,7 +167,7 @@ class CpuSolver final : public Solver {
       s_.kind[k] = std::uint8_t(c.kind[k]);
       s_.body[k] = std::uint16_t(c.body[k]);
       s_.id[k] = std::uint32_t(k);
-      if constexpr (F::multiphase) s_.phase[k] = scene_phase_[k];  // fixed per particle
+      if (passes_->multiphase) s_.phase[k] = scene_phase_[k];  // fixed per particle
     }
     t_ = c.time;
     steps_ = c.steps;
@@ -180,8 +177,8 @@ class CpuSolver final : public Solver {
     Diagnostics g;
     for (std::size_t i = 0; i < s_.size(); ++i) {
       if (!integrated(i)) continue;  // open boundaries: the fluid between the planes only
-      const int ph = F::multiphase ? s_.phase[i] : 0;
-      const double m = F::multiphase ? prm_.phases[std::size_t(ph)].mass : prm_.mass;
+      const int ph = phase_of(i);
+      const double m = passes_->multiphase ? prm_.phases[std::size_t(ph)].mass : prm_.mass;
       g.max_density_error = std::max(g.max_density_error, std::abs(s_.rho[i] / limits_.phase_rho0[ph] - 1.0));
       double v2 = 0;
       for (int d = 0; d < D; ++d) {
@@ -206,8 +203,7 @@ class CpuSolver final : public Solver {
   void sort_and_evaluate(bool history = true) {
     permuter_.apply(s_, cells_.sort_order(s_), history);
     cells_.compute_offsets(s_);
-    compute_pressure<F>(s_, eos_, pair_, pressure_);
-    compute_interactions<F>(s_, pressure_, cells_, pair_, gravity_, der_);
+    passes_->evaluate(s_, cells_, gravity_, pressure_, der_);
   }
 
   // Δt from the derivatives just computed; the first failure found, if any, before any update.
@@ -233,7 +229,7 @@ class CpuSolver final : public Solver {
       r.failure = guard::non_finite_rate(long(s_.id[bad]));
       return r;
     }
-    return guard::step_from_reductions(cfg_, prm_, max_f2, max_visc, nu_max_, dt_cap);
+    return guard::step_from_reductions(cfg_, prm_, max_f2, max_visc, passes_->nu_max, dt_cap);
   }
 
   // Checks the new state written into the alternate buffers; the first failure found (lowest
@@ -252,7 +248,7 @@ class CpuSolver final : public Solver {
         p[d] = pos_alt_[d][i];
         u[d] = vel_alt_[d][i];
       }
-      const int w = check_state<D>(limits_, p, u, rho_alt_[i], v, F::multiphase ? s_.phase[i] : 0);
+      const int w = check_state<D>(limits_, p, u, rho_alt_[i], v, phase_of(std::size_t(i)));
       if (w) {
 #pragma omp critical(sph_guard)
         if (bad < 0 || w < what) {
@@ -301,6 +297,7 @@ class CpuSolver final : public Solver {
     const VerletStep st = VerletStep::make(r.dt, euler);
     const float rho0 = float(limits_.rho0);
     const PrescribedMotion* motions = motions_.data();
+    const bool shifting = passes_->shifting;
     const std::ptrdiff_t n = std::ptrdiff_t(s_.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
@@ -317,9 +314,7 @@ class CpuSolver final : public Solver {
           u[d] = forced ? st.velocity(s_.vel[d][i], s_.vel_old[d][i], a) : s_.vel[d][i];
         }
         float rho = forced ? st.density(s_.rho[i], s_.rho_old[i], der_.drho[i]) : s_.rho[i];
-        if constexpr (F::shifting) {
-          if (forced) shift(i, r.dt, p, u, rho);
-        }
+        if (shifting && forced) shift(i, r.dt, p, u, rho);
         for (int d = 0; d < D; ++d) {
           pos_alt_[d][i] = limits_.wrap(d, p[d]);
           vel_alt_[d][i] = u[d];
@@ -364,6 +359,7 @@ class CpuSolver final : public Solver {
     const double dt = r.dt;
     const float rho0 = float(limits_.rho0);
     const PrescribedMotion* motions = motions_.data();
+    const bool shifting = passes_->shifting;
     const std::ptrdiff_t n = std::ptrdiff_t(s_.size());
     // Predictor: keep the state at n in *_old, move the current state to n+½.
 #pragma omp parallel for schedule(static)
@@ -404,9 +400,7 @@ class CpuSolver final : public Solver {
           p[d] = parked ? s_.pos_old[d][i] : st.correct_position(s_.pos_old[d][i], s_.vel_old[d][i], u[d]);
         }
         float rho = forced ? st.correct(s_.rho_old[i], der_.drho[i]) : s_.rho_old[i];
-        if constexpr (F::shifting) {
-          if (forced) shift(i, dt, p, u, rho);
-        }
+        if (shifting && forced) shift(i, dt, p, u, rho);
         for (int d = 0; d < D; ++d) {
           pos_alt_[d][i] = limits_.wrap(d, p[d]);
           vel_alt_[d][i] = u[d];
@@ -474,53 +468,13 @@ class CpuSolver final : public Solver {
     return failure;
   }
 
-  int phase_of(std::size_t i) const { return F::multiphase ? s_.phase[i] : 0; }
+  int phase_of(std::size_t i) const { return passes_->multiphase ? s_.phase[i] : 0; }
 
-  // Open boundaries, after a sort and force evaluation: each buffer particle's extrapolated
-  // pressure (inlet) or velocity (outlet), from the Shepard sums of the fluid around its mirror
-  // point (open_boundary.hpp); the outlet's density from its prescribed pressure.
-  void extrapolate_buffers() {
-    const std::ptrdiff_t n = std::ptrdiff_t(cells_.active());
-    const float support2 = 4.f * pair_.h * pair_.h;
-    const auto& g = cells_.grid;
-#pragma omp parallel for schedule(dynamic, 64)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      if (!is_fluid(std::size_t(i)) || !is_buffer(s_.zone[i])) continue;
-      const std::uint8_t z = s_.zone[i];
-      std::array<int, D> c;
-      float o[D];
-      for (int d = 0; d < D; ++d) {
-        const double q = d == 0 ? mirror_x(planes_, z, s_.pos[0][i]) : s_.pos[d][i];
-        c[d] = g.coord(d, q);
-        o[d] = float(q - (g.origin[d] + c[d] * g.cell_size[d]));
-      }
-      MirrorSums<D> ms;
-      cells_.for_each_cell(c, true, [&](std::uint32_t b0, std::uint32_t b1, const std::array<float, D>& shift) {
-        for (std::uint32_t b = b0; b < b1; ++b) {
-          if (!integrated(b)) continue;
-          float r2 = 0.f;
-          for (int d = 0; d < D; ++d) {
-            const float r = o[d] + shift[d] - cells_.offset[d][b];
-            r2 += r * r;
-          }
-          if (r2 >= support2) continue;
-          Vec<D> v;
-          for (int d = 0; d < D; ++d) v[d] = s_.vel[d][b];
-          add_mirror_neighbour(pair_, eos_, r2, s_.rho[b], phase_of(b), v, ms);
-        }
-      });
-      if (!ms.enough()) continue;
-      Vec<D> v;
-      for (int d = 0; d < D; ++d) v[d] = s_.vel[d][i];
-      buffer_state(pair_, eos_, outlet_, ms, z, phase_of(std::size_t(i)), float(s_.pos[D - 1][i]), v, s_.rho[i]);
-      for (int d = 0; d < D; ++d) s_.vel[d][i] = v[d];
-    }
-  }
+  void extrapolate_buffers() { passes_->extrapolate_buffers(s_, cells_, planes_, outlet_); }
 
   SimulationConfig cfg_;
   ResolvedParams prm_;
-  PairParams<F> pair_;
-  TaitEos eos_;
+  std::unique_ptr<const CpuPasses<D>> passes_;
   std::array<float, D> gravity_{};
   ParticleStore<D> s_;
   ParticlePermuter<D> permuter_;
@@ -537,9 +491,11 @@ class CpuSolver final : public Solver {
   OutletPressure outlet_{};
   InletFluctuation fluctuation_{};
   std::array<std::vector<std::uint32_t>, kMaxPhases> free_slots_;  // open_boundary_pass's scratch
-  double nu_max_ = 0;
   double t_ = 0;
   long steps_ = 0;
 };
+
+extern template class CpuSolver<2>;
+extern template class CpuSolver<3>;
 
 }  // namespace sph::cpu
