@@ -195,8 +195,7 @@ class CpuSolver final : public Solver {
   bool is_fluid(std::size_t i) const { return s_.kind[i] == std::uint8_t(ParticleKind::kFluid); }
   bool open() const { return !s_.zone.empty(); }
   std::uint8_t zone(std::size_t i) const { return open() ? s_.zone[i] : std::uint8_t(Zone::kFluid); }
-  // A fluid particle the forces move (not a buffer particle, not parked).
-  bool integrated(std::size_t i) const { return is_fluid(i) && integrates_forces(zone(i)); }
+  bool integrated(std::size_t i) const { return moved_by_forces(s_, i); }
 
   // `history`: also carry the integrator's *_old arrays along (not needed where the step is
   // about to overwrite them: the Symplectic predictor).
