@@ -3,6 +3,9 @@
 #include <google/protobuf/util/json_util.h>
 #include <httplib.h>
 
+#include <chrono>
+#include <thread>
+
 #include <nlohmann/json.hpp>
 
 #include "sph/server/frame_encoding.hpp"
@@ -179,6 +182,14 @@ int HttpGateway::bind(const std::string& listen) {
 
 void HttpGateway::start() {
   thread_ = std::thread([this] { server_->listen_after_bind(); });
+  // cpp-httplib's stop() does nothing until the listening thread has marked the server running,
+  // so a stop that came first (a SIGTERM just after the port file appears) would leave that
+  // thread listening and the join in stop() waiting for ever. start() returns once it runs.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (!server_->is_running()) {
+    if (std::chrono::steady_clock::now() > deadline) throw std::runtime_error("http_listen: the HTTP server did not start");
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
 }
 
 void HttpGateway::stop() {

@@ -24,5 +24,7 @@ pid=$!
 for _ in $(seq 200); do [ -f "$work/port" ] && break; kill -0 $pid 2>/dev/null || break; sleep 0.05; done
 [ -f "$work/port" ] || { echo "sphd did not start with the ConfigMap's settings:"; cat "$work/sphd.log"; exit 1; }
 kill -TERM $pid
-wait $pid
+for _ in $(seq 100); do kill -0 $pid 2>/dev/null || break; sleep 0.05; done
+if kill -0 $pid 2>/dev/null; then kill -KILL $pid; echo "sphd did not stop within 5 s of SIGTERM:"; cat "$work/sphd.log"; exit 1; fi
+wait $pid || { echo "sphd stopped with an error:"; cat "$work/sphd.log"; exit 1; }
 echo "kubernetes settings: sphd starts with them (and SPHD_TOKEN), refuses them without"

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# sphd stops at once on a SIGTERM that comes the moment it serves (systemd or Kubernetes stopping
+# a daemon that has just started), with its HTTP gateway on. The daemon and two busy loops share
+# one core at the lowest priority, so that its threads start late, as on a loaded machine: that
+# is when a stop could come before the gateway's listening thread ran and leave it listening.
+#   tests/integration/sphd_stops_during_start.sh SPHD WORK [RUNS]
+set -euo pipefail
+sphd="$1" work="$2" runs="${3:-30}"
+rm -rf "$work" && mkdir -p "$work"
+core="$(taskset -pc $$ | sed 's/.*: //; s/[,-].*//')"
+spinners=()
+for _ in 1 2; do nice -n 19 taskset -c "$core" bash -c 'while :; do :; done' & spinners+=($!); done
+trap 'kill "${spinners[@]}" 2>/dev/null || true' EXIT
+hung=0
+for i in $(seq "$runs"); do
+  d="$work/run$i"
+  mkdir -p "$d"
+  nice -n 19 taskset -c "$core" "$sphd" --listen 127.0.0.1:0 --http-listen 127.0.0.1:0 --data-dir "$d/data" \
+    --port-file "$d/port" --cpu-threads 1 > "$d/sphd.log" 2>&1 &
+  pid=$!
+  until [ -f "$d/port" ]; do kill -0 $pid 2>/dev/null || { echo "run $i: sphd exited at start:"; cat "$d/sphd.log"; exit 1; }; done
+  kill -TERM $pid
+  for _ in $(seq 100); do kill -0 $pid 2>/dev/null || break; sleep 0.05; done
+  if kill -0 $pid 2>/dev/null; then
+    hung=$((hung + 1)); echo "run $i: sphd still running 5 s after SIGTERM"; kill -KILL $pid
+  fi
+  rc=0; wait $pid || rc=$?
+  [ $rc = 0 ] || [ $rc = 137 ] || { echo "run $i: sphd exited with $rc:"; cat "$d/sphd.log"; exit 1; }
+done
+[ $hung = 0 ] || { echo "$hung of $runs runs did not stop on SIGTERM"; exit 1; }
+echo "sphd stopped within 5 s of a SIGTERM in each of $runs starts"
