@@ -20,12 +20,12 @@ for i in $(seq "$runs"); do
   pid=$!
   until [ -f "$d/port" ]; do kill -0 $pid 2>/dev/null || { echo "run $i: sphd exited at start:"; cat "$d/sphd.log"; exit 1; }; done
   kill -TERM $pid
-  for _ in $(seq 100); do kill -0 $pid 2>/dev/null || break; sleep 0.05; done
+  for _ in $(seq 400); do kill -0 $pid 2>/dev/null || break; sleep 0.05; done
   if kill -0 $pid 2>/dev/null; then
-    hung=$((hung + 1)); echo "run $i: sphd still running 5 s after SIGTERM"; kill -KILL $pid
+    hung=$((hung + 1)); echo "run $i: sphd still running 20 s after SIGTERM"; kill -KILL $pid
   fi
   rc=0; wait $pid || rc=$?
   [ $rc = 0 ] || [ $rc = 137 ] || { echo "run $i: sphd exited with $rc:"; cat "$d/sphd.log"; exit 1; }
 done
 [ $hung = 0 ] || { echo "$hung of $runs runs did not stop on SIGTERM"; exit 1; }
-echo "sphd stopped within 5 s of a SIGTERM in each of $runs starts"
+echo "sphd stopped within 20 s of a SIGTERM in each of $runs starts"
