@@ -181,20 +181,20 @@ int HttpGateway::bind(const std::string& listen) {
 }
 
 void HttpGateway::start() {
-  thread_ = std::thread([this] { server_->listen_after_bind(); });
-  // cpp-httplib's stop() does nothing until the listening thread has marked the server running,
-  // so a stop that came first (a SIGTERM just after the port file appears) would leave that
-  // thread listening and the join in stop() waiting for ever. start() returns once it runs.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-  while (!server_->is_running()) {
-    if (std::chrono::steady_clock::now() > deadline) throw std::runtime_error("http_listen: the HTTP server did not start");
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
+  thread_ = std::thread([this] {
+    server_->listen_after_bind();
+    listening_ended_ = true;
+  });
 }
 
 void HttpGateway::stop() {
-  if (server_) server_->stop();
-  if (thread_.joinable()) thread_.join();
+  if (!thread_.joinable()) return;
+  // cpp-httplib's stop() does nothing until the listening thread has marked the server running:
+  // a stop that came first (a SIGTERM just after sphd wrote its port file, on a loaded machine)
+  // would leave that thread listening and the join waiting for ever. Wait for it to run.
+  while (!server_->is_running() && !listening_ended_) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  server_->stop();
+  thread_.join();
 }
 
 void HttpGateway::routes() {

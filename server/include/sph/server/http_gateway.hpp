@@ -9,6 +9,7 @@
 // token.
 #include <spdlog/logger.h>
 
+#include <atomic>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -67,6 +68,7 @@ class HttpGateway {
   std::shared_ptr<spdlog::logger> log_;
   std::unique_ptr<httplib::Server> server_;
   std::thread thread_;
+  std::atomic<bool> listening_ended_{false};  // the listening thread has returned
 };
 
 }  // namespace sph::server
