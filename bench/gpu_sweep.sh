@@ -72,7 +72,7 @@ for arg in "${sweeps[@]}"; do  # what each job gave so far, finished or not
       [ -f "$data/daemon/jobs/$job/$f" ] && cp "$data/daemon/jobs/$job/$f" "$out/$name/$job.$f"
     done
   done
-  cat "$out/$name/sweep.txt"
+  "$sphctl" list --sweep "$id" 2>&1 | tee "$out/$name/jobs.txt"  # the sweep's JSON stays in sweep.txt
 done
 kill -TERM "$daemon"; wait "$daemon"
 cp "$data/sphd.log" "$out/sphd.log"
