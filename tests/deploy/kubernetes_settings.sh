@@ -6,6 +6,7 @@
 set -euo pipefail
 sphd="$1" node="$2" work="$3"
 here="$(cd "$(dirname "$0")/../.." && pwd)"
+source "$here/tests/common/process.sh"
 rm -rf "$work" && mkdir -p "$work"
 NODE_PATH="$here/tools/node_modules" "$node" -e "
 const { parseAllDocuments } = require('yaml');
@@ -24,7 +25,6 @@ pid=$!
 for _ in $(seq 200); do [ -f "$work/port" ] && break; kill -0 $pid 2>/dev/null || break; sleep 0.05; done
 [ -f "$work/port" ] || { echo "sphd did not start with the ConfigMap's settings:"; cat "$work/sphd.log"; exit 1; }
 kill -TERM $pid
-for _ in $(seq 100); do kill -0 $pid 2>/dev/null || break; sleep 0.05; done
-if kill -0 $pid 2>/dev/null; then kill -KILL $pid; echo "sphd did not stop within 5 s of SIGTERM:"; cat "$work/sphd.log"; exit 1; fi
+stopped_within 5 $pid || { echo "sphd did not stop within 5 s of SIGTERM:"; cat "$work/sphd.log"; exit 1; }
 wait $pid || { echo "sphd stopped with an error:"; cat "$work/sphd.log"; exit 1; }
 echo "kubernetes settings: sphd starts with them (and SPHD_TOKEN), refuses them without"

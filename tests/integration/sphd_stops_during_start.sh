@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# sphd stops at once on a SIGTERM that comes the moment it serves (systemd or Kubernetes stopping
+# sphd stops on a SIGTERM that comes the moment it serves (systemd or Kubernetes stopping
 # a daemon that has just started), with its HTTP gateway on. The daemon and two busy loops share
 # one core at the lowest priority, so that its threads start late, as on a loaded machine: that
 # is when a stop could come before the gateway's listening thread ran and leave it listening.
 #   tests/integration/sphd_stops_during_start.sh SPHD WORK [RUNS]
 set -euo pipefail
 sphd="$1" work="$2" runs="${3:-30}"
+source "$(dirname "$0")/../common/process.sh"
 rm -rf "$work" && mkdir -p "$work"
 core="$(taskset -pc $$ | sed 's/.*: //; s/[,-].*//')"
 spinners=()
@@ -18,12 +19,13 @@ for i in $(seq "$runs"); do
   nice -n 19 taskset -c "$core" "$sphd" --listen 127.0.0.1:0 --http-listen 127.0.0.1:0 --data-dir "$d/data" \
     --port-file "$d/port" --cpu-threads 1 > "$d/sphd.log" 2>&1 &
   pid=$!
-  until [ -f "$d/port" ]; do kill -0 $pid 2>/dev/null || { echo "run $i: sphd exited at start:"; cat "$d/sphd.log"; exit 1; }; done
+  # Polled without a pause, so that the SIGTERM comes as soon as sphd serves (even a 1 ms sleep
+  # lets the gateway's thread start first, and the test no longer finds the hang); 20 s at most.
+  limit=$((SECONDS + 20))
+  until [ -f "$d/port" ] || [ $SECONDS -ge $limit ]; do kill -0 $pid 2>/dev/null || break; done
+  [ -f "$d/port" ] || { echo "run $i: sphd did not start:"; cat "$d/sphd.log"; kill -KILL $pid 2>/dev/null; exit 1; }
   kill -TERM $pid
-  for _ in $(seq 400); do kill -0 $pid 2>/dev/null || break; sleep 0.05; done
-  if kill -0 $pid 2>/dev/null; then
-    hung=$((hung + 1)); echo "run $i: sphd still running 20 s after SIGTERM"; kill -KILL $pid
-  fi
+  stopped_within 20 $pid || { hung=$((hung + 1)); echo "run $i: sphd still running 20 s after SIGTERM"; }
   rc=0; wait $pid || rc=$?
   [ $rc = 0 ] || [ $rc = 137 ] || { echo "run $i: sphd exited with $rc:"; cat "$d/sphd.log"; exit 1; }
 done
