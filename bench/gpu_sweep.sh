@@ -7,7 +7,8 @@
 # so it is kept on a machine that stays warm between calls). Each sweep is submitted once; at
 # SPH_SWEEP_DEADLINE_S seconds (default 540) sphd is stopped, its running job checkpointed, and
 # the next call of the same command goes on where this one stopped. What each job gave (its
-# record and result as JSON, its summary.json and log) and each finished sweep's map go to $OUT.
+# record and result as JSON, its summary.json and log, a picture of its last frame) and each
+# finished sweep's map go to $OUT.
 # SPH_SWEEP_DEVICE: cuda (default) or cpu, to try it here.
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -61,6 +62,8 @@ for arg in "${sweeps[@]}"; do
   echo "$file: sweep $id finished"; cat "$out/$name/regime-map.txt"
 done
 
+pictures="$(mktemp -d)"; mkdir "$pictures/sph"; touch "$pictures/sph/__init__.py"
+cp client/python/sph/frames.py client/python/sph/pictures.py "$pictures/sph/"
 for arg in "${sweeps[@]}"; do  # what each job gave so far, finished or not
   file="${arg%%:*}"; name="$(basename "$file" .yaml)"; id="$(cat "$data/$name.sweep")"
   mkdir -p "$out/$name"
@@ -71,6 +74,13 @@ for arg in "${sweeps[@]}"; do  # what each job gave so far, finished or not
     for f in summary.json job.log; do
       [ -f "$data/daemon/jobs/$job/$f" ] && cp "$data/daemon/jobs/$job/$f" "$out/$name/$job.$f"
     done
+    # A finished job's last frame, coloured by phase (client/python/sph/pictures.py, run from a
+    # copy of its two modules: the GPU machine has NumPy, h5py and Pillow but not the client's stubs).
+    if [ -f "$data/daemon/jobs/$job/summary.json" ] && [ -f "$data/daemon/jobs/$job/frames.h5" ] \
+       && [ ! -s "$data/$job.png" ]; then
+      PYTHONPATH="$pictures" python3 -m sph.pictures "$data/daemon/jobs/$job/frames.h5" -o "$data/$job.png" 2>&1
+    fi
+    [ -s "$data/$job.png" ] && cp "$data/$job.png" "$out/$name/$job.png"
   done
   "$sphctl" list --sweep "$id" 2>&1 | tee "$out/$name/jobs.txt"  # the sweep's JSON stays in sweep.txt
 done

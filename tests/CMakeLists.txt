@@ -105,6 +105,10 @@ if(SPH_BUILD_SPEC AND SPH_BUILD_SERVER)
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
     set_tests_properties(python.client PROPERTIES LABELS integration TIMEOUT 300
                          ENVIRONMENT "PYTHONPATH=${SPH_PYTHON_DIR};SPHD=$<TARGET_FILE:sphd>;SPH_CASES_DIR=${PROJECT_SOURCE_DIR}/cases;PYTHONDONTWRITEBYTECODE=1")
+    add_test(NAME python.pictures COMMAND ${SPH_SYSTEM_PYTHON} -m unittest -v test_pictures
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python.pictures PROPERTIES LABELS unit TIMEOUT 60
+                         ENVIRONMENT "PYTHONPATH=${SPH_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1")
   endif()
   add_test(NAME sphctl.remote COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sphctl_remote.sh
            $<TARGET_FILE:sphctl> $<TARGET_FILE:sphd> ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/sphctl_remote)

@@ -28,7 +28,7 @@ add_custom_command(
   DEPENDS ${proto}/sph/v1/field_rule.proto ${proto}/sph/v1/case.proto ${proto}/sph/v1/service.proto ${proto}/grpc/health/v1/health.proto
           ${proto}/google/rpc/status.proto ${proto}/google/rpc/error_details.proto
   COMMENT "Python stubs of sph.v1, grpc.health.v1 and google.rpc")
-set(sources sph/__init__.py sph/client.py sph/frames.py)
+set(sources sph/__init__.py sph/client.py sph/frames.py sph/pictures.py)
 set(copies)
 foreach(f ${sources})
   add_custom_command(OUTPUT ${SPH_PYTHON_DIR}/${f}

@@ -13,7 +13,7 @@ describes every call.
 """
 from .client import (AuthError, CaseError, Client, ConnectionError, FieldViolation, NotFound, ServiceError,
                      connect, load_case)
-from .frames import Frame, open_frames
+from .frames import Frame, case_of, last_frame, open_frames
 
 __all__ = ["AuthError", "CaseError", "Client", "ConnectionError", "FieldViolation", "Frame", "NotFound",
-           "ServiceError", "connect", "load_case", "open_frames"]
+           "ServiceError", "case_of", "connect", "last_frame", "load_case", "open_frames"]
