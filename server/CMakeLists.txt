@@ -15,6 +15,7 @@ add_library(sph_server
   src/simulation_service.cpp
   src/rpc_errors.cpp
   src/http_gateway.cpp
+  src/listen_address.cpp
   src/frame_encoding.cpp
   src/subprocess.cpp
   src/slurm_cli.cpp

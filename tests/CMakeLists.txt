@@ -165,6 +165,10 @@ if(TARGET sphd)
   add_test(NAME sphd.stops_during_start COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sphd_stops_during_start.sh
            $<TARGET_FILE:sphd> ${CMAKE_CURRENT_BINARY_DIR}/sphd_stops_during_start)
   set_tests_properties(sphd.stops_during_start PROPERTIES LABELS integration TIMEOUT 240)
+  # A second daemon on a port the first serves (gRPC, then HTTP) refuses to start, naming it.
+  add_test(NAME sphd.port_taken COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sphd_port_taken.sh
+           $<TARGET_FILE:sphd> ${CMAKE_CURRENT_BINARY_DIR}/sphd_port_taken)
+  set_tests_properties(sphd.port_taken PROPERTIES LABELS integration TIMEOUT 180)
 endif()
 set_tests_properties(deploy.kubernetes_check_refuses PROPERTIES PASS_REGULAR_EXPRESSION "spec/replicas must be integer.*containerPort must be integer")
 if(SPH_HAVE_CUDA)

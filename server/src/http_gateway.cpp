@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sph/server/frame_encoding.hpp"
+#include "sph/server/listen_address.hpp"
 #include "sph/spec/case_file.hpp"
 
 namespace sph::server {
@@ -175,8 +176,17 @@ int HttpGateway::bind(const std::string& listen) {
   } catch (const std::exception&) {
     throw std::runtime_error("http_listen: '" + listen + "' has no port number");
   }
+  // SO_REUSEADDR alone: cpp-httplib's default adds SO_REUSEPORT, with which a second daemon on
+  // the same port would start and share this one's clients.
+  server_->set_socket_options([](socket_t s) {
+    const int yes = 1;
+    (void)setsockopt(s, SOL_SOCKET, SO_REUSEADDR, reinterpret_cast<const void*>(&yes), sizeof yes);
+  });
   const int bound = port == 0 ? server_->bind_to_any_port(host) : (server_->bind_to_port(host, port) ? port : -1);
-  if (bound <= 0) throw std::runtime_error("http_listen: cannot listen on " + listen + " (in use, or not an address)");
+  if (bound <= 0) {
+    const std::string why = why_cannot_listen(listen);
+    throw std::runtime_error("http_listen: cannot serve HTTP on " + listen + ": " + (why.empty() ? "not an address" : why));
+  }
   return bound;
 }
 

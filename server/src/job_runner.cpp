@@ -121,8 +121,11 @@ void sync_results(const std::filesystem::path& job_dir, const std::vector<std::s
 
 std::vector<std::string> result_files(const std::filesystem::path& job_dir) {
   std::vector<std::string> out;
+  std::error_code ec;
+  // Regular files of a real folder only: a link (to the folder or a file) may lead anywhere.
+  if (!std::filesystem::is_directory(std::filesystem::symlink_status(job_dir, ec))) return out;
   for (const char* f : {"frames.h5", "frames.xdmf", "summary.json", "job.log"})
-    if (std::filesystem::exists(job_dir / f)) out.emplace_back(f);
+    if (std::filesystem::is_regular_file(std::filesystem::symlink_status(job_dir / f, ec))) out.emplace_back(f);
   return out;
 }
 

@@ -1,5 +1,9 @@
 #include "sph/server/job_service.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -320,6 +324,13 @@ Refused JobService::submit_sweep(const Caller& who, const v1::SubmitSweepRequest
 }
 
 void JobService::add_live_progress(v1::Job& j) {
+  if (ended(j.state())) {  // the files as they are now: an operator may have removed the folder
+    const auto present = result_files(settings_.jobs_dir / j.id());
+    std::vector<std::string> kept;
+    for (const auto& f : j.files())
+      if (std::find(present.begin(), present.end(), f) != present.end()) kept.push_back(f);
+    j.mutable_files()->Assign(kept.begin(), kept.end());
+  }
   if (j.state() != v1::JOB_STATE_RUNNING) return;
   if (auto p = backend_.live_progress(j.id())) j.set_progress(*p);
   if (auto e = hub_.open(j.id())->last_progress()) *j.mutable_live() = *e;
@@ -523,17 +534,26 @@ Refused JobService::fetch_file(const Caller& who, const v1::FetchFileRequest* re
                                                        " is being written while the job is " +
                                                        v1::JobState_Name(j->job.state()) +
                                                        "; fetch it once the job has ended");
-  std::ifstream in(dir / req->name(), std::ios::binary);
-  const auto size = std::int64_t(std::filesystem::file_size(dir / req->name()));
+  // Opened without following a link, and served only if it is a regular file: between the
+  // listing above and here the name could have been replaced by a link out of the folder.
+  const int fd = ::open((dir / req->name()).c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+  struct stat st {};
+  if (fd < 0 || ::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    if (fd >= 0) ::close(fd);
+    return refuse(RefusalCode::kNotFound, "NOT_FOUND", "name: job " + req->job_id() + " has no file '" + req->name() + "'");
+  }
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  const auto size = std::int64_t(st.st_size);
   if (req->offset() < 0 || req->offset() > size)
     return refuse(RefusalCode::kOutOfRange, "OFFSET_OUT_OF_RANGE", "offset: " + std::to_string(req->offset()) + " is outside the file (" +
                                                 std::to_string(size) + " bytes)");
-  in.seekg(req->offset());
   std::string buf(kFileChunkBytes, '\0');
   std::int64_t offset = req->offset();
   do {
-    in.read(buf.data(), std::streamsize(buf.size()));
-    const auto got = std::int64_t(in.gcount());
+    const auto got = std::int64_t(std::max<ssize_t>(0, ::pread(fd, buf.data(), buf.size(), off_t(offset))));
     v1::FetchFileResponse c;
     c.set_offset(offset);
     c.set_data(buf.data(), std::size_t(got));
@@ -564,7 +584,9 @@ Refused JobService::frames_file(const Caller& who, const std::string& id, std::s
     return refuse(RefusalCode::kFailedPrecondition, "JOB_NOT_ENDED", "job " + id + " is " + v1::JobState_Name(j->job.state()) +
                                                      ": its frames.h5 is being written; follow its live frame instead");
   h5_path = (settings_.jobs_dir / id / "frames.h5").string();
-  if (!std::filesystem::exists(h5_path)) return refuse(RefusalCode::kNotFound, "NOT_FOUND", "job " + id + " wrote no frames");
+  const auto files = result_files(settings_.jobs_dir / id);  // a link is never read
+  if (std::find(files.begin(), files.end(), "frames.h5") == files.end())
+    return refuse(RefusalCode::kNotFound, "NOT_FOUND", "job " + id + " wrote no frames");
   return std::nullopt;
 }
 

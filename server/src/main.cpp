@@ -23,6 +23,7 @@
 #include "sph/server/http_gateway.hpp"
 #include "sph/server/job_events.hpp"
 #include "sph/server/job_store.hpp"
+#include "sph/server/listen_address.hpp"
 #include "sph/server/scheduler.hpp"
 #include "sph/server/simulation_service.hpp"
 #include "sph/server/slurm_backend.hpp"
@@ -258,14 +259,20 @@ int main(int argc, char** argv) {
     int port = 0;
     grpc::ServerBuilder builder;
     builder.AddListeningPort(cfg.listen, creds, &port);
+    // gRPC sets SO_REUSEPORT by default: a second daemon on the same port would start and take
+    // half of the connections (and of the clients' tokens and cases). Refuse instead.
+    builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
     builder.RegisterService(&service);
     builder.SetMaxSendMessageSize(8 << 20);
     std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
-    if (!server || port == 0)
-      throw std::runtime_error("cannot listen on " + cfg.listen +
-                               (cfg.tls_cert.empty() ? " (in use, or not an address)"
-                                                     : " (in use, not an address, or tls_cert and tls_key are not a "
-                                                       "matching certificate and key)"));
+    if (!server || port == 0) {
+      const std::string why = sph::server::why_cannot_listen(cfg.listen);
+      throw std::runtime_error("listen: cannot serve gRPC on " + cfg.listen + ": " +
+                               (!why.empty()              ? why
+                                : cfg.tls_cert.empty()    ? std::string("not an address gRPC accepts")
+                                                          : std::string("tls_cert and tls_key are not a matching "
+                                                                        "certificate and key, or not an address")));
+    }
     backend->start();
     if (http) {
       http->start();

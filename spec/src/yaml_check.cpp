@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
+#include <map>
 
 namespace sph::spec {
 namespace {
@@ -75,12 +76,14 @@ struct Walker {
       --depth;
       return;
     }
+    std::map<std::string, YAML::Mark> seen;  // by field, so `coef_h` and `coefH` are one key
     for (const auto& kv : n) {
       if (!kv.first.IsScalar()) continue;  // parse_case refuses it
       const std::string key = kv.first.Scalar();
       const FieldDescriptor* f = type->FindFieldByName(key);
       if (!f) f = type->FindFieldByCamelcaseName(key);
       const std::string p = path.empty() ? (f ? f->name() : key) : path + "." + (f ? f->name() : key);
+      if (duplicate(seen, kv.first, f ? f->name() : key, p)) continue;
       if (!f) {
         const std::string near = nearest_field(type, key);
         fail(kv.first, p, "", near.empty() ? "unknown field; " + type->name() + " has: " + known_fields(type)
@@ -93,11 +96,26 @@ struct Walker {
     --depth;
   }
 
+  // YAML requires a map's keys to be unique (YAML 1.2, §3.2.1.1); yaml-cpp keeps both and the
+  // conversion would take one silently. The second is refused, with where the first is.
+  bool duplicate(std::map<std::string, YAML::Mark>& seen, const YAML::Node& key, const std::string& name,
+                 const std::string& path) {
+    const auto [at, first] = seen.emplace(name, key.Mark());
+    if (first) return false;
+    fail(key, path, "", "written twice in one map: first at line " + std::to_string(at->second.line + 1) + ", column " +
+                            std::to_string(at->second.column + 1) + " (a key may appear once)");
+    return true;
+  }
+
   void field(const YAML::Node& v, const FieldDescriptor* f, const std::string& path) {
     if (v.IsNull()) return;
     if (f->is_map()) {
       if (!v.IsMap()) return fail(v, path, "", "expected a map, not " + kind_of(v));
-      for (const auto& kv : v) single(kv.second, f->message_type()->map_value(), path + "." + kv.first.Scalar());
+      std::map<std::string, YAML::Mark> seen;
+      for (const auto& kv : v) {
+        const std::string p = path + "." + kv.first.Scalar();
+        if (!duplicate(seen, kv.first, kv.first.Scalar(), p)) single(kv.second, f->message_type()->map_value(), p);
+      }
       return;
     }
     if (f->is_repeated()) {

@@ -369,6 +369,27 @@ TEST(SphdHostile, ResultFilesOfARunningJobAreNotServed) {
   EXPECT_FALSE(fetch(*stub, j.id(), "job.log").empty());
 }
 
+// Only regular files inside the job's folder are served: a job.log replaced by a link to a file
+// elsewhere is neither listed nor served, and once the folder is gone GetJob lists no files.
+TEST(SphdHostile, ALinkInAJobFolderIsNeverServedAndARemovedFolderListsNoFiles) {
+  DaemonProcess d(work_dir("fetch_links"), {"--cpu-threads", "1"});
+  auto stub = d.stub();
+  const v1::Job j = submit(*stub, demo(0.02));
+  wait_for(*stub, j.id(), [](const v1::Job& x) { return ended(x.state()); });
+  const auto dir = d.job_dir(j.id());
+  const auto secret = work_dir("fetch_links") / "secret.txt";
+  std::ofstream(secret) << "not for clients\n";
+  std::filesystem::remove(dir / "job.log");
+  std::filesystem::create_symlink(secret, dir / "job.log");
+  EXPECT_EQ(fetch_file(*stub, j.id(), "job.log").error_code(), grpc::StatusCode::NOT_FOUND);
+  const v1::Job listed = get(*stub, j.id());
+  for (const auto& f : listed.files()) EXPECT_NE(f, "job.log") << "a link is listed as a result file";
+  EXPECT_FALSE(fetch(*stub, j.id(), "summary.json").empty());
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(get(*stub, j.id()).files_size(), 0) << "files listed after the job's folder was removed";
+  EXPECT_EQ(fetch_file(*stub, j.id(), "summary.json").error_code(), grpc::StatusCode::NOT_FOUND);
+}
+
 // A watch of a queued job says so at once, then beats while the job waits; its numbered events
 // run 1, 2, 3, ... without a gap (no frames asked).
 TEST(SphdHostile, AWatchOfAQueuedJobGetsItsStateAtOnceAndHeartbeats) {

@@ -490,6 +490,32 @@ TEST(CaseFileRun, SampleTimesAndFrameTimesDoNotLoseEachOther) {
   std::filesystem::remove_all(out);
 }
 
+// A key written twice in one map is refused with both places (YAML requires unique keys; the
+// conversion took the last one silently), also when one is written in camelCase; a map field's
+// keys likewise. Each duplicate is one error, beside the file's other errors.
+TEST(CaseFileErrors, AKeyWrittenTwiceIsRefusedWithBothLines) {
+  const std::string text =
+      "name: t\n"
+      "dimensions: 2\n"
+      "particle_spacing: 0.02\n"
+      "smoothing: { coef_h: 1.2, coefH: 1.5 }\n"
+      "particle_spacing: 0.01\n";
+  try {
+    (void)sph::spec::parse_case(text);
+    FAIL() << "accepted";
+  } catch (const sph::spec::CaseError& e) {
+    const auto& x = e.errors();
+    ASSERT_EQ(x.size(), 2u) << e.what();
+    EXPECT_EQ(x[0].path, "smoothing.coef_h");
+    EXPECT_EQ(x[0].line, 4);
+    EXPECT_NE(x[0].reason.find("written twice in one map: first at line 4, column 14"), std::string::npos) << x[0].reason;
+    EXPECT_EQ(x[1].path, "particle_spacing");
+    EXPECT_EQ(x[1].line, 5);
+    EXPECT_EQ(x[1].column, 1);
+    EXPECT_NE(x[1].reason.find("first at line 3, column 1"), std::string::npos) << x[1].reason;
+  }
+}
+
 // Every structural problem of a file at once, each at its line and column, with the nearest
 // field name for a typo and the choices for a bad enum name.
 TEST(CaseFileErrors, EveryProblemAtOnceWithLineColumnAndSuggestion) {

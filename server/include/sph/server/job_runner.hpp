@@ -55,7 +55,8 @@ v1::JobResult failure_result(const std::string& limit, const std::string& messag
 // A job that failed on the machine's side (memory, the GPU, the disk): limit "engine_error".
 JobOutcome engine_failure(const std::string& what);
 
-// The result files a job's folder offers, in a fixed order.
+// The result files a job's folder offers now, in a fixed order: those of the four names that are
+// regular files (not links) in a folder that is not a link.
 std::vector<std::string> result_files(const std::filesystem::path& job_dir);
 
 }  // namespace sph::server
