@@ -76,19 +76,23 @@ void check_field_rules(const google::protobuf::Message& m, const std::string& pr
       }
       continue;
     }
+    const auto item = [&](int i) { return f->is_repeated() ? path + "[" + std::to_string(i) + "]" : path; };
     if (!f->options().HasExtension(v1::rule)) continue;
     const v1::FieldRule& rule = f->options().GetExtension(v1::rule);
     if (!rule.has_min() && !rule.has_max()) continue;
     if (f->cpp_type() == FieldDescriptor::CPPTYPE_STRING || f->cpp_type() == FieldDescriptor::CPPTYPE_BOOL ||
         f->cpp_type() == FieldDescriptor::CPPTYPE_ENUM)
       continue;
+    // A field with a default is optional (explicit presence): left out, the default stands;
+    // written, its value is judged, 0 included.
+    if (!f->is_repeated() && f->has_presence() && !refl->HasField(m, f)) continue;
     for (int i = 0; i < n; ++i) {
       const double v = number(m, f, i);
-      if (v == 0 && !rule.default_value().empty()) continue;  // left out: the default stands
       if (!in_range(rule, v))
-        errors.push_back({f->is_repeated() ? path + "[" + std::to_string(i) + "]" : path,
+        errors.push_back({item(i),
                           is_integer(f) ? std::to_string(static_cast<long long>(v)) : value_text(v),
-                          "must be " + range_text(rule, is_integer(f))});
+                          "must be " + range_text(rule, is_integer(f)) +
+                              (rule.default_value().empty() ? "" : " (leave it out for the default, " + rule.default_value() + ")")});
     }
   }
 }

@@ -71,12 +71,15 @@ Cut to_cut(const v1::Cut& c) {
   return {to_vec(c.point()), n};
 }
 
-// A number a case left at 0 (proto3's "left out") stands for its declared default.
+// A field with a declared default is optional in case.proto: written, its value is used (or
+// refused by its rule, 0 included); left out, the default stands.
 template <typename T, typename D>
-T or_default(T v, D fallback) {
-  return v != 0 ? v : static_cast<T>(fallback);
+T or_default(bool written, T v, D fallback) {
+  return written ? v : static_cast<T>(fallback);
 }
-double coef_h(const v1::CaseSpec& c) { return or_default(c.smoothing().coef_h(), case_defaults::smoothing_coef_h); }
+double coef_h(const v1::CaseSpec& c) {
+  return or_default(c.smoothing().has_coef_h(), c.smoothing().coef_h(), case_defaults::smoothing_coef_h);
+}
 
 constexpr int kMaxListItems = 1000;
 constexpr std::size_t kMaxStringBytes = 256;
@@ -163,8 +166,8 @@ void check_fluids(const Scene& s, Checker& k) {
   auto check_fluid = [&](const std::string& path, const v1::Fluid& f) {
     if (!f.has_viscosity() || f.viscosity().law_case() == v1::Viscosity::LAW_NOT_SET)
       k.fail(path + ".viscosity", "", "required: artificial { alpha }, laminar { kinematic_viscosity } or laminar_sps { kinematic_viscosity }");
-    if (f.sound_speed() == 0 && g2 == 0)
-      k.fail(path + ".sound_speed", "0", "must be set when gravity is 0 (there is no depth to scale it from)");
+    if (!f.has_sound_speed() && g2 == 0)
+      k.fail(path + ".sound_speed", "", "must be set when gravity is 0 (there is no depth to scale it from)");
   };
   if (two) {
     if (c.has_fluid()) k.fail("fluid", "", "give either fluid (one phase) or phases (two), not both");
@@ -233,8 +236,8 @@ void check_walls(const Scene& s, Checker& k) {
     k.cuts(p + ".cuts", w.cuts(), ndim);
     if (w.has_motion()) {
       k.vec(p + ".motion.velocity", w.motion().velocity(), ndim);
-      if (w.motion().stop_time() > 0 && w.motion().stop_time() <= w.motion().start_time())
-        k.fail(p + ".motion.stop_time", value_text(w.motion().stop_time()), "must exceed start_time (or be 0: never)");
+      if (w.motion().has_stop_time() && w.motion().stop_time() <= w.motion().start_time())
+        k.fail(p + ".motion.stop_time", value_text(w.motion().stop_time()), "must exceed start_time (or be left out: never)");
     }
   }
   for (int i = 0; i < c.containers_size(); ++i) {
@@ -395,7 +398,7 @@ void check_open_boundaries(const Scene& s, Checker& k) {
     if (dom.periodic_x()) k.fail("domain.periodic_x", "true", "open boundaries feed and drain the x axis: it cannot be periodic");
     if (dom.has_box() && dp > 0 && ob.outlet_x() > ob.inlet_x()) {
       const double h = smoothing_length(ndim, dp, coef_h(c));
-      const int layers = ob.layers() > 0 ? ob.layers() : sph::default_wall_layers(h, dp);
+      const int layers = ob.has_layers() ? ob.layers() : sph::default_wall_layers(h, dp);
       const double L = layers * dp;
       if (ob.inlet_size() > 0 && dom.box().min().x() > ob.inlet_x() - L)
         k.fail("domain.box.min.x", value_text(dom.box().min().x()),
@@ -482,7 +485,7 @@ std::vector<FieldError> validate(const v1::CaseSpec& c) {
   if (!k.errors.empty()) return k.errors;  // the rules below assume finite numbers
   check_field_rules(c, "", k.errors);
   // The name becomes file and folder names: it starts with a letter, digit or '_' (never "..").
-  if (!c.name().empty() && !std::regex_match(c.name(), std::regex("[A-Za-z0-9_][A-Za-z0-9_.-]{0,127}")))
+  if (c.has_name() && !std::regex_match(c.name(), std::regex("[A-Za-z0-9_][A-Za-z0-9_.-]{0,127}")))
     k.fail("name", c.name(), "use 1-128 letters, digits, '_', '-' or '.', starting with a letter, digit or '_'");
   const int dims = c.dimensions();
   const double dp = c.particle_spacing();
@@ -497,7 +500,7 @@ SimulationConfig to_config(const v1::CaseSpec& c) {
   auto errors = validate(c);
   if (!errors.empty()) throw CaseError(std::move(errors));
   SimulationConfig s;
-  s.name = c.name().empty() ? case_defaults::case_spec_name : c.name();
+  s.name = or_default(c.has_name(), c.name(), case_defaults::case_spec_name);
   s.dims = c.dimensions();
   s.dp = c.particle_spacing();
   s.kernel = c.smoothing().kernel() == v1::KERNEL_CUBIC_SPLINE ? KernelType::kCubicSpline : KernelType::kWendlandC2;
@@ -506,8 +509,8 @@ SimulationConfig to_config(const v1::CaseSpec& c) {
   const auto& f = two ? c.phases(0) : c.fluid();
   s.rho0 = f.density();
   s.c0 = f.sound_speed();
-  s.c0_factor = or_default(f.sound_speed_factor(), case_defaults::fluid_sound_speed_factor);
-  s.gamma = or_default(f.gamma(), case_defaults::fluid_gamma);
+  s.c0_factor = or_default(f.has_sound_speed_factor(), f.sound_speed_factor(), case_defaults::fluid_sound_speed_factor);
+  s.gamma = or_default(f.has_gamma(), f.gamma(), case_defaults::fluid_gamma);
   if (f.viscosity().has_laminar()) {
     s.viscosity = ViscosityType::kLaminar;
     s.nu = f.viscosity().laminar().kinematic_viscosity();
@@ -515,8 +518,8 @@ SimulationConfig to_config(const v1::CaseSpec& c) {
     const auto& v = f.viscosity().laminar_sps();
     s.viscosity = ViscosityType::kLaminarSps;
     s.nu = v.kinematic_viscosity();
-    s.sps_smagorinsky = or_default(v.smagorinsky(), case_defaults::laminar_sps_viscosity_smagorinsky);
-    s.sps_blin = or_default(v.blin(), case_defaults::laminar_sps_viscosity_blin);
+    s.sps_smagorinsky = or_default(v.has_smagorinsky(), v.smagorinsky(), case_defaults::laminar_sps_viscosity_smagorinsky);
+    s.sps_blin = or_default(v.has_blin(), v.blin(), case_defaults::laminar_sps_viscosity_blin);
   } else {
     s.viscosity = ViscosityType::kArtificial;
     s.alpha = f.viscosity().artificial().alpha();
@@ -527,7 +530,7 @@ SimulationConfig to_config(const v1::CaseSpec& c) {
       pc.name = ph.name();
       pc.rho0 = ph.density();
       pc.c0 = ph.sound_speed();
-      pc.gamma = or_default(ph.gamma(), case_defaults::fluid_gamma);
+      pc.gamma = or_default(ph.has_gamma(), ph.gamma(), case_defaults::fluid_gamma);
       pc.alpha = ph.viscosity().has_artificial() ? ph.viscosity().artificial().alpha() : 0;
       pc.nu = ph.viscosity().has_laminar()       ? ph.viscosity().laminar().kinematic_viscosity()
               : ph.viscosity().has_laminar_sps() ? ph.viscosity().laminar_sps().kinematic_viscosity()
@@ -544,14 +547,14 @@ SimulationConfig to_config(const v1::CaseSpec& c) {
     case v1::SHIFTING_MODE_FULL: s.shifting.mode = ShiftingMode::kFull; break;
     default: s.shifting.mode = ShiftingMode::kNone;
   }
-  s.shifting.coefficient = or_default(c.shifting().coefficient(), case_defaults::shifting_coefficient);
+  s.shifting.coefficient = or_default(c.shifting().has_coefficient(), c.shifting().coefficient(), case_defaults::shifting_coefficient);
   s.shifting.free_surface_threshold = c.shifting().free_surface_threshold();
   switch (c.density_diffusion().kind()) {
     case v1::DENSITY_DIFFUSION_KIND_MOLTENI: s.diffusion = DensityDiffusionType::kMolteni; break;
     case v1::DENSITY_DIFFUSION_KIND_FOURTAKAS: s.diffusion = DensityDiffusionType::kFourtakas; break;
     default: s.diffusion = DensityDiffusionType::kNone;
   }
-  s.delta = or_default(c.density_diffusion().delta(), case_defaults::density_diffusion_delta);
+  s.delta = or_default(c.density_diffusion().has_delta(), c.density_diffusion().delta(), case_defaults::density_diffusion_delta);
   s.gravity = to_vec(c.gravity());
   if (c.inclination_deg() != 0) s.gravity = Rotation{-c.inclination_deg(), {0, 0, 0}}.apply_vector(s.gravity);
   const bool has_gravity = s.gravity[0] != 0 || s.gravity[1] != 0 || s.gravity[2] != 0;
@@ -585,7 +588,7 @@ SimulationConfig to_config(const v1::CaseSpec& c) {
     wb.moving = w.has_motion();
     wb.motion.velocity = to_vec(w.motion().velocity());
     wb.motion.start_time = w.motion().start_time();
-    wb.motion.stop_time = w.motion().stop_time() > 0 ? w.motion().stop_time() : 1e300;
+    wb.motion.stop_time = w.motion().has_stop_time() ? w.motion().stop_time() : 1e300;
     if (w.has_rotation()) {
       wb.rotation = {w.rotation().angle_deg(), to_vec(w.rotation().pivot())};
       wb.motion.velocity = wb.rotation.apply_vector(wb.motion.velocity);
@@ -605,14 +608,14 @@ SimulationConfig to_config(const v1::CaseSpec& c) {
   s.periodic = {c.domain().periodic_x(), c.domain().periodic_y(), c.domain().periodic_z()};
   const auto& t = c.time();
   s.integrator = t.integrator() == v1::INTEGRATOR_SYMPLECTIC ? IntegratorType::kSymplectic : IntegratorType::kVerlet;
-  s.verlet_corrector_steps = or_default(t.verlet_corrector_steps(), case_defaults::time_verlet_corrector_steps);
-  s.cfl = or_default(t.cfl(), case_defaults::time_cfl);
+  s.verlet_corrector_steps = or_default(t.has_verlet_corrector_steps(), t.verlet_corrector_steps(), case_defaults::time_verlet_corrector_steps);
+  s.cfl = or_default(t.has_cfl(), t.cfl(), case_defaults::time_cfl);
   s.dt_fixed = t.fixed_dt();
   s.dt_min = t.min_dt();
   s.end_time = t.end_time();
   s.output_interval = t.output_interval();
   s.max_steps = t.max_steps();
-  s.max_density_error = or_default(c.stability().max_density_error(), case_defaults::stability_max_density_error);
+  s.max_density_error = or_default(c.stability().has_max_density_error(), c.stability().max_density_error(), case_defaults::stability_max_density_error);
   const auto& r = c.reference();
   switch (r.kind_case()) {
     case v1::Reference::kHydrostatic:
@@ -663,7 +666,7 @@ SimulationConfig to_config(const v1::CaseSpec& c) {
     s.open_boundary.inlet_x = ob.inlet_x();
     s.open_boundary.outlet_x = ob.outlet_x();
     s.open_boundary.layers = ob.layers();
-    s.open_boundary.spares = or_default(ob.spares(), case_defaults::open_boundaries_spares);
+    s.open_boundary.spares = or_default(ob.has_spares(), ob.spares(), case_defaults::open_boundaries_spares);
     const int vertical = s.dims - 1;  // y in 2D, z in 3D
     for (const auto& b : ob.inlet()) {
       InletBand band;

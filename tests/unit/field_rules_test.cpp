@@ -1,5 +1,6 @@
 // The rules case.proto declares on its fields ((sph.v1.rule)): each number outside its declared
-// range refused with the range's words, a number left at 0 taking the declared default, and every
+// range refused with the range's words, a field left out taking the declared default (a 0 that is
+// written judged by the rule like any other value), and every
 // number of the case carrying a declaration.
 #include <gtest/gtest.h>
 
@@ -27,12 +28,15 @@ std::vector<std::string> errors_with(const std::string& path, const std::string&
 }
 
 TEST(FieldRules, ANumberOutsideItsDeclaredRangeIsRefusedInTheRangesWords) {
-  EXPECT_EQ(errors_with("time.cfl", "1.5"), std::vector<std::string>{"time.cfl = 1.5: must be in (0, 1]"});
-  EXPECT_EQ(errors_with("smoothing.coef_h", "0.2"), std::vector<std::string>{"smoothing.coef_h = 0.2: must be in [0.5, 3]"});
+  EXPECT_EQ(errors_with("time.cfl", "1.5"),
+            std::vector<std::string>{"time.cfl = 1.5: must be in (0, 1] (leave it out for the default, 0.2)"});
+  EXPECT_EQ(errors_with("smoothing.coef_h", "0.2"),
+            std::vector<std::string>{"smoothing.coef_h = 0.2: must be in [0.5, 3] (leave it out for the default, 1.0)"});
   EXPECT_EQ(errors_with("dimensions", "4").front(), "dimensions = 4: must be 2 or 3");  // then the boxes, read as 3D
-  EXPECT_EQ(errors_with("fluid.gamma", "1"), std::vector<std::string>{"fluid.gamma = 1: must be in (1, 20]"});
+  EXPECT_EQ(errors_with("fluid.gamma", "1"),
+            std::vector<std::string>{"fluid.gamma = 1: must be in (1, 20] (leave it out for the default, 7)"});
   EXPECT_EQ(errors_with("time.verlet_corrector_steps", "-3"),
-            std::vector<std::string>{"time.verlet_corrector_steps = -3: must be ≥ 1"});
+            std::vector<std::string>{"time.verlet_corrector_steps = -3: must be ≥ 1 (leave it out for the default, 40)"});
   EXPECT_EQ(errors_with("fluid_blocks[0].phase", "2"), std::vector<std::string>{"fluid_blocks[0].phase = 2: must be 0 or 1"});
   EXPECT_EQ(errors_with("inclination_deg", "91"), std::vector<std::string>{"inclination_deg = 91: must be in [-90, 90]"});
 }
@@ -42,10 +46,49 @@ TEST(FieldRules, ARequiredNumberLeftOutIsRefusedByItsRange) {
   EXPECT_EQ(errors_with("fluid.density", "0"), std::vector<std::string>{"fluid.density = 0: must be > 0"});
 }
 
-TEST(FieldRules, ANumberLeftAtZeroTakesItsDeclaredDefault) {
-  for (const char* path : {"smoothing.coef_h", "time.cfl", "fluid.gamma", "time.verlet_corrector_steps",
-                           "stability.max_density_error", "density_diffusion.delta"})
-    EXPECT_TRUE(errors_with(path, "0").empty()) << path;
+// A field with a default takes it only when left out: a 0 that is written is the user's value,
+// refused by the field's rule where 0 is outside it (it used to be taken for "left out" and
+// replaced by the default without a word). Every optional number of the case whose range
+// excludes 0 is tried, found by walking case.proto's declarations.
+TEST(FieldRules, AZeroThatIsWrittenIsJudgedNotReplacedByTheDefault) {
+  const char* const with_every_part = R"(
+name: t
+dimensions: 2
+particle_spacing: 0.02
+fluid: { density: 1000, viscosity: { laminar_sps: { kinematic_viscosity: 1e-6 } } }
+gravity: { y: -9.81 }
+fluid_blocks: [ { box: { min: { x: 0, y: 0 }, max: { x: 1, y: 0.5 } } } ]
+containers: [ { inner: { min: { x: 0, y: 0 }, max: { x: 1, y: 1 } }, walls: [SIDE_X_MIN, SIDE_X_MAX, SIDE_Y_MIN] } ]
+walls: [ { box: { min: { x: 0.2, y: 0.6 }, max: { x: 0.3, y: 0.7 } }, motion: { velocity: { x: 0.1 } } } ]
+time: { end_time: 0.1, output_interval: 0.05 }
+)";
+  const std::vector<std::string> paths = {
+      "smoothing.coef_h", "fluid.viscosity.laminar_sps.smagorinsky", "fluid.sound_speed", "fluid.sound_speed_factor",
+      "fluid.gamma", "shifting.coefficient", "shifting.free_surface_threshold", "density_diffusion.delta",
+      "walls[0].motion.stop_time", "containers[0].layers", "time.verlet_corrector_steps", "time.cfl", "time.min_dt",
+      "stability.max_density_error"};
+  int refused = 0;
+  for (const auto& path : paths) {
+    auto c = sph::spec::parse_case(with_every_part);
+    sph::spec::set_field(c, path, "0");
+    const auto errors = sph::spec::validate(c);
+    const bool named = std::any_of(errors.begin(), errors.end(), [&](const auto& e) { return e.path == path; });
+    EXPECT_TRUE(named) << path << " = 0 was accepted";
+    refused += named;
+  }
+  EXPECT_EQ(refused, int(paths.size()));
+  // Where 0 is inside the range it is used: blin = 0 turns the SPS model's isotropic part off.
+  auto c = sph::spec::parse_case(with_every_part);
+  sph::spec::set_field(c, "fluid.viscosity.laminar_sps.blin", "0");
+  EXPECT_EQ(sph::spec::to_config(c).sps_blin, 0.0);
+  // The name likewise: written empty, it is refused.
+  std::string unnamed = kGood;
+  unnamed.replace(unnamed.find("name: t"), 7, "name: ''");
+  const auto errors = sph::spec::validate(sph::spec::parse_case(unnamed));
+  EXPECT_TRUE(std::any_of(errors.begin(), errors.end(), [](const auto& e) { return e.path == "name"; }));
+}
+
+TEST(FieldRules, AFieldLeftOutTakesItsDeclaredDefault) {
   auto c = sph::spec::parse_case(kGood);
   const auto cfg = sph::spec::to_config(c);
   EXPECT_EQ(cfg.coefh, sph::case_defaults::smoothing_coef_h);
