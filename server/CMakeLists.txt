@@ -7,7 +7,6 @@ add_library(sph_server
   src/daemon_config.cpp
   src/job_store.cpp
   src/job_events.cpp
-  src/case_admission.cpp
   src/job_runner.cpp
   src/job_backend.cpp
   src/scheduler.cpp

@@ -29,6 +29,7 @@
 #include "sph/engine/device_name.hpp"
 #include "sph/driver/run.hpp"
 #include "sph/io/summary_json.hpp"
+#include "sph/spec/admission.hpp"
 #include "sph/spec/case_file.hpp"
 #include "sph/spec/study.hpp"
 #include "sph/version.hpp"
@@ -38,8 +39,10 @@ namespace {
 std::atomic<bool> g_cancel{false};  // set by SIGINT/SIGTERM only; read by the run loop
 extern "C" void on_signal(int) { g_cancel.store(true); }
 
-sph::v1::CaseSpec load_with_overrides(const std::string& path, const std::vector<std::string>& sets) {
-  sph::spec::CaseLocations where;
+sph::v1::CaseSpec load_with_overrides(const std::string& path, const std::vector<std::string>& sets,
+                                      sph::spec::CaseLocations* where_out = nullptr) {
+  sph::spec::CaseLocations local;
+  sph::spec::CaseLocations& where = where_out ? *where_out : local;
   auto c = sph::spec::load_case_file(path, &where);
   for (const auto& s : sets) {
     const auto eq = s.find('=');
@@ -58,6 +61,21 @@ sph::v1::CaseSpec load_with_overrides(const std::string& path, const std::vector
     throw sph::spec::CaseError(std::move(errors));
   }
   return c;
+}
+
+// The case as sphd would admit it (its rules, then `limits`), every error at its line in the file.
+sph::SimulationConfig admitted(const std::string& path, const std::vector<std::string>& sets,
+                               const sph::spec::AdmissionLimits& limits, sph::v1::CaseSpec* spec_out = nullptr) {
+  sph::spec::CaseLocations where;
+  const auto c = load_with_overrides(path, sets, &where);
+  if (spec_out) *spec_out = c;
+  try {
+    return sph::spec::admit_case(c, limits).config;
+  } catch (const sph::spec::CaseError& e) {
+    auto errors = e.errors();
+    sph::spec::locate(errors, where);
+    throw sph::spec::CaseError(std::move(errors));
+  }
 }
 
 void print_case_errors(const sph::spec::CaseError& e, const std::string& file, bool json) {
@@ -300,8 +318,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*val) {
-      const auto c = load_with_overrides(case_path, sets);
-      const auto cfg = sph::spec::to_config(c);
+      // The rules sphd applies before it queues a case, with its default limits.
+      const auto cfg = admitted(case_path, sets, sph::spec::AdmissionLimits{});
       if (json) std::cout << nlohmann::json{{"status", "valid"}, {"name", cfg.name}}.dump() << "\n";
       else std::printf("%s: valid (%s, %dD, dp = %g m, end_time = %g s)\n", case_path.c_str(), cfg.name.c_str(),
                        cfg.dims, cfg.dp, cfg.end_time);
@@ -370,8 +388,9 @@ int main(int argc, char** argv) {
     if (!partition.empty() || !account.empty() || !qos.empty() || !time_limit.empty())
       throw sph::spec::CaseError({{"--partition", "", "--partition, --account, --qos and --time-limit ask a daemon's "
                                                       "Slurm cluster; run --local runs here (drop them, or drop --local)"}});
-    const auto spec = load_with_overrides(case_path, sets);
-    const sph::SimulationConfig cfg = sph::spec::to_config(spec);
+    // sphd's rules, without a daemon's limits on size: this machine's own run.
+    sph::v1::CaseSpec spec;
+    const sph::SimulationConfig cfg = admitted(case_path, sets, sph::spec::unlimited(), &spec);
     if (out_dir.empty()) out_dir = "runs/" + cfg.name;
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
@@ -406,6 +425,10 @@ int main(int argc, char** argv) {
     return s.status == sph::RunStatus::kCompleted ? 0 : 1;
   } catch (const sph::spec::CaseError& e) {
     print_case_errors(e, case_path, json);
+    return 2;
+  } catch (const sph::spec::CaseTooLarge& e) {
+    if (json) std::cout << nlohmann::json{{"status", "too_large"}, {"file", case_path}, {"reason", e.what()}}.dump(2) << "\n";
+    else std::fprintf(stderr, "%s: the case is too large for sphd's default limits: %s\n", case_path.c_str(), e.what());
     return 2;
   } catch (const std::invalid_argument& e) {
     // The scene itself does not fit (e.g. a periodic axis too short for the support).

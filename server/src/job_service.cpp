@@ -17,7 +17,7 @@
 #include <thread>
 
 #include "sph/io/frame_writer.hpp"
-#include "sph/server/case_admission.hpp"
+#include "sph/spec/admission.hpp"
 #include "sph/server/job_runner.hpp"
 #include "sph/server/wall_clock.hpp"
 #include "sph/spec/case_file.hpp"
@@ -178,19 +178,19 @@ Refused JobService::submit_case(const Caller& who, const v1::SubmitCaseRequest* 
   if (auto s = check_device(req->device())) return s;
   if (auto s = check_label(req->label())) return s;
   if (auto s = check_cluster(req->cluster())) return s;
-  AdmittedCase a;
+  spec::AdmittedCase a;
   v1::CaseSpec spec;
   // A case file's text is parsed here, as sphctl parses a file: errors name lines and columns.
   spec::CaseLocations where;
   try {
     spec = req->has_spec() ? req->spec() : spec::parse_case(req->case_text(), &where);
     for (const auto& o : req->overrides()) spec::set_field(spec, o.path(), o.value());
-    a = admit_case(spec, settings_.limits);
+    a = spec::admit_case(spec, settings_.limits);
   } catch (const spec::CaseError& e) {
     auto errors = e.errors();
     spec::locate(errors, where);
     return invalid(spec::CaseError(std::move(errors)));
-  } catch (const CaseTooLarge& e) {
+  } catch (const spec::CaseTooLarge& e) {
     return refuse(RefusalCode::kResourceExhausted, "CASE_TOO_LARGE", e.what());
   } catch (const std::bad_alloc&) {
     return refuse(RefusalCode::kResourceExhausted, "OUT_OF_MEMORY", "admitting the case ran out of memory");
@@ -291,10 +291,10 @@ Refused JobService::submit_sweep(const Caller& who, const v1::SubmitSweepRequest
     std::string name;
     try {
       for (const auto& o : points[k]) spec::set_field(point, o.path(), o.value());
-      name = admit_case(point, settings_.limits).config.name;
+      name = spec::admit_case(point, settings_.limits).config.name;
     } catch (const spec::CaseError& e) {
       return invalid(e, where);
-    } catch (const CaseTooLarge& e) {
+    } catch (const spec::CaseTooLarge& e) {
       return refuse(RefusalCode::kResourceExhausted, "CASE_TOO_LARGE", where + ": " + e.what());
     } catch (const std::bad_alloc&) {
       return refuse(RefusalCode::kResourceExhausted, "OUT_OF_MEMORY", where + ": admitting the point ran out of memory");

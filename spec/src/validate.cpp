@@ -161,12 +161,11 @@ void check_fluids(const Scene& s, Checker& k) {
   const auto& c = s.c;
   const int dims = s.dims;
   const bool two = s.two;
-  const double g2 = c.gravity().x() * c.gravity().x() + c.gravity().y() * c.gravity().y() +
-                    c.gravity().z() * c.gravity().z();
+  const double g = std::hypot(c.gravity().x(), c.gravity().y(), c.gravity().z());  // |g|, no overflow
   auto check_fluid = [&](const std::string& path, const v1::Fluid& f) {
     if (!f.has_viscosity() || f.viscosity().law_case() == v1::Viscosity::LAW_NOT_SET)
       k.fail(path + ".viscosity", "", "required: artificial { alpha }, laminar { kinematic_viscosity } or laminar_sps { kinematic_viscosity }");
-    if (!f.has_sound_speed() && g2 == 0)
+    if (!f.has_sound_speed() && g == 0)
       k.fail(path + ".sound_speed", "", "must be set when gravity is 0 (there is no depth to scale it from)");
   };
   if (two) {

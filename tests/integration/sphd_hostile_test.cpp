@@ -11,6 +11,8 @@
 #include <map>
 #include <set>
 #include <random>
+#include <regex>
+#include <sys/wait.h>
 
 #include "daemon_process.hpp"
 #include "google/rpc/error_details.pb.h"
@@ -488,6 +490,99 @@ TEST(SphdHostile, NonLoopbackWithoutTokenIsRefusedAtStart) {
   const int rc = std::system(cmd.c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 2);
   EXPECT_NE(slurp(dir / "err").find("insecure"), std::string::npos) << slurp(dir / "err");
+}
+
+// The numeric fields of a case: every number field of each message the case holds, written or
+// not, the first item of each list (a list's items share their fields' rules).
+void numeric_paths(const google::protobuf::Message& m, const std::string& prefix, std::vector<std::string>& out) {
+  using google::protobuf::FieldDescriptor;
+  const auto* d = m.GetDescriptor();
+  const auto* r = m.GetReflection();
+  for (int i = 0; i < d->field_count(); ++i) {
+    const FieldDescriptor* f = d->field(i);
+    const std::string p = prefix.empty() ? f->name() : prefix + "." + f->name();
+    if (f->cpp_type() == FieldDescriptor::CPPTYPE_MESSAGE) {
+      if (f->is_map()) continue;
+      if (f->is_repeated() && r->FieldSize(m, f) > 0) numeric_paths(r->GetRepeatedMessage(m, f, 0), p + "[0]", out);
+      if (!f->is_repeated() && r->HasField(m, f)) numeric_paths(r->GetMessage(m, f), p, out);
+      continue;
+    }
+    const auto t = f->cpp_type();
+    if (t == FieldDescriptor::CPPTYPE_STRING || t == FieldDescriptor::CPPTYPE_BOOL || t == FieldDescriptor::CPPTYPE_ENUM) continue;
+    if (!f->is_repeated()) out.push_back(p);
+    else if (r->FieldSize(m, f) > 0) out.push_back(p + "[0]");
+  }
+}
+
+// sphctl validate FILE --set PATH=VALUE --json: "valid", "invalid" (with every error's path, or
+// "unnamed" when one names none), "too_large", or "exit N".
+std::string sphctl_verdict(const std::string& file, const std::string& path, const std::string& value) {
+  const std::string cmd = std::string(SPHCTL_PATH) + " validate '" + file + "' --json --set '" + path + "=" + value +
+                          "' 2>/dev/null";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (p && std::fgets(buf, sizeof buf, p)) out += buf;
+  const int rc = p ? pclose(p) : -1;
+  const int code = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  if (code == 0) return "valid";
+  if (code == 2 && out.find("\"too_large\"") != std::string::npos) return "too_large";
+  if (code == 2 && out.find("\"invalid_case\"") != std::string::npos)
+    return out.find("\"path\": \"\"") != std::string::npos ? "invalid, unnamed" : "invalid";
+  return "exit " + std::to_string(code);
+}
+
+// Every numeric field of three cases that between them hold every part (one fluid in a tank; two
+// phases through open boundaries; moving, turned and cut walls) at 0, ±1e300, ±1e-300, NaN and ±Inf,
+// through sphd (validate_only) and through `sphctl validate`: each value is accepted or refused,
+// INVALID_ARGUMENT naming a field or RESOURCE_EXHAUSTED for a size, never UNKNOWN; and both say
+// the same. The daemon runs with sphctl's default limits (max_particles 1e7).
+TEST(SphdHostile, EveryNumericFieldAtTheExtremesIsJudgedAlikeBySphdAndSphctl) {
+  DaemonProcess d(work_dir("extremes"), {"--cpu-threads", "1", "--max-particles", "10000000"}, kAddressSpace);
+  auto stub = d.stub();
+  const std::vector<std::pair<std::string, std::string>> bases = {
+      {"demo.yaml", ""}, {"duct_inlet_2d.yaml", "5e-4"}, {"y_junction_2d.yaml", "1e-3"}};
+  const std::vector<std::string> values = {"0", "1e300", "-1e300", "1e-300", "-1e-300", ".nan", ".inf", "-.inf"};
+  int tried = 0, accepted = 0;
+  for (const auto& [name, coarse] : bases) {
+    std::string file = std::string(SPH_CASES_DIR) + "/" + name;
+    std::string text = slurp(file);
+    if (!coarse.empty()) {  // a coarser copy: the same parts, a scene built in a fraction of a second
+      text = std::regex_replace(text, std::regex("particle_spacing: [0-9.e-]+"), "particle_spacing: " + coarse);
+      file = (work_dir("extremes") / name).string();
+      std::ofstream(file) << text;
+    }
+    std::vector<std::string> paths;
+    numeric_paths(spec::parse_case(text), "", paths);
+    ASSERT_GT(paths.size(), 20u) << name;
+    for (const auto& path : paths)
+      for (const auto& value : values) {
+        grpc::ClientContext ctx;
+        ctx.set_deadline(std::chrono::system_clock::now() + 60s);
+        v1::SubmitCaseRequest req;
+        req.set_case_text(text);
+        req.set_validate_only(true);
+        req.set_device(v1::DEVICE_CPU);
+        auto* o = req.add_overrides();
+        o->set_path(path);
+        o->set_value(value);
+        v1::SubmitCaseResponse resp;
+        const grpc::Status st = stub->SubmitCase(&ctx, req, &resp);
+        const std::string what = name + " " + path + " = " + value;
+        const auto code = st.error_code();
+        ASSERT_TRUE(code == grpc::StatusCode::OK || code == grpc::StatusCode::INVALID_ARGUMENT ||
+                    code == grpc::StatusCode::RESOURCE_EXHAUSTED)
+            << what << ": " << code << " " << st.error_message();
+        const std::string daemon = code == grpc::StatusCode::OK                 ? "valid"
+                                   : code == grpc::StatusCode::RESOURCE_EXHAUSTED ? "too_large"
+                                                                                  : "invalid";
+        EXPECT_EQ(sphctl_verdict(file, path, value), daemon) << what << ": sphd says " << st.error_message();
+        ++tried;
+        accepted += code == grpc::StatusCode::OK;
+      }
+  }
+  EXPECT_EQ(submit(*stub, demo(0.02)).state(), v1::JOB_STATE_QUEUED) << "the daemon still serves";
+  std::printf("[hostile] %d values of numeric fields, %d accepted\n", tried, accepted);
 }
 
 // A server that names files outside the fetch folder: sphctl writes none of them.

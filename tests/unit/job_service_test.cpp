@@ -151,7 +151,9 @@ TEST(JobService, AFeedFasterThanATenthOfTheSoundSpeedIsRefusedAtAdmission) {
     v1::SubmitCaseResponse out;
     auto r = d.service.submit_case(alice, &req, &out);
     ASSERT_TRUE(r) << f.file;
-    ASSERT_EQ(r->violations.size(), 1u) << r->message;
+    // The sound-speed refusal first; the same piston, twice as fast, may also break another rule
+    // (every failed rule is reported at once).
+    ASSERT_GE(r->violations.size(), 1u) << r->message;
     EXPECT_EQ(r->violations[0].first, f.field) << r->message;
     EXPECT_NE(r->message.find("c0 >= 10 x"), std::string::npos) << r->message;
   }

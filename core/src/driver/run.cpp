@@ -42,8 +42,7 @@ bool box_empty(const Box& b, int dims) {
 
 // Height of fluid along gravity: the c0 = coefsound·sqrt(|g| H) scale.
 double fluid_height(const SimulationConfig& cfg) {
-  const double gnorm = std::sqrt(cfg.gravity[0] * cfg.gravity[0] + cfg.gravity[1] * cfg.gravity[1] +
-                                 cfg.gravity[2] * cfg.gravity[2]);
+  const double gnorm = std::hypot(cfg.gravity[0], cfg.gravity[1], cfg.gravity[2]);  // no overflow at 1e300
   if (gnorm == 0) return 0;
   double hmax = 0;
   for (const auto& f : cfg.fluid) {
@@ -81,13 +80,13 @@ std::vector<double> scene_sound_speeds(const SimulationConfig& cfg) {
 double resolve_sound_speed(const SimulationConfig& cfg, int phase) {
   const double given = phase >= 0 ? cfg.phases.at(std::size_t(phase)).c0 : cfg.c0;
   if (given > 0) return given;
-  const double g = std::sqrt(cfg.gravity[0] * cfg.gravity[0] + cfg.gravity[1] * cfg.gravity[1] +
-                             cfg.gravity[2] * cfg.gravity[2]);
+  const double g = std::hypot(cfg.gravity[0], cfg.gravity[1], cfg.gravity[2]);  // no overflow at 1e300
   const double H = g > 0 ? fluid_height(cfg) : 0;
   if (g <= 0 || H <= 0)
     throw std::invalid_argument(
         (phase >= 0 ? "phases[" + std::to_string(phase) + "].sound_speed" : std::string("fluid.sound_speed")) +
-        ": must be set when there is no gravity to scale it from");
+        (g <= 0 ? ": must be set when there is no gravity to scale it from"
+                : ": must be set when the fluid has no height along gravity to scale it from"));
   return cfg.c0_factor * std::sqrt(g * H);
 }
 

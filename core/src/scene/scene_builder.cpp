@@ -3,9 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "sph/model/particles.hpp"
 #include "sph/geometry/close_pairs.hpp"
@@ -68,16 +71,24 @@ bool under_column(const FluidBlock& f, const Vec3d& p, const Vec3d& g, int dims,
 
 // Turned blocks can overlap in ways the case's box checks cannot see: two particles closer than
 // half a spacing would blow up at the first step.
-void check_no_overlap(const InitialParticles& out, std::size_t n, int dims, double dp) {
+// `parts`: the first particle of each part of the case, in order, with the part's name
+// ("fluid_blocks[2]", "walls[7]"), so an overlap names the two parts as the case file does.
+using ScenePart = std::pair<std::size_t, std::string>;
+void check_no_overlap(const InitialParticles& out, std::size_t n, int dims, double dp, const std::vector<ScenePart>& parts) {
+  auto part = [&](std::size_t k) {
+    const auto it = std::upper_bound(parts.begin(), parts.end(), k, [](std::size_t i, const ScenePart& p) { return i < p.first; });
+    return it == parts.begin() ? std::string("the scene") : std::prev(it)->second;
+  };
   auto where = [&](std::size_t k) {
-    return std::string(out.kind[k] == std::uint8_t(ParticleKind::kFluid) ? "fluid" : "wall") + " particle at (" +
-           std::to_string(out.pos[k][0]) + ", " + std::to_string(out.pos[k][1]) + ")";
+    return std::string(out.kind[k] == std::uint8_t(ParticleKind::kFluid) ? "fluid" : "wall") + " particle of " + part(k) +
+           " at (" + std::to_string(out.pos[k][0]) + ", " + std::to_string(out.pos[k][1]) + ")";
   };
   for_each_close_pair(
       n, ClosePairsGrid{dims, 0.5 * dp}, [&](std::size_t k) { return out.pos[k]; },
       [&](std::size_t i, std::size_t j, double) {
-        throw std::invalid_argument("blocks overlap: a " + where(i) + " and a " + where(j) +
-                                    " are closer than dp/2 (move or trim the blocks)");
+        const std::size_t later = std::max(i, j), earlier = std::min(i, j);
+        throw std::invalid_argument(part(later) + ": overlaps " + part(earlier) + ": a " + where(earlier) + " and a " +
+                                    where(later) + " are closer than dp/2 (move or trim the blocks)");
       });
 }
 
@@ -282,7 +293,9 @@ InitialParticles build_scene(const SimulationConfig& cfg, double h, const std::v
   };
 
   bool turned = false;
+  std::vector<ScenePart> parts;  // for the overlap check's words
   for (const auto& f : cfg.fluid) {
+    parts.emplace_back(out.size(), "fluid_blocks[" + std::to_string(&f - cfg.fluid.data()) + "]");
     turned = turned || f.rotation.active() || !f.cuts.empty();
     for_each_lattice_point(f.box, dims, dp, [&](const Vec3d& local) {
       const Vec3d p = f.rotation.active() ? f.rotation.apply(local) : local;
@@ -305,8 +318,10 @@ InitialParticles build_scene(const SimulationConfig& cfg, double h, const std::v
     });
   }
   Spares spares;
+  parts.emplace_back(out.size(), "open_boundaries");
   if (open) spares = add_open_boundary_buffers(cfg, h, rho0, add, out);
   for (const auto& w : cfg.walls) {
+    parts.emplace_back(out.size(), "walls[" + std::to_string(&w - cfg.walls.data()) + "]");
     std::uint16_t body = 0;
     if (w.moving) {
       out.motions.push_back(w.motion);
@@ -321,6 +336,7 @@ InitialParticles build_scene(const SimulationConfig& cfg, double h, const std::v
     });
   }
   for (const auto& c : cfg.containers) {
+    parts.emplace_back(out.size(), "containers[" + std::to_string(&c - cfg.containers.data()) + "]");
     const Box outer = container_outer(c, dims, h, dp);
     // Lattice aligned with the inner box, so fluid filling it continues the same lattice.
     for_each_lattice_point(outer, dims, dp, [&](const Vec3d& p) {
@@ -328,7 +344,7 @@ InitialParticles build_scene(const SimulationConfig& cfg, double h, const std::v
       add(p, {0, 0, 0}, wall_density(p), wall_kind, 0, wall_phase);
     });
   }
-  if (turned || open) check_no_overlap(out, out.size(), dims, dp);
+  if (turned || open) check_no_overlap(out, out.size(), dims, dp, parts);
   for (std::size_t k = 0; k < spares.count.size(); ++k)
     for (std::size_t s = 0; s < spares.count[k]; ++s)
       add(spares.spot[k], Vec3d{0, 0, 0}, rho0[k], fluid_kind, 0, int(k), Zone::kParked);
