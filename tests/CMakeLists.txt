@@ -20,9 +20,11 @@ gtest_discover_tests(sph_unit_tests PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_T
 
 if(SPH_BUILD_SPEC)
   # The case format, and sphctl as a user runs it.
-  add_executable(sph_case_file_tests unit/case_file_test.cpp unit/field_rules_test.cpp unit/field_label_test.cpp)
+  add_executable(sph_case_file_tests unit/case_file_test.cpp unit/field_rules_test.cpp unit/field_label_test.cpp
+                 unit/expressions_test.cpp)
   target_link_libraries(sph_case_file_tests PRIVATE sph::spec GTest::gtest_main)
-  target_compile_definitions(sph_case_file_tests PRIVATE SPH_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+  target_compile_definitions(sph_case_file_tests PRIVATE SPH_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
+                             SPH_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   gtest_discover_tests(sph_case_file_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
   add_test(NAME sphctl.local_run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sphctl_local_run.sh
            $<TARGET_FILE:sphctl> ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/sphctl_run)

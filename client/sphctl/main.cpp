@@ -185,6 +185,8 @@ int main(int argc, char** argv) {
   val->add_option("case", case_path, "Case file (YAML or JSON)")->required();
   val->add_option("--set", sets, "Override a field: PATH=VALUE (repeatable)");
   val->add_flag("--json", json, "Print the result as JSON");
+  bool resolved = false;
+  val->add_flag("--resolved", resolved, "Print the case with every expression worked out (JSON), as sphd stores it");
 
   std::string vary, error_name;
   auto* study = app.add_subcommand("study", "Run a case at several values of one field (a resolution study)");
@@ -319,7 +321,12 @@ int main(int argc, char** argv) {
     }
     if (*val) {
       // The rules sphd applies before it queues a case, with its default limits.
-      const auto cfg = admitted(case_path, sets, sph::spec::AdmissionLimits{});
+      sph::v1::CaseSpec spec;
+      const auto cfg = admitted(case_path, sets, sph::spec::AdmissionLimits{}, &spec);
+      if (resolved) {
+        std::cout << sph::spec::to_json(spec) << "\n";
+        return 0;
+      }
       if (json) std::cout << nlohmann::json{{"status", "valid"}, {"name", cfg.name}}.dump() << "\n";
       else std::printf("%s: valid (%s, %dD, dp = %g m, end_time = %g s)\n", case_path.c_str(), cfg.name.c_str(),
                        cfg.dims, cfg.dp, cfg.end_time);

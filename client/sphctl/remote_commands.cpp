@@ -594,10 +594,10 @@ v1::SubmitSweepRequest load_sweep_file(const std::string& path) {
   v1::SubmitSweepRequest req;
   for (const auto& kv : root) {
     const auto k = kv.first.as<std::string>();
-    if (k != "case" && k != "grid" && k != "points" && k != "label" && k != "priority" && k != "device" &&
+    if (k != "case" && k != "set" && k != "grid" && k != "points" && k != "label" && k != "priority" && k != "device" &&
         k != "study_error" && k != "cluster")
-      throw spec::CaseError(
-          {{k, "", "unknown key of a sweep file (case, grid, points, label, priority, device, study_error, cluster)"}});
+      throw spec::CaseError({{k, "", "unknown key of a sweep file (case, set, grid, points, label, priority, device, "
+                                     "study_error, cluster)"}});
   }
   if (!root["case"]) throw spec::CaseError({{"case", "", "required: the base case file (relative to the sweep file)"}});
   auto case_path = std::filesystem::path(root["case"].as<std::string>());
@@ -609,6 +609,11 @@ v1::SubmitSweepRequest load_sweep_file(const std::string& path) {
     e << YAML::Flow << n;
     return std::string(e.c_str());
   };
+  // `set`: overrides of the base case that every point shares (a spacing, a span).
+  if (const auto common = root["set"]) {
+    if (!common.IsMap()) throw spec::CaseError({{"set", "", "a map of field path (or parameter) to value"}});
+    for (const auto& kv : common) spec::set_field(*req.mutable_base(), kv.first.as<std::string>(), scalar(kv.second));
+  }
   if (root["grid"] && root["points"]) throw spec::CaseError({{"grid", "", "give grid or points, not both"}});
   if (const auto g = root["grid"]) {
     if (!g.IsMap()) throw spec::CaseError({{"grid", "", "a map of field path to a list of values"}});

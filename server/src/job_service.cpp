@@ -203,7 +203,7 @@ Refused JobService::submit_case(const Caller& who, const v1::SubmitCaseRequest* 
   if (store_.active_count() >= settings_.max_queued)
     return refuse(RefusalCode::kResourceExhausted, "QUEUE_FULL", "the queue is full (" + std::to_string(settings_.max_queued) +
                                                       " jobs queued or running; the daemon's max_queued)");
-  StoredJob j = queued_job(std::move(spec), a.config.name, req->device(), req->label(), req->priority());
+  StoredJob j = queued_job(std::move(a.spec), a.config.name, req->device(), req->label(), req->priority());
   j.job.set_owner(who.user);
   if (req->has_cluster()) *j.job.mutable_cluster() = req->cluster();
   j.job.set_id(new_id('j'));
@@ -283,15 +283,26 @@ Refused JobService::submit_sweep(const Caller& who, const v1::SubmitSweepRequest
       }
     }
   }
+  // The base: a message, or a case file's text parsed here; then the overrides every point shares.
+  v1::CaseSpec base;
+  try {
+    spec::CaseLocations where;
+    base = req->base_text().empty() ? req->base() : spec::parse_case(req->base_text(), &where);
+    for (const auto& o : req->base_overrides()) spec::set_field(base, o.path(), o.value());
+  } catch (const spec::CaseError& e) {
+    return invalid(e, "base");
+  }
   // Every point is admitted before any is queued.
   std::vector<StoredJob> jobs;
   for (std::size_t k = 0; k < points.size(); ++k) {
-    v1::CaseSpec point = req->base();
+    v1::CaseSpec point = base;
     const std::string where = "points[" + std::to_string(k) + "]";
     std::string name;
     try {
       for (const auto& o : points[k]) spec::set_field(point, o.path(), o.value());
-      name = spec::admit_case(point, settings_.limits).config.name;
+      auto admitted = spec::admit_case(point, settings_.limits);
+      name = admitted.config.name;
+      point = std::move(admitted.spec);  // every expression worked out for this point
     } catch (const spec::CaseError& e) {
       return invalid(e, where);
     } catch (const spec::CaseTooLarge& e) {
@@ -344,10 +355,12 @@ std::optional<v1::Job> JobService::job_with_live_progress(const std::string& id)
 }
 
 Refused JobService::get_job(const Caller& who, const v1::GetJobRequest* req, v1::GetJobResponse* out) {
-  if (!visible_job(req->id(), who)) return not_found_job(req->id());
+  const auto stored = visible_job(req->id(), who);
+  if (!stored) return not_found_job(req->id());
   auto j = job_with_live_progress(req->id());
   if (!j) return not_found_job(req->id());
   *out->mutable_job() = *j;
+  *out->mutable_spec() = stored->spec;
   return std::nullopt;
 }
 

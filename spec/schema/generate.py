@@ -173,21 +173,30 @@ def write_schema(d, out):
         text = d.comment(file, path)
         return {"enum": values, "description": " ".join(x for x in [text, "; ".join(notes)] if x)}
 
+    # A number may be written as an expression of the case's parameters (text; sphctl validate
+    # works it out and checks the result).
+    EXPRESSION = {"type": "string", "description": "an expression of the case's parameters, e.g. U_oil / 4"}
+
     def field_schema(f, rule):
         if f.type == FDP.TYPE_MESSAGE:
             entry = d.messages[f.type_name][2]
             if entry.options.map_entry:
                 value = next(x for x in entry.field if x.name == "value")
-                return {"type": "object", "additionalProperties": field_schema(value, d.rule(value))}
+                item = field_schema(value, d.rule(value))
+                if value.type_name == ".sph.v1.Parameter":  # `U_oil: 0.085`, its value alone
+                    item = {"anyOf": [item, {"type": "number"}, EXPRESSION]}
+                return {"type": "object", "additionalProperties": item}
             s = {"$ref": "#/definitions/" + f.type_name.lstrip(".")}
         elif f.type == FDP.TYPE_ENUM:
             s = enum_schema(f.type_name)
         else:
             s = dict(SCALARS[f.type])  # numbers finite: NaN and infinities are errors of a case
-            if rule.HasField("min") and not rule.default_value:  # a default's 0 is "left out", not held to it
+            if rule.HasField("min"):  # a field with a default is optional: written, it is judged
                 s["exclusiveMinimum" if rule.min_exclusive else "minimum"] = rule.min
             if rule.HasField("max"):
                 s["exclusiveMaximum" if rule.max_exclusive else "maximum"] = rule.max
+            if s["type"] in ("number", "integer"):
+                s = {"anyOf": [s, EXPRESSION]}
         if f.label == FDP.LABEL_REPEATED:
             s = {"type": "array", "items": s}
         return s

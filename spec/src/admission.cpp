@@ -1,5 +1,7 @@
 #include "sph/spec/admission.hpp"
 
+#include "expressions.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -195,7 +197,9 @@ void check_single_precision(const SimulationConfig& cfg, const std::vector<doubl
 
 AdmittedCase admit(const v1::CaseSpec& spec, const AdmissionLimits& limits) {
   AdmittedCase a;
-  a.config = to_config(spec);  // the field rules: every bad field at once
+  a.spec = spec;
+  resolve_expressions(a.spec);  // a case sent as a message may carry its expressions unworked
+  a.config = to_config(a.spec);  // the field rules: every bad field at once
   const SimulationConfig& cfg = a.config;
   const double h = smoothing_length(cfg.dims, cfg.dp, cfg.coefh);
   // Bounds from the boxes alone, before any particle is allocated.

@@ -1,5 +1,6 @@
 #include "sph/spec/case_file.hpp"
 
+#include "expressions.hpp"
 #include "yaml_check.hpp"
 
 #include <google/protobuf/util/json_util.h>
@@ -172,14 +173,19 @@ CaseError::CaseError(std::vector<FieldError> errors)
 v1::CaseSpec parse_case(const std::string& text, CaseLocations* where) {
   const YAML::Node yaml = load_yaml(text, "");
   ExpansionBudget budget;
-  const json root = yaml_to_json(yaml, budget);  // first: it bounds what the check below walks
-  if (!root.is_object()) throw CaseError({{"", "", "a case must be a map of fields (YAML or a JSON object)"}});
+  if (!yaml_to_json(yaml, budget).is_object())  // first: it bounds what the check below walks
+    throw CaseError({{"", "", "a case must be a map of fields (YAML or a JSON object)"}});
   std::vector<FieldError> errors;
   CaseLocations places;
-  check_yaml(yaml, v1::CaseSpec::descriptor(), "", errors, places);
+  std::map<std::string, std::string> expressions;
+  check_yaml(yaml, v1::CaseSpec::descriptor(), "", errors, places, &expressions);
   if (!errors.empty()) throw CaseError(std::move(errors));
   try {
+    ExpansionBudget again;
+    const json root = yaml_to_json(yaml, again);  // the tree as the check left it: expressions at 0
     v1::CaseSpec c = from_json(root);
+    c.mutable_expressions()->insert(expressions.begin(), expressions.end());
+    resolve_expressions(c);
     if (where) *where = std::move(places);
     return c;
   } catch (const CaseError& e) {
@@ -233,6 +239,7 @@ namespace {
 struct PathStep {
   std::string key;    // "" for an index
   std::size_t index = 0;
+  std::string part;   // an index given as a part's name: fluid_blocks[oil_pipe]
 };
 
 // "a.b[2].c" → a, b, [2], c. Names are protobuf identifiers (lowerCamelCase or snake_case);
@@ -252,11 +259,13 @@ std::vector<PathStep> parse_path(const std::string& path, const std::string& val
       const std::size_t close = path.find(']', i);
       if (close == std::string::npos) throw bad("unclosed [");
       const std::string digits = path.substr(i + 1, close - i - 1);
-      if (digits.empty() || digits.size() > 6 ||
-          !std::all_of(digits.begin(), digits.end(), [](unsigned char ch) { return std::isdigit(ch); }))
-        throw bad("[" + digits + "]: a list index is a whole number from 0 (at most 6 digits)");
+      const bool name = !digits.empty() && (std::isalpha(static_cast<unsigned char>(digits[0])) || digits[0] == '_') &&
+                        std::all_of(digits.begin(), digits.end(), [](unsigned char ch) { return std::isalnum(ch) || ch == '_'; });
+      if (!name && (digits.empty() || digits.size() > 6 ||
+                    !std::all_of(digits.begin(), digits.end(), [](unsigned char ch) { return std::isdigit(ch); })))
+        throw bad("[" + digits + "]: a list index is a whole number from 0 (at most 6 digits) or a part's name");
       if (steps.empty()) throw bad("the path starts with an index; name the list first");
-      steps.push_back({"", std::size_t(std::stoul(digits))});
+      steps.push_back(name ? PathStep{"", 0, digits} : PathStep{"", std::size_t(std::stoul(digits)), ""});
       i = close + 1;
       if (i < path.size() && path[i] != '.' && path[i] != '[') throw bad("expected '.' or '[' after ']'");
       if (i < path.size() && path[i] == '.') ++i;
@@ -289,35 +298,99 @@ std::string snake_case(const std::string& key) {
 
 }  // namespace
 
+namespace {
+
+// The field a path's steps end at (keys in either spelling), or null.
+const google::protobuf::FieldDescriptor* field_at(const std::vector<PathStep>& steps) {
+  const google::protobuf::Descriptor* d = v1::CaseSpec::descriptor();
+  const google::protobuf::FieldDescriptor* f = nullptr;
+  for (const PathStep& s : steps) {
+    if (s.key.empty()) continue;
+    if (!d) return nullptr;
+    f = d->FindFieldByName(s.key);
+    if (!f) f = d->FindFieldByName(snake_case(s.key));
+    if (!f) return nullptr;
+    d = f->message_type();
+    if (f->is_map()) d = f->message_type()->map_value()->message_type();
+  }
+  return f;
+}
+
+bool is_number(const google::protobuf::FieldDescriptor* f) {
+  using F = google::protobuf::FieldDescriptor;
+  const auto t = f ? f->cpp_type() : F::CPPTYPE_STRING;
+  return t == F::CPPTYPE_DOUBLE || t == F::CPPTYPE_FLOAT || t == F::CPPTYPE_INT32 || t == F::CPPTYPE_INT64 ||
+         t == F::CPPTYPE_UINT32 || t == F::CPPTYPE_UINT64;
+}
+
+std::string names_of(const json& list) {
+  std::string s;
+  for (const auto& x : list)
+    if (x.is_object() && x.contains("name") && x["name"].is_string()) s += (s.empty() ? "" : ", ") + x["name"].get<std::string>();
+  return s.empty() ? "none is named" : "its names: " + s;
+}
+
+}  // namespace
+
 void set_field(v1::CaseSpec& c, const std::string& path, const std::string& value) {
   if (value.size() > kMaxOverrideBytes)
     throw CaseError({{path, "", "the value is " + std::to_string(value.size()) + " bytes; at most " +
                                     std::to_string(kMaxOverrideBytes)}});
-  const std::vector<PathStep> steps = parse_path(path, value);
+  std::vector<PathStep> steps = parse_path(path, value);
+  // A parameter by its bare name (U_oil, as sweeps write it) or as parameters.U_oil: its value.
+  const bool field_name = v1::CaseSpec::descriptor()->FindFieldByName(steps[0].key) ||
+                          v1::CaseSpec::descriptor()->FindFieldByName(snake_case(steps[0].key));
+  if (!field_name && steps.size() == 1) {
+    if (!c.parameters().count(steps[0].key)) {
+      std::string known;
+      for (const auto& [n, p] : c.parameters()) known += (known.empty() ? "" : ", ") + n;
+      throw CaseError({{path, value, "neither a field of the case nor one of its parameters (" +
+                                         (known.empty() ? std::string("it declares none") : "they are " + known) + ")"}});
+    }
+    steps = {{"parameters", 0, ""}, {steps[0].key, 0, ""}};
+  }
+  if (steps.size() == 2 && steps[0].key == "parameters" && !steps[1].key.empty()) steps.push_back({"value", 0, ""});
   json j = json::parse(to_json(c));
-  const json v = text_to_json(value, path);
-  // Walk the steps, creating messages left at their defaults; an index may name an existing item
-  // or the one just past the end (which appends it).
+  json v = text_to_json(value, path);
+  // Text for a number field is an expression of the parameters, worked out below.
+  const bool expression = v.is_string() && is_number(field_at(steps)) && v != "NaN" && v != "Infinity" && v != "-Infinity";
+  // Walk the steps, creating messages left at their defaults; an index may name an existing item,
+  // the one just past the end (which appends it), or an item by its name.
   json* cur = &j;
+  std::string canonical;  // the path as CaseSpec.expressions keys it: proto names, numeric indices
   for (const PathStep& s : steps) {
     if (!s.key.empty()) {
       if (cur->is_null()) *cur = json::object();
       if (!cur->is_object()) throw CaseError({{path, value, "'" + s.key + "' is not inside a message"}});
       const std::string k = cur->contains(s.key) ? s.key : snake_case(s.key);
+      canonical += (canonical.empty() ? "" : ".") + k;
       cur = &(*cur)[k];
       continue;
     }
     if (cur->is_null()) *cur = json::array();
-    if (!cur->is_array()) throw CaseError({{path, value, "[" + std::to_string(s.index) + "]: the field is not a list"}});
-    if (s.index > cur->size())
-      throw CaseError({{path, value, "[" + std::to_string(s.index) + "]: the list has " + std::to_string(cur->size()) +
+    if (!cur->is_array()) throw CaseError({{path, value, "[" + (s.part.empty() ? std::to_string(s.index) : s.part) + "]: the field is not a list"}});
+    std::size_t index = s.index;
+    if (!s.part.empty()) {
+      const auto it = std::find_if(cur->begin(), cur->end(), [&](const json& x) {
+        return x.is_object() && x.contains("name") && x["name"] == s.part;
+      });
+      if (it == cur->end()) throw CaseError({{path, value, "[" + s.part + "]: no item of that name (" + names_of(*cur) + ")"}});
+      index = std::size_t(it - cur->begin());
+    }
+    if (index > cur->size())
+      throw CaseError({{path, value, "[" + std::to_string(index) + "]: the list has " + std::to_string(cur->size()) +
                                          " items; an index may name one of them or the next (" +
                                          std::to_string(cur->size()) + ") to add one"}});
-    if (s.index == cur->size()) cur->push_back(json::object());
-    cur = &(*cur)[s.index];
+    if (index == cur->size()) cur->push_back(json::object());
+    canonical += "[" + std::to_string(index) + "]";
+    cur = &(*cur)[index];
   }
-  *cur = v;
+  *cur = expression ? json(0) : v;
   c = from_json(j);
+  // What is set now replaces an expression the case had there.
+  c.mutable_expressions()->erase(canonical);
+  if (expression) (*c.mutable_expressions())[canonical] = v.get<std::string>();
+  resolve_expressions(c);
 }
 
 }  // namespace sph::spec

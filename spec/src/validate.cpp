@@ -4,6 +4,7 @@
 // reference the scene can serve) and the defaults the declarations give (sph/model/case_defaults.hpp).
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <regex>
 
 #include <google/protobuf/descriptor.h>
@@ -13,6 +14,7 @@
 #include "sph/physics/kernels.hpp"
 #include "sph/scene/scene_builder.hpp"
 #include "sph/spec/case_file.hpp"
+#include "expressions.hpp"
 
 namespace sph::spec {
 namespace {
@@ -157,6 +159,39 @@ struct Scene {
 };
 
 // One fluid or two, each with a viscosity law and a way to its sound speed.
+// A part's name (fluid_blocks[oil_pipe] in overrides and sweeps): a plain identifier, unique in
+// its list; and each parameter's.
+template <class List>
+void check_part_names(const std::string& list, const List& items, Checker& k) {
+  static const std::regex form("[A-Za-z_][A-Za-z0-9_]{0,63}");
+  std::map<std::string, int> first;
+  for (int i = 0; i < items.size(); ++i) {
+    const std::string& n = items[i].name();
+    if (n.empty()) continue;
+    const std::string p = list + "[" + std::to_string(i) + "].name";
+    if (!std::regex_match(n, form)) {
+      k.fail(p, n, "a name is letters, digits and '_', starting with a letter or '_' (at most 64)");
+      continue;
+    }
+    const auto [it, fresh] = first.emplace(n, i);
+    if (!fresh) k.fail(p, n, "is also the name of " + list + "[" + std::to_string(it->second) + "]: names are unique in a list");
+  }
+}
+
+void check_names(const Scene& s, Checker& k) {
+  check_part_names("fluid_blocks", s.c.fluid_blocks(), k);
+  check_part_names("walls", s.c.walls(), k);
+  check_part_names("containers", s.c.containers(), k);
+  check_part_names("open_boundaries.inlet", s.c.open_boundaries().inlet(), k);
+  for (const auto& [name, p] : s.c.parameters()) {
+    if (!valid_parameter_name(name))
+      k.fail("parameters." + name, "", "a parameter's name is letters, digits and '_', starting with a letter, and not a "
+                                       "function's name (sin, sqrt, min, max, ...)");
+    else if (v1::CaseSpec::descriptor()->FindFieldByName(name))
+      k.fail("parameters." + name, "", "is the name of a field of the case: a sweep could not tell them apart");
+  }
+}
+
 void check_fluids(const Scene& s, Checker& k) {
   const auto& c = s.c;
   const int dims = s.dims;
@@ -489,7 +524,7 @@ std::vector<FieldError> validate(const v1::CaseSpec& c) {
   const int dims = c.dimensions();
   const double dp = c.particle_spacing();
   const Scene s{c, dims, (dims == 2 || dims == 3) ? dims : 3, dp, dp > 0 ? dp : 0, c.phases_size() > 0};
-  for (auto part : {check_fluids, check_blocks, check_walls, check_overlaps, check_domain, check_time, check_flow_regime,
+  for (auto part : {check_names, check_fluids, check_blocks, check_walls, check_overlaps, check_domain, check_time, check_flow_regime,
                     check_open_boundaries, check_reference})
     part(s, k);
   return k.errors;

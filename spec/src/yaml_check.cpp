@@ -54,9 +54,28 @@ std::string kind_of(const YAML::Node& n) {
   }
 }
 
+// A scalar that reads as a number the way the JSON conversion reads one (case_file.cpp).
+bool reads_as_number(const std::string& s) {
+  if (s == ".nan" || s == ".NaN" || s == ".NAN" || s == ".inf" || s == ".Inf" || s == ".INF" || s == "+.inf" ||
+      s == "+.Inf" || s == "+.INF" || s == "-.inf" || s == "-.Inf" || s == "-.INF" || s == "NaN" || s == "Infinity" ||
+      s == "-Infinity")
+    return true;
+  char* end = nullptr;
+  (void)std::strtod(s.c_str(), &end);
+  return !s.empty() && end && *end == '\0';
+}
+
+bool is_number_field(const FieldDescriptor* f) {
+  const auto t = f->cpp_type();
+  return t == FieldDescriptor::CPPTYPE_DOUBLE || t == FieldDescriptor::CPPTYPE_FLOAT ||
+         t == FieldDescriptor::CPPTYPE_INT32 || t == FieldDescriptor::CPPTYPE_INT64 ||
+         t == FieldDescriptor::CPPTYPE_UINT32 || t == FieldDescriptor::CPPTYPE_UINT64;
+}
+
 struct Walker {
   std::vector<FieldError>& errors;
   CaseLocations& where;
+  std::map<std::string, std::string>* expressions;
   int depth = 0;
 
   void fail(const YAML::Node& n, const std::string& path, const std::string& value, const std::string& why) {
@@ -96,6 +115,13 @@ struct Walker {
     --depth;
   }
 
+  // An expression for the number at `path`: kept, and the node made 0 until it is worked out.
+  void expression(const std::string& path, const std::string& text, YAML::Node node) {
+    if (!expressions) return fail(node, path, text, "is not a number");
+    (*expressions)[path] = text;
+    node = 0;
+  }
+
   // YAML requires a map's keys to be unique (YAML 1.2, §3.2.1.1); yaml-cpp keeps both and the
   // conversion would take one silently. The second is refused, with where the first is.
   bool duplicate(std::map<std::string, YAML::Mark>& seen, const YAML::Node& key, const std::string& name,
@@ -112,9 +138,22 @@ struct Walker {
     if (f->is_map()) {
       if (!v.IsMap()) return fail(v, path, "", "expected a map, not " + kind_of(v));
       std::map<std::string, YAML::Mark> seen;
+      const FieldDescriptor* value_field = f->message_type()->map_value();
       for (const auto& kv : v) {
         const std::string p = path + "." + kv.first.Scalar();
-        if (!duplicate(seen, kv.first, kv.first.Scalar(), p)) single(kv.second, f->message_type()->map_value(), p);
+        mark(kv.first, p);
+        // `U_oil: 0.085` for `U_oil: { value: 0.085 }`: a parameter written as its value alone.
+        if (kv.second.IsScalar() && value_field->message_type() == v1::Parameter::descriptor()) {
+          YAML::Node entry = kv.second;
+          const std::string text = entry.Scalar();
+          const YAML::Mark at = entry.Mark();
+          entry = YAML::Node(YAML::NodeType::Map);
+          entry["value"] = text;
+          where.emplace(p + ".value", std::make_pair(at.line + 1, at.column + 1));
+          if (!reads_as_number(text)) expression(p + ".value", text, entry["value"]);
+          continue;
+        }
+        if (!duplicate(seen, kv.first, kv.first.Scalar(), p)) single(kv.second, value_field, p);
       }
       return;
     }
@@ -145,6 +184,11 @@ struct Walker {
       for (int i = 0; i < e->value_count(); ++i) names += (i ? ", " : "") + e->value(i)->name();
       return fail(v, path, s, "is not one of " + names);
     }
+    if (is_number_field(f) && !reads_as_number(s)) {
+      if (!expressions) return fail(v, path, s, "is not a number");
+      YAML::Node node = v;
+      return expression(path, s, node);
+    }
     if (f->cpp_type() == FieldDescriptor::CPPTYPE_BOOL && s != "true" && s != "false" && s != "True" && s != "False" &&
         s != "TRUE" && s != "FALSE")
       return fail(v, path, s, "expected true or false");
@@ -154,8 +198,8 @@ struct Walker {
 }  // namespace
 
 void check_yaml(const YAML::Node& node, const Descriptor* type, const std::string& path, std::vector<FieldError>& errors,
-                CaseLocations& where) {
-  Walker w{errors, where};
+                CaseLocations& where, std::map<std::string, std::string>* expressions) {
+  Walker w{errors, where, expressions};
   w.message(node, type, path);
 }
 

@@ -7,6 +7,8 @@
 
 #include <google/protobuf/descriptor.h>
 
+#include <map>
+#include <string>
 #include <vector>
 
 #include "sph/spec/case_file.hpp"
@@ -14,8 +16,12 @@
 namespace sph::spec {
 
 // Checks `node` as a `type`; appends every problem to `errors` and the place of every field it
-// visits to `where` (path → line, column).
+// visits to `where` (path → line, column). A number field written as text that is not a number
+// is an expression (CaseSpec.expressions): it goes to `expressions` (path → text), and the node
+// is set to 0 for the JSON conversion that follows; a parameter written as a bare value
+// (`U_oil: 0.085`) becomes its `value`. With `expressions` null, such text is an error.
 void check_yaml(const YAML::Node& node, const google::protobuf::Descriptor* type, const std::string& path,
-                std::vector<FieldError>& errors, CaseLocations& where);
+                std::vector<FieldError>& errors, CaseLocations& where,
+                std::map<std::string, std::string>* expressions = nullptr);
 
 }  // namespace sph::spec

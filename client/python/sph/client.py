@@ -9,7 +9,7 @@ import json
 import os
 import re
 import time
-from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Sequence, Union
+from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
 
 import grpc
 import yaml
@@ -187,6 +187,33 @@ def load_case(case: CaseLike, overrides: Optional[Mapping[str, Any]] = None) -> 
         raise CaseError(f"the case is not valid\n  case: {e}", [FieldViolation("", "", str(e))]) from None
 
 
+def _value_text(v: Any) -> str:
+    """A value as an override carries it: text as is (a number, an enum name, an expression),
+    anything else as JSON (0.1, true, a list)."""
+    return v if isinstance(v, str) else json.dumps(v)
+
+
+def _overrides(overrides: Optional[Mapping[str, Any]]) -> List[service_pb2.Override]:
+    return [service_pb2.Override(path=str(p), value=_value_text(v)) for p, v in (overrides or {}).items()]
+
+
+def _case_source(case: CaseLike) -> Tuple[Optional[case_pb2.CaseSpec], str]:
+    """A case to send: a CaseSpec as it is, anything else as the text sphd parses (a file's, YAML
+    text, a dict as JSON), so that its parameters, expressions and errors are read by the
+    daemon's own rules, with lines and columns."""
+    if isinstance(case, case_pb2.CaseSpec):
+        return case, ""
+    if isinstance(case, Mapping):
+        return None, json.dumps(case)
+    text = str(case)
+    if isinstance(case, os.PathLike) or (("\n" not in text) and os.path.exists(text)):
+        with open(case, encoding="utf-8") as f:
+            return None, f.read()
+    if "\n" not in text and ":" not in text:
+        raise FileNotFoundError(f"{text}: no such case file")
+    return None, text
+
+
 _DEVICES = {"auto": service_pb2.DEVICE_AUTO, "cpu": service_pb2.DEVICE_CPU, "cuda": service_pb2.DEVICE_CUDA}
 
 
@@ -265,24 +292,47 @@ class Client:
         """Validates and queues one case; returns the queued job (its id is job.id). `cluster`
         ({"partition": ..., "account": ..., "qos": ..., "time_limit": ...}) is what the job asks of a
         daemon's Slurm cluster; each key left out takes the daemon's setting."""
-        req = service_pb2.SubmitCaseRequest(spec=load_case(case, overrides), device=_device(device),
-                                            priority=priority, label=label, cluster=_cluster(cluster))
+        req = service_pb2.SubmitCaseRequest(device=_device(device), priority=priority, label=label,
+                                            cluster=_cluster(cluster), overrides=_overrides(overrides))
+        spec, text = _case_source(case)
+        if spec is not None:
+            req.spec.CopyFrom(spec)
+        else:
+            req.case_text = text
         return self._call(self._stub.SubmitCase, req).job
 
-    def sweep(self, case: CaseLike, grid: Mapping[str, Sequence[Any]], device: str = "auto", priority: int = 0,
-              label: str = "", study_error: str = "", cluster: Optional[Mapping[str, str]] = None) -> service_pb2.Sweep:
-        """One job per point of the product of `grid` {path: [values]}; returns the sweep."""
-        if not grid:
-            raise ValueError("grid: give at least one {path: [values]}")
-        axes = []
-        for path, values in grid.items():
-            if isinstance(values, (str, bytes)) or not isinstance(values, Iterable):
-                raise ValueError(f"grid[{path!r}]: give a list of values")
-            axes.append(service_pb2.SweepAxis(path=path, values=[v if isinstance(v, str) else json.dumps(v)
-                                                                  for v in values]))
-        req = service_pb2.SubmitSweepRequest(base=load_case(case), grid=service_pb2.SweepGrid(axes=axes),
-                                             device=_device(device), priority=priority, label=label,
-                                             study_error=study_error, cluster=_cluster(cluster))
+    def sweep(self, case: CaseLike, grid: Optional[Mapping[str, Sequence[Any]]] = None,
+              points: Optional[Sequence[Mapping[str, Any]]] = None, overrides: Optional[Mapping[str, Any]] = None,
+              device: str = "auto", priority: int = 0, label: str = "", study_error: str = "",
+              cluster: Optional[Mapping[str, str]] = None) -> service_pb2.Sweep:
+        """One job per point: of the product of `grid` {path or parameter: [values]}, or of the list
+        `points` [{path or parameter: value}]; `overrides` apply to the base case first, for every
+        point. Returns the sweep. A parameter of the case is set by its name:
+        sweep("cases/y_junction_2d.yaml", points=[{"U_oil": 0.085, "U_water": 0.16}])."""
+        if (grid is None) == (points is None):
+            raise ValueError("give grid {name: [values]} or points [{name: value}], one of the two")
+        req = service_pb2.SubmitSweepRequest(device=_device(device), priority=priority, label=label,
+                                             study_error=study_error, cluster=_cluster(cluster),
+                                             base_overrides=_overrides(overrides))
+        if grid is not None:
+            if not grid:
+                raise ValueError("grid: give at least one {path: [values]}")
+            for path, values in grid.items():
+                if isinstance(values, (str, bytes)) or not isinstance(values, Iterable):
+                    raise ValueError(f"grid[{path!r}]: give a list of values")
+                req.grid.axes.add(path=path, values=[_value_text(v) for v in values])
+        else:
+            if not points:
+                raise ValueError("points: give at least one {path: value}")
+            for k, p in enumerate(points):
+                if not isinstance(p, Mapping) or not p:
+                    raise ValueError(f"points[{k}]: give a map {{path or parameter: value}}")
+                req.list.points.add(overrides=_overrides(p))
+        spec, text = _case_source(case)
+        if spec is not None:
+            req.base.CopyFrom(spec)
+        else:
+            req.base_text = text
         return self._call(self._stub.SubmitSweep, req).sweep
 
     def get(self, job_id: str) -> service_pb2.Job:

@@ -32,6 +32,7 @@ struct AdmissionLimits {
 };
 
 struct AdmittedCase {
+  v1::CaseSpec spec;  // as admitted: every expression worked out (what a job stores and runs)
   SimulationConfig config;
   std::size_t particles = 0;
 };
