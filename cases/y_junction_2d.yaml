@@ -151,14 +151,25 @@ walls:
     box: { min: { x: -0.106, y: 0 }, max: { x: 0, y: 0.002 } }
     rotation: { angle_deg: 45, pivot: { x: 0, y: -0.01 } }
     cuts: [ { point: { x: -0.074246, y: -0.077175 }, normal: { x: 0.92388, y: 0.382683 } } ]
-  # The splitter between the legs' inner walls.
+  # The splitter between the legs' inner walls, as tall as the gap between their tips (3.8 mm):
+  # 2.8 mm left a hole of 3 dp through which fluid left the duct for the space between the legs.
   - name: splitter
-    box: { min: { x: -0.0105, y: -0.0014 }, max: { x: -0.0085, y: 0.0014 } }
+    box: { min: { x: -0.0105, y: -0.0019 }, max: { x: -0.0085, y: 0.0019 } }
   # The main duct's top and bottom walls, 1 cm past the outlet plane (its buffer is 1.5 mm deep).
   - name: duct_top
     box: { min: { x: 0.0015, y: 0.01 }, max: { x: 3.01, y: 0.012 } }
   - name: duct_bottom
     box: { min: { x: 0.0015, y: -0.012 }, max: { x: 3.01, y: -0.01 } }
+  # The wedges between each leg's outer wall and the duct's wall, where the 45° turn leaves the
+  # two walls' ends 1.5 mm apart at the fluid's side: each is trimmed to the duct's side of the
+  # leg's end face. With them, no gap in the walls between the fluid and the outside is wider
+  # than 1.2 dp (tests/unit/case_file_test.cpp).
+  - name: junction_top
+    box: { min: { x: 0, y: 0.01 }, max: { x: 0.0015, y: 0.012 } }
+    cuts: [ { point: { x: 0, y: 0.01 }, normal: { x: 0.707107, y: -0.707107 } } ]
+  - name: junction_bottom
+    box: { min: { x: 0, y: -0.012 }, max: { x: 0.0015, y: -0.01 } }
+    cuts: [ { point: { x: 0, y: -0.01 }, normal: { x: 0.707107, y: 0.707107 } } ]
 # An outlet alone at x = 3 m (no inlet bands: the pistons feed the duct). With the far end closed,
 # the GPU run stopped at 2.06 s: the water front reached it at 2.3 m/s and struck it, a water
 # hammer of v/c0 = 15 %. The seed's duct is 3 m long with nothing said of its end; DualSPHysics

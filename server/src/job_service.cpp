@@ -184,7 +184,12 @@ Refused JobService::submit_case(const Caller& who, const v1::SubmitCaseRequest* 
   spec::CaseLocations where;
   try {
     spec = req->has_spec() ? req->spec() : spec::parse_case(req->case_text(), &where);
-    for (const auto& o : req->overrides()) spec::set_field(spec, o.path(), o.value());
+    for (const auto& o : req->overrides()) {
+      spec::set_field(spec, o.path(), o.value());
+      // An overridden field's value is not the file's: its errors name no line (as sphctl's).
+      for (auto it = where.lower_bound(o.path()); it != where.end() && it->first.compare(0, o.path().size(), o.path()) == 0;)
+        it = where.erase(it);
+    }
     a = spec::admit_case(spec, settings_.limits);
   } catch (const spec::CaseError& e) {
     auto errors = e.errors();
@@ -216,7 +221,8 @@ Refused JobService::submit_case(const Caller& who, const v1::SubmitCaseRequest* 
 }
 
 Refused JobService::submit_sweep(const Caller& who, const v1::SubmitSweepRequest* req, v1::SubmitSweepResponse* out) {
-  if (!req->has_base()) return bad_field("base: required (the case the sweep varies)");
+  if (!req->has_base() && req->base_text().empty())
+    return bad_field("base: required (the case the sweep varies), or base_text");
   if (auto s = check_device(req->device())) return s;
   if (auto s = check_label(req->label())) return s;
   if (auto s = check_cluster(req->cluster())) return s;

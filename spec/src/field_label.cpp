@@ -32,6 +32,10 @@ std::string with_unit(const std::string& text, const std::string& leaf) {
 }  // namespace
 
 std::string field_label(const v1::CaseSpec& c, const std::string& path) {
+  // A parameter, by its name and its unit.
+  const std::string name = path.rfind("parameters.", 0) == 0 ? path.substr(11) : path;
+  if (const auto p = c.parameters().find(name); p != c.parameters().end())
+    return p->second.unit().empty() ? name : name + " (" + p->second.unit() + ")";
   std::smatch m;
   // A block's or an inlet band's velocity: the fluid it carries names it.
   static const std::regex block(R"(fluid_blocks\[(\d+)\]\.velocity\.([xyz]))");

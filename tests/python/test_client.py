@@ -99,6 +99,31 @@ class ClientAgainstSphd(unittest.TestCase):
             with self.assertRaises(FileNotFoundError):
                 sph.load_case("no_such_case.yaml")
 
+    def test_a_sweep_over_parameters_is_worked_out_by_sphd(self):
+        """A case with parameters, sent as text: each point sets them by name, sphd works out the
+        numbers written with them, and GetJob returns the case it admitted."""
+        case = {"name": "param_demo", "dimensions": 2, "particle_spacing": 0.04,
+                "parameters": {"H": {"value": 0.5, "unit": "m"}, "W": 1.0},
+                "fluid": {"density": 1000, "viscosity": {"artificial": {"alpha": 0.05}}},
+                "gravity": {"y": -9.81},
+                "fluid_blocks": [{"name": "water", "box": {"min": {"x": 0, "y": 0}, "max": {"x": "W", "y": "H"}}}],
+                "containers": [{"inner": {"min": {"x": 0, "y": 0}, "max": {"x": "2 * W", "y": 1}},
+                                "walls": ["SIDE_X_MIN", "SIDE_X_MAX", "SIDE_Y_MIN"]}],
+                "time": {"end_time": 0.02, "output_interval": 0.01}}
+        with sph.connect(self.server, token=ALICE) as c:
+            sweep = c.sweep(case, points=[{"H": 0.3}, {"H": 0.6, "W": 0.8}], overrides={"time.end_time": 0.01},
+                            device="cpu", label="python parameters")
+            self.assertEqual(len(sweep.job_ids), 2)
+            got = {}
+            for job_id in sweep.job_ids:
+                spec = c.job_case(job_id)
+                box = spec.fluid_blocks[0].box
+                got[round(box.max.y, 6)] = (box.max.x, spec.containers[0].inner.max.x, spec.time.end_time)
+            self.assertEqual(got, {0.3: (1.0, 2.0, 0.01), 0.6: (0.8, 1.6, 0.01)})
+            with self.assertRaises(sph.CaseError) as e:
+                c.sweep(case, points=[{"H_typo": 0.3}], device="cpu")
+            self.assertIn("H_typo", str(e.exception))
+
     def test_each_failure_is_its_own_exception(self):
         with sph.connect(self.server, token="wrong-token-0123456789") as c:
             with self.assertRaises(sph.AuthError):

@@ -2,11 +2,14 @@
 // field's path, the value and the reason.
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <cmath>
 #include <filesystem>
 #include <string>
 
 #include "sph/driver/run.hpp"
+#include "sph/model/particles.hpp"
 #include "sph/scene/scene_builder.hpp"
 #include "sph/spec/case_file.hpp"
 #include "good_case.hpp"
@@ -222,6 +225,75 @@ TEST(CaseFile, EveryShippedCaseWithTurnedOrCutBlocksBuilds) {
     ++n;
   }
   EXPECT_GE(n, 1);  // the Y-junction
+}
+
+// Can a fluid particle pass from `seed` to `probe` inside the window [x0, x1] × [y0, y1]
+// between the walls? A point of a grid of dp/5 is open when no wall particle is within
+// `gap` / 2 of it; a path of open points joins the two when some gap between wall particles on
+// the way is wider than `gap`. A straight wall of rows dp apart closes at any gap over 1 dp.
+bool passes(const sph::InitialParticles& scene, double dp, double x0, double x1, double y0, double y1,
+            std::array<double, 2> seed, std::array<double, 2> probe, double gap) {
+  const double h = dp / 5, r2 = gap * gap / 4;
+  const int nx = int((x1 - x0) / h), ny = int((y1 - y0) / h);
+  std::vector<char> open(std::size_t(nx) * ny, 1), seen(open.size(), 0);
+  for (std::size_t k = 0; k < scene.size(); ++k) {
+    if (scene.kind[k] != std::uint8_t(sph::ParticleKind::kBoundary)) continue;
+    const double px = scene.pos[k][0], py = scene.pos[k][1];
+    if (px < x0 - dp || px > x1 + dp || py < y0 - dp || py > y1 + dp) continue;
+    for (int i = std::max(0, int((px - x0 - gap) / h)); i < std::min(nx, int((px - x0 + gap) / h) + 2); ++i)
+      for (int j = std::max(0, int((py - y0 - gap) / h)); j < std::min(ny, int((py - y0 + gap) / h) + 2); ++j) {
+        const double dx = x0 + i * h - px, dy = y0 + j * h - py;
+        if (dx * dx + dy * dy < r2) open[std::size_t(i) * ny + j] = 0;
+      }
+  }
+  const auto cell = [&](std::array<double, 2> p) { return std::size_t(int((p[0] - x0) / h)) * ny + int((p[1] - y0) / h); };
+  std::vector<std::size_t> stack{cell(seed)};
+  seen[stack[0]] = 1;
+  while (!stack.empty()) {
+    const std::size_t c = stack.back();
+    stack.pop_back();
+    if (c == cell(probe)) return true;
+    const int i = int(c / ny), j = int(c % ny);
+    for (auto [a, b] : {std::pair{i + 1, j}, {i - 1, j}, {i, j + 1}, {i, j - 1}}) {
+      if (a < 0 || a >= nx || b < 0 || b >= ny) continue;
+      const std::size_t n = std::size_t(a) * ny + b;
+      if (open[n] && !seen[n]) seen[n] = 1, stack.push_back(n);
+    }
+  }
+  return false;
+}
+
+// The Y-junction's walls hold its fluid: at each joint (the contraction plates, the mitred bends,
+// the splitter, the legs' meeting with the duct) no gap from the fluid to the outside is wider
+// than 1.2 dp. The GPU run of the seed's pairs lost particles through a 3 dp hole beside the
+// splitter and 1.2-1.5 dp wedges where the legs meet the duct, and stopped (left_domain).
+TEST(CaseFile, TheYJunctionsWallsHaveNoGapWiderThanOneAndAFifthSpacings) {
+  auto c = sph::spec::load_case_file(std::string(SPH_CASES_DIR) + "/y_junction_2d.yaml");
+  sph::spec::set_field(c, "U_water", "0.16");
+  const auto cfg = sph::spec::to_config(c);
+  const auto scene = sph::build_scene(cfg, sph::smoothing_length(cfg.dims, cfg.dp, cfg.coefh), sph::scene_sound_speeds(cfg));
+  const double dp = cfg.dp, gap = 1.2 * dp;
+  struct Joint { const char* name; double x0, x1, y0, y1; std::array<double, 2> seed, outside; };
+  const Joint joints[] = {
+      {"lower junction", -0.02, 0.02, -0.03, 0.0, {0.01, -0.005}, {0.01, -0.02}},
+      {"upper junction", -0.02, 0.02, 0.0, 0.03, {0.01, 0.005}, {0.01, 0.02}},
+      {"splitter", -0.03, 0.01, -0.01, 0.01, {0.005, 0.0}, {-0.02, 0.0}},
+      {"lower bend", -0.095, -0.055, -0.1, -0.06, {-0.085, -0.0772}, {-0.06, -0.095}},
+      {"upper bend", -0.095, -0.055, 0.06, 0.1, {-0.085, 0.0772}, {-0.06, 0.095}},
+      {"lower plate", -0.21, -0.19, -0.1, -0.055, {-0.195, -0.0772}, {-0.195, -0.09}},
+      {"upper plate", -0.21, -0.19, 0.055, 0.1, {-0.195, 0.0772}, {-0.195, 0.09}},
+  };
+  for (const auto& j : joints) {
+    EXPECT_FALSE(passes(scene, dp, j.x0, j.x1, j.y0, j.y1, j.seed, j.outside, gap)) << j.name << ": a gap over 1.2 dp";
+    // The finder itself: counting only gaps under 0.7 dp as closed, every wall is porous.
+    EXPECT_TRUE(passes(scene, dp, j.x0, j.x1, j.y0, j.y1, j.seed, j.outside, 0.7 * dp)) << j.name;
+  }
+  // The released geometry (tests/data/cases_v0) had the holes.
+  const auto old_cfg = sph::spec::to_config(sph::spec::load_case_file(SPH_TESTS_DIR "/data/cases_v0/y_junction_2d.yaml"));
+  const auto old_scene =
+      sph::build_scene(old_cfg, sph::smoothing_length(old_cfg.dims, old_cfg.dp, old_cfg.coefh), sph::scene_sound_speeds(old_cfg));
+  EXPECT_TRUE(passes(old_scene, dp, -0.03, 0.01, -0.01, 0.01, {0.005, 0.0}, {-0.02, 0.0}, 1.5 * dp)) << "the old splitter";
+  EXPECT_TRUE(passes(old_scene, dp, -0.02, 0.02, -0.03, 0.0, {0.01, -0.005}, {0.01, -0.02}, gap)) << "the old junction";
 }
 
 // A block turned by 90° about its corner: the same lattice, each point turned; its velocity too.

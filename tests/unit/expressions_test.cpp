@@ -15,6 +15,7 @@
 #include <google/protobuf/util/message_differencer.h>
 
 #include "sph/driver/run.hpp"
+#include "sph/model/particles.hpp"
 #include "sph/scene/scene_builder.hpp"
 #include "sph/spec/case_file.hpp"
 
@@ -194,9 +195,12 @@ TEST(Expressions, TheParameterizedYJunctionSweepGivesTheCasesOfTheIndexedOne) {
         EXPECT_DOUBLE_EQ(a.fluid[i].box.max[d], b.fluid[i].box.max[d]) << "point " << k << " fluid_blocks[" << i << "]";
         EXPECT_DOUBLE_EQ(a.fluid[i].velocity[d], b.fluid[i].velocity[d]) << "point " << k << " fluid_blocks[" << i << "]";
       }
-    ASSERT_EQ(a.walls.size(), b.walls.size());
+    // The walls as released, and after them the two wedges added where the legs meet the duct;
+    // the splitter (walls[18]) was made taller to close a hole (case_file_test.cpp).
+    ASSERT_EQ(a.walls.size() + 2, b.walls.size());
     for (std::size_t i = 0; i < a.walls.size(); ++i)
       for (int d = 0; d < 3; ++d) {
+        if (i == 18 && d == 1) continue;
         EXPECT_DOUBLE_EQ(a.walls[i].box.min[d], b.walls[i].box.min[d]) << "point " << k << " walls[" << i << "]";
         EXPECT_DOUBLE_EQ(a.walls[i].box.max[d], b.walls[i].box.max[d]) << "point " << k << " walls[" << i << "]";
         EXPECT_DOUBLE_EQ(a.walls[i].motion.velocity[d], b.walls[i].motion.velocity[d]) << "point " << k << " walls[" << i << "]";
@@ -206,7 +210,9 @@ TEST(Expressions, TheParameterizedYJunctionSweepGivesTheCasesOfTheIndexedOne) {
     EXPECT_DOUBLE_EQ(a.end_time, b.end_time) << "point " << k;
     const auto sa = sph::build_scene(a, 1.2 * std::sqrt(2.0) * a.dp, sph::scene_sound_speeds(a));
     const auto sb = sph::build_scene(b, 1.2 * std::sqrt(2.0) * b.dp, sph::scene_sound_speeds(b));
-    EXPECT_EQ(sa.size(), sb.size()) << "point " << k;
+    EXPECT_EQ(sa.count(std::uint8_t(sph::ParticleKind::kFluid)), sb.count(std::uint8_t(sph::ParticleKind::kFluid)))
+        << "point " << k;
+    EXPECT_EQ(sa.size() + 14, sb.size()) << "point " << k << ": the taller splitter and the two wedges";
   }
 }
 

@@ -67,8 +67,9 @@ class CaseError(ServiceError):
         self.violations = violations
 
 
-# "  path = value: reason" or "  path: reason", one per line after the first (docs/api.md).
-_VIOLATION = re.compile(r"^\s+(?P<path>[^=:]*?)(?: = (?P<value>.*?))?: (?P<reason>.*)$")
+# "  path = value: reason" or "  path: reason", one per line after the first, after
+# "line L, column C: " where the case file holds the field (docs/api.md).
+_VIOLATION = re.compile(r"^\s+(?:line \d+, column \d+: )?(?P<path>[^=:]*?)(?: = (?P<value>.*?))?: (?P<reason>.*)$")
 
 
 def _violations(message: str) -> List[FieldViolation]:
@@ -337,6 +338,11 @@ class Client:
 
     def get(self, job_id: str) -> service_pb2.Job:
         return self._call(self._stub.GetJob, service_pb2.GetJobRequest(id=job_id)).job
+
+    def job_case(self, job_id: str) -> case_pb2.CaseSpec:
+        """The case a job runs, as sphd admitted it: every expression worked out, the sweep
+        point's overrides applied (its parameters and expressions beside the numbers)."""
+        return self._call(self._stub.GetJob, service_pb2.GetJobRequest(id=job_id)).spec
 
     def get_sweep(self, sweep_id: str) -> service_pb2.Sweep:
         return self._call(self._stub.GetSweep, service_pb2.GetSweepRequest(id=sweep_id)).sweep
