@@ -1,28 +1,29 @@
 # 2D dam break: a water column 1 m wide and 2 m high at the left wall of a tank 4 m wide,
 # the comparison case of docs/performance.md (DualSPHysics: 88.7 steps/s on 2 cores at dp 0.01).
 # The front is compared with Koshizuka & Oka (1996), scaled to this column, up to the wall impact.
+case_format: 2
 name: dam_break_2d
 description: Water column collapse, front against Koshizuka & Oka (1996)
 dimensions: 2
 particle_spacing: 0.01          # m; about 20,000 fluid particles
-smoothing: { kernel: KERNEL_WENDLAND_C2, coef_h: 1.0 }
+smoothing: { kernel: wendland_c2, coef_h: 1.0 }
 fluid:
   density: 1000                 # kg/m³
   sound_speed_factor: 20        # c0 = 20·sqrt(g·2 m) = 88.6 m/s
   viscosity: { artificial: { alpha: 0.02 } }
-density_diffusion: { kind: DENSITY_DIFFUSION_KIND_FOURTAKAS, delta: 0.1 }
+density_diffusion: { kind: fourtakas, delta: 0.1 }
 gravity: { y: -9.81 }
 fluid_blocks:
   - box: { min: { x: 0, y: 0 }, max: { x: 1, y: 2 } }
 containers:
   - inner: { min: { x: 0, y: 0 }, max: { x: 4, y: 3 } }
-    walls: [SIDE_X_MIN, SIDE_X_MAX, SIDE_Y_MIN]
+    walls: [x_min, x_max, y_min]
     layers: 1                   # as the DualSPHysics comparison case
 domain: { box: { min: { x: -0.1, y: -0.1 }, max: { x: 4.1, y: 6 } } }
 time:
   end_time: 0.75                # s
   output_interval: 0.05         # s
-  integrator: INTEGRATOR_VERLET
+  integrator: verlet
   verlet_corrector_steps: 40
   cfl: 0.2
 stability: { max_density_error: 0.2 }

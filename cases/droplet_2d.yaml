@@ -3,10 +3,11 @@
 # have settled (viscously, R²/ν = 0.06 s) the pressure inside exceeds the outside by σ/R = 28 Pa.
 # The second radius of the validation: --set fluid_blocks[0].sphere.radius=0.0015 --set
 # fluid_blocks[1].sphere.radius=0.0015.
+case_format: 2
 name: droplet_2d
 dimensions: 2
 particle_spacing: 1.25e-4       # R / 20
-smoothing: { kernel: KERNEL_WENDLAND_C2, coef_h: 1.2 }
+smoothing: { kernel: wendland_c2, coef_h: 1.2 }
 phases:
   - name: outer
     density: 1000
@@ -29,5 +30,5 @@ domain:
   box: { min: { x: 0, y: 0 }, max: { x: 0.01, y: 0.01 } }
   periodic_x: true
   periodic_y: true
-time: { end_time: 0.12, output_interval: 0.01, integrator: INTEGRATOR_SYMPLECTIC }
+time: { end_time: 0.12, output_interval: 0.01, integrator: symplectic }
 reference: { droplet: { sample_times: [0.08, 0.1, 0.12] } }

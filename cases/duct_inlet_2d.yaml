@@ -7,10 +7,11 @@
 # pair (U_oil, U_water), and the inlets, the layers' start velocities and the sound speed follow.
 # A quick look on a CPU (docs/ducts.md):
 #   sphctl run --local cases/duct_inlet_2d.yaml --set particle_spacing=5e-4 --set time.end_time=0.5
+case_format: 2
 name: duct_inlet_2d
 dimensions: 2
 particle_spacing: 1.25e-4
-smoothing: { kernel: KERNEL_WENDLAND_C2, coef_h: 1.2 }
+smoothing: { kernel: wendland_c2, coef_h: 1.2 }
 parameters:
   U_oil: { value: 0.085, unit: m/s, description: "the oil's inlet velocity (the upper 5 mm)" }
   U_water: { value: 0.16, unit: m/s, description: "the water's inlet velocity (the lower 5 mm)" }
@@ -25,8 +26,8 @@ phases:
     density: 840
     sound_speed: c0
     viscosity: { artificial: { alpha: 0.045 } }
-density_diffusion: { kind: DENSITY_DIFFUSION_KIND_FOURTAKAS, delta: 0.1 }
-shifting: { mode: SHIFTING_MODE_FULL }
+density_diffusion: { kind: fourtakas, delta: 0.1 }
+shifting: { mode: full }
 gravity: { y: -9.81 }
 fluid_blocks:
   - name: water_layer
@@ -40,7 +41,7 @@ fluid_blocks:
 containers:                     # the walls run 5 mm past both planes (the buffers are 4 dp deep)
   - name: duct
     inner: { min: { x: -0.005, y: 0 }, max: { x: 0.305, y: 0.010 } }
-    walls: [SIDE_Y_MIN, SIDE_Y_MAX]
+    walls: [y_min, y_max]
 domain:
   box: { min: { x: -0.006, y: -0.003 }, max: { x: 0.306, y: 0.013 } }
 open_boundaries:
@@ -49,6 +50,6 @@ open_boundaries:
   inlet:
     - { name: water, min: 0, max: 0.005, phase: 0, velocity: U_water }
     - { name: oil, min: 0.005, max: 0.010, phase: 1, velocity: U_oil }
-time: { end_time: 4.0, output_interval: 0.1, integrator: INTEGRATOR_VERLET }
+time: { end_time: 4.0, output_interval: 0.1, integrator: verlet }
 stability: { max_density_error: 0.05 }
 flow_regime: { duct_bottom: 0, duct_top: 0.010 }

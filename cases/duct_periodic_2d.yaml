@@ -6,10 +6,11 @@
 # holds about 1.8 million fluid particles: a GPU case (docs/ducts.md). For a quick look:
 #   sphctl run --local cases/duct_periodic_2d.yaml --set particle_spacing=2.5e-4 --set domain.box.max.x=0.1 \
 #       --set fluid_blocks[0].box.max.x=0.1 --set fluid_blocks[1].box.max.x=0.1 --set containers[0].inner.max.x=0.1
+case_format: 2
 name: duct_periodic_2d
 dimensions: 2
 particle_spacing: 7.5e-5
-smoothing: { kernel: KERNEL_WENDLAND_C2, coef_h: 1.2 }
+smoothing: { kernel: wendland_c2, coef_h: 1.2 }
 phases:
   - name: water
     density: 998
@@ -19,8 +20,8 @@ phases:
     density: 840
     sound_speed: 12
     viscosity: { artificial: { alpha: 0.045 } }
-density_diffusion: { kind: DENSITY_DIFFUSION_KIND_FOURTAKAS, delta: 0.1 }
-shifting: { mode: SHIFTING_MODE_FULL }
+density_diffusion: { kind: fourtakas, delta: 0.1 }
+shifting: { mode: full }
 gravity: { y: -9.81 }
 fluid_blocks:
   - box: { min: { x: 0, y: 0 }, max: { x: 0.9999, y: 0.005 } }
@@ -31,10 +32,10 @@ fluid_blocks:
     velocity: { x: 0.085 }
 containers:
   - inner: { min: { x: 0, y: 0 }, max: { x: 0.9999, y: 0.010 } }
-    walls: [SIDE_Y_MIN, SIDE_Y_MAX]
+    walls: [y_min, y_max]
 domain:
   box: { min: { x: 0, y: -0.001 }, max: { x: 0.9999, y: 0.011 } }
   periodic_x: true
-time: { end_time: 5.0, output_interval: 0.1, integrator: INTEGRATOR_SYMPLECTIC }
+time: { end_time: 5.0, output_interval: 0.1, integrator: symplectic }
 stability: { max_density_error: 0.05 }
 flow_regime: { duct_bottom: 0, duct_top: 0.010 }

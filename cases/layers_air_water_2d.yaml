@@ -4,10 +4,11 @@
 # every pressure positive. No cohesion term: in a closed tank it only offsets the level (see
 # docs/stability.md). After settling: pressure against the weight of the layers, and the
 # spurious velocities.
+case_format: 2
 name: layers_air_water_2d
 dimensions: 2
 particle_spacing: 0.01
-smoothing: { kernel: KERNEL_WENDLAND_C2, coef_h: 1.2 }
+smoothing: { kernel: wendland_c2, coef_h: 1.2 }
 phases:
   - name: water
     density: 1000
@@ -18,7 +19,7 @@ phases:
     sound_speed: 200
     viscosity: { artificial: { alpha: 0.1 } }
 multiphase: { background_pressure: 1000 }
-density_diffusion: { kind: DENSITY_DIFFUSION_KIND_FOURTAKAS, delta: 0.1 }
+density_diffusion: { kind: fourtakas, delta: 0.1 }
 gravity: { y: -9.81 }
 fluid_blocks:
   - box: { min: { x: 0, y: 0 }, max: { x: 0.4, y: 0.2 } }
@@ -27,6 +28,6 @@ fluid_blocks:
     phase: 1
 containers:
   - inner: { min: { x: 0, y: 0 }, max: { x: 0.4, y: 0.4 } }
-    walls: [SIDE_X_MIN, SIDE_X_MAX, SIDE_Y_MIN, SIDE_Y_MAX]
-time: { end_time: 1.0, output_interval: 0.25, integrator: INTEGRATOR_SYMPLECTIC }
+    walls: [x_min, x_max, y_min, y_max]
+time: { end_time: 1.0, output_interval: 0.25, integrator: symplectic }
 reference: { hydrostatic: { sample_times: [0.5, 1.0] } }

@@ -2,10 +2,11 @@
 # channel 0.1 m wide (periodic in x, one wavelength) and 0.2 m tall, interface y = 0.1 m +
 # 2 mm·cos(2πx/0.1 m) (k a0 = 0.13), ν = 1e-4 m²/s in both. The mode grows from rest as
 # a0 cosh(n t); linear theory with viscosity gives n = 12.9 1/s.
+case_format: 2
 name: rayleigh_taylor_2d
 dimensions: 2
 particle_spacing: 1.25e-3       # λ / 80
-smoothing: { kernel: KERNEL_WENDLAND_C2, coef_h: 1.2 }
+smoothing: { kernel: wendland_c2, coef_h: 1.2 }
 phases:
   - name: heavy
     density: 1800
@@ -26,9 +27,9 @@ fluid_blocks:
     phase: 1
 containers:
   - inner: { min: { x: 0, y: 0 }, max: { x: 0.1, y: 0.2 } }
-    walls: [SIDE_Y_MIN, SIDE_Y_MAX]
+    walls: [y_min, y_max]
 domain:
   box: { min: { x: 0, y: -0.02 }, max: { x: 0.1, y: 0.22 } }
   periodic_x: true
-time: { end_time: 0.14, output_interval: 0.02, integrator: INTEGRATOR_SYMPLECTIC }
+time: { end_time: 0.14, output_interval: 0.02, integrator: symplectic }
 reference: { rayleigh_taylor: { sample_times: [0.08, 0.11, 0.14] } }

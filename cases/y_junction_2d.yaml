@@ -26,6 +26,7 @@
 # the contraction costs about half a dynamic head, 250 Pa (0.1 %).
 # dp = 5e-4 m: 280,000 particles for case 3 (the seed's resolution is not given; it had 197,367
 # in all).
+case_format: 2
 name: y_junction_2d
 dimensions: 2
 particle_spacing: 5.0e-4
@@ -43,7 +44,7 @@ parameters:
   # case 3's 1 m/s water: the flow's own compression, about (v/c0)², stays under 1 % and the
   # time step as long as that allows).
   c0: { value: "max(10, 15 * max(U_oil, U_water))", unit: m/s }
-smoothing: { kernel: KERNEL_WENDLAND_C2, coef_h: 1.2 }
+smoothing: { kernel: wendland_c2, coef_h: 1.2 }
 phases:
   - name: water
     density: 998
@@ -53,8 +54,8 @@ phases:
     density: 840
     sound_speed: c0
     viscosity: { artificial: { alpha: 0.045 } }
-density_diffusion: { kind: DENSITY_DIFFUSION_KIND_FOURTAKAS, delta: 0.1 }
-shifting: { mode: SHIFTING_MODE_FULL }
+density_diffusion: { kind: fourtakas, delta: 0.1 }
+shifting: { mode: full }
 gravity: { y: -9.81 }
 fluid_blocks:
   # Oil: the 40 mm reservoir (y from 57.2 to 97.2 mm) at a quarter of the pipe's velocity, the
@@ -179,7 +180,7 @@ walls:
 open_boundaries: { inlet_x: "min(-1.3, min(oil_piston_x, water_piston_x) - 0.05)", outlet_x: 3.0 }
 # Verlet: one force evaluation a step against Symplectic's two, at the same step (docs/ducts.md:
 # through the jets' first splash both keep the density error at 1.6 %).
-time: { end_time: t_feed, output_interval: 0.1, integrator: INTEGRATOR_VERLET }
+time: { end_time: t_feed, output_interval: 0.1, integrator: verlet }
 # 15 %: the splashes of the water jet in the empty duct strike its floor at 1.4 to 3 m/s, a
 # transient compression of up to v/c0 = 20 % at one or two particles. At 5 % the run stopped at
 # 0.10 s; at 10 % it passed on the GPU's IEEE build (9.6 % at most) but stopped at 0.103 s with

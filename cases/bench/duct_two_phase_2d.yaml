@@ -5,10 +5,11 @@
 # two terms that cost most. The sets turn them off (multiphase.surface_tension=0,
 # shifting.mode=SHIFTING_MODE_NONE) to show what they cost, and lengthen the duct
 # (*.max.x) for a larger run.
+case_format: 2
 name: duct_two_phase_2d
 dimensions: 2
 particle_spacing: 1.0e-4
-smoothing: { kernel: KERNEL_WENDLAND_C2, coef_h: 1.2 }
+smoothing: { kernel: wendland_c2, coef_h: 1.2 }
 phases:
   - name: water
     density: 998
@@ -19,8 +20,8 @@ phases:
     sound_speed_factor: 10
     viscosity: { artificial: { alpha: 0.045 } }
 multiphase: { surface_tension: 0.03 }
-density_diffusion: { kind: DENSITY_DIFFUSION_KIND_FOURTAKAS, delta: 0.1 }
-shifting: { mode: SHIFTING_MODE_FULL }
+density_diffusion: { kind: fourtakas, delta: 0.1 }
+shifting: { mode: full }
 gravity: { y: -9.81 }
 fluid_blocks:
   - box: { min: { x: 0, y: 0 }, max: { x: 0.1, y: 0.005 } }
@@ -31,9 +32,9 @@ fluid_blocks:
     velocity: { x: 0.25 }
 containers:
   - inner: { min: { x: 0, y: 0 }, max: { x: 0.1, y: 0.010 } }
-    walls: [SIDE_Y_MIN, SIDE_Y_MAX]
+    walls: [y_min, y_max]
 domain:
   box: { min: { x: 0, y: -0.005 }, max: { x: 0.1, y: 0.015 } }
   periodic_x: true
-time: { end_time: 0.02, output_interval: 0, integrator: INTEGRATOR_SYMPLECTIC, cfl: 0.2 }
+time: { end_time: 0.02, output_interval: 0, integrator: symplectic, cfl: 0.2 }
 stability: { max_density_error: 0.1 }

@@ -12,6 +12,8 @@
 #include <CLI/CLI.hpp>
 #include <cstdlib>
 #include <fstream>
+
+#include <google/protobuf/util/message_differencer.h>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -43,7 +45,9 @@ sph::v1::CaseSpec load_with_overrides(const std::string& path, const std::vector
                                       sph::spec::CaseLocations* where_out = nullptr) {
   sph::spec::CaseLocations local;
   sph::spec::CaseLocations& where = where_out ? *where_out : local;
-  auto c = sph::spec::load_case_file(path, &where);
+  sph::spec::CaseWarnings warnings;
+  auto c = sph::spec::load_case_file(path, &where, &warnings);
+  for (const auto& w : warnings) std::fprintf(stderr, "%s: %s\n", path.c_str(), w.to_string().c_str());
   for (const auto& s : sets) {
     const auto eq = s.find('=');
     if (eq == std::string::npos)
@@ -188,6 +192,11 @@ int main(int argc, char** argv) {
   bool resolved = false;
   val->add_flag("--resolved", resolved, "Print the case with every expression worked out (JSON), as sphd stores it");
 
+  auto* upgrade = app.add_subcommand("upgrade", "Rewrite a case file to the current case format (older names replaced)");
+  upgrade->add_option("case", case_path, "Case file (YAML)")->required();
+  std::string upgrade_out;
+  upgrade->add_option("-o,--out", upgrade_out, "Write the upgraded file here instead of over the case file");
+
   std::string vary, error_name;
   auto* study = app.add_subcommand("study", "Run a case at several values of one field (a resolution study)");
   study->add_option("case", case_path, "Case file (YAML or JSON) with a reference")->required();
@@ -317,6 +326,28 @@ int main(int argc, char** argv) {
   try {
     if (*completion) {
       std::cout << sph::cli::bash_completion(app);
+      return 0;
+    }
+    if (*upgrade) {
+      std::ifstream in(case_path);
+      if (!in) throw sph::spec::CaseError({{"", case_path, "cannot open the case file"}});
+      std::stringstream text;
+      text << in.rdbuf();
+      sph::spec::CaseWarnings warnings;
+      const auto before = sph::spec::parse_case(text.str(), nullptr, &warnings);
+      const std::string upgraded = sph::spec::upgraded_case_text(text.str(), warnings);
+      // The upgraded file must say the same case, with nothing left to upgrade.
+      sph::spec::CaseWarnings left;
+      auto after = sph::spec::parse_case(upgraded, nullptr, &left);
+      after.clear_case_format();
+      auto was = before;
+      was.clear_case_format();
+      if (!left.empty() || !google::protobuf::util::MessageDifferencer::Equals(after, was))
+        throw std::runtime_error("upgrade: the rewritten file would not read as the same case; left as it is");
+      const std::string target = upgrade_out.empty() ? case_path : upgrade_out;
+      std::ofstream(target) << upgraded;
+      std::printf("%s: %zu name%s replaced, case_format %d\n", target.c_str(), warnings.size(),
+                  warnings.size() == 1 ? "" : "s", sph::spec::kCaseFormat);
       return 0;
     }
     if (*val) {

@@ -74,6 +74,17 @@ def rule_bytes(options):
     return None
 
 
+def short_enum(e, name):
+    """The name a case file writes for an enum value: without the enum's prefix, in lower case
+    (KERNEL_WENDLAND_C2 → wendland_c2), as spec/src/yaml_check.cpp reads it."""
+    prefix = re.sub(r"(?<!^)([A-Z])", r"_\1", e.name).upper() + "_"
+    return (name[len(prefix):] if name.startswith(prefix) else name).lower()
+
+
+def unspecified(v):
+    return v.number == 0 and "UNSPECIFIED" in v.name
+
+
 def number_text(v):
     return f"{v:g}" if v != int(v) or abs(v) >= 1e6 else str(int(v))
 
@@ -168,8 +179,12 @@ class Declarations:
 def write_schema(d, out):
     def enum_schema(type_name):
         file, path, e = d.enums[type_name]
-        values = [v.name for v in e.value]
-        notes = [f"{v.name}: {c}" for k, v in enumerate(e.value) if (c := d.comment(file, path + [2, k]))]
+        # Case files write a value's short name (KERNEL_WENDLAND_C2 → wendland_c2); the wire
+        # names are accepted too (with a warning from sphctl). *_UNSPECIFIED is never offered.
+        named = [v for v in e.value if not unspecified(v)]
+        values = [short_enum(e, v.name) for v in named] + [v.name for v in named]
+        notes = [f"{short_enum(e, v.name)}: {c}" for k, v in enumerate(e.value)
+                 if (c := d.comment(file, path + [2, k])) and not unspecified(v)]
         text = d.comment(file, path)
         return {"enum": values, "description": " ".join(x for x in [text, "; ".join(notes)] if x)}
 
@@ -320,8 +335,11 @@ def write_docs(d, out):
             return "—"
         if f.type == FDP.TYPE_ENUM:
             file, path, e = d.enums[f.type_name]
-            meaning = d.comment(file, path + [2, 0])
-            return f"`{e.value[0].name}`" + (f" ({meaning})" if meaning else "")
+            zero = next(v for v in e.value if v.number == 0)
+            meaning = d.comment(file, path + [2, list(e.value).index(zero)])
+            if unspecified(zero):
+                return meaning or "—"
+            return f"`{short_enum(e, zero.name)}`" + (f" ({meaning})" if meaning else "")
         return {FDP.TYPE_BOOL: "`false`", FDP.TYPE_STRING: "—"}.get(f.type, "`0`")
 
     def cell(text):
@@ -370,9 +388,11 @@ def write_docs(d, out):
         text = d.comment(file, path)
         if text:
             w += ["", text]
-        w += ["", "| name | meaning |", "|---|---|"]
+        w += ["", "| name | wire name (also read) | meaning |", "|---|---|---|"]
         for k, v in enumerate(e.value):
-            w.append(f"| `{v.name}` | {cell(d.comment(file, path + [2, k]))} |")
+            if unspecified(v):
+                continue
+            w.append(f"| `{short_enum(e, v.name)}` | `{v.name}` | {cell(d.comment(file, path + [2, k]))} |")
         w.append("")
     with open(out, "w", encoding="utf-8") as o:
         o.write("\n".join(w))

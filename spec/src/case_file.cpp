@@ -1,6 +1,7 @@
 #include "sph/spec/case_file.hpp"
 
 #include "expressions.hpp"
+#include "field_rules.hpp"
 #include "yaml_check.hpp"
 
 #include <google/protobuf/util/json_util.h>
@@ -14,6 +15,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 
 namespace sph::spec {
@@ -38,7 +40,8 @@ json scalar_to_json(const YAML::Node& n) {
   const double d = std::strtod(s.c_str(), &end);
   // Non-finite numbers travel as protobuf JSON's "NaN"/"Infinity" (JSON has no NaN: nlohmann
   // would print null and the field would silently read 0), so validation refuses them by path.
-  if (end && *end == '\0' && errno == 0) {
+  // Beyond the range of a double (1e999) is an infinity, refused as such; under it (1e-999), 0.
+  if (end && *end == '\0' && (errno == 0 || errno == ERANGE)) {
     if (std::isnan(d)) return "NaN";
     if (std::isinf(d)) return d > 0 ? "Infinity" : "-Infinity";
     return d;
@@ -110,15 +113,29 @@ v1::CaseSpec from_json(const json& j) {
   opt.ignore_unknown_fields = false;
   const auto st = google::protobuf::util::JsonStringToMessage(j.dump(), &c, opt);
   if (!st.ok()) {
-    // protobuf says e.g. "fluid.densty: Cannot find field." or "Invalid value for ...".
+    // protobuf says e.g. "(fluid.density): invalid value "abc" for type TYPE_DOUBLE": said in the
+    // case's words, without protobuf's type names.
     std::string msg(st.message());
-    std::string path;
+    std::string path, value;
     const auto colon = msg.find(": ");
     if (colon != std::string::npos && msg.find(' ') > colon) {
       path = msg.substr(0, colon);
       msg = msg.substr(colon + 2);
     }
-    throw CaseError({{path, "", msg}});
+    if (path.size() > 2 && path.front() == '(' && path.back() == ')') path = path.substr(1, path.size() - 2);
+    static const std::regex invalid(R"(invalid value (.*) for type (\S+))");
+    std::smatch m;
+    if (std::regex_search(msg, m, invalid)) {
+      value = m[1].str();
+      if (value.size() >= 2 && value.front() == '"' && value.back() == '"') value = value.substr(1, value.size() - 2);
+      const std::string type = m[2].str();
+      msg = type.find("DOUBLE") != std::string::npos || type.find("FLOAT") != std::string::npos ? "is not a number"
+            : type.find("INT") != std::string::npos ? "is not a whole number in the field's range"
+            : type.find("BOOL") != std::string::npos ? "is not true or false"
+            : type.find("STRING") != std::string::npos ? "is not text"
+                                                        : "is not a value this field takes";
+    }
+    throw CaseError({{path, value, msg}});
   }
   return c;
 }
@@ -170,7 +187,9 @@ static std::string join(const std::vector<FieldError>& e) {
 CaseError::CaseError(std::vector<FieldError> errors)
     : std::invalid_argument(join(clamped(errors))), errors_(clamped(std::move(errors))) {}
 
-v1::CaseSpec parse_case(const std::string& text, CaseLocations* where) {
+std::string CaseWarning::to_string() const { return "warning: " + at.to_string(); }
+
+v1::CaseSpec parse_case(const std::string& text, CaseLocations* where, CaseWarnings* warnings) {
   const YAML::Node yaml = load_yaml(text, "");
   ExpansionBudget budget;
   if (!yaml_to_json(yaml, budget).is_object())  // first: it bounds what the check below walks
@@ -178,14 +197,25 @@ v1::CaseSpec parse_case(const std::string& text, CaseLocations* where) {
   std::vector<FieldError> errors;
   CaseLocations places;
   std::map<std::string, std::string> expressions;
-  check_yaml(yaml, v1::CaseSpec::descriptor(), "", errors, places, &expressions);
+  check_yaml(yaml, v1::CaseSpec::descriptor(), "", errors, places, &expressions, warnings);
   if (!errors.empty()) throw CaseError(std::move(errors));
   try {
     ExpansionBudget again;
     const json root = yaml_to_json(yaml, again);  // the tree as the check left it: expressions at 0
     v1::CaseSpec c = from_json(root);
     c.mutable_expressions()->insert(expressions.begin(), expressions.end());
-    resolve_expressions(c);
+    try {
+      resolve_expressions(c);
+    } catch (const CaseError& e) {
+      // With each field's own rules, so that one report holds every error of the file (the
+      // fields an expression failed to give are left out: they are 0 here).
+      auto all = e.errors();
+      std::vector<FieldError> rules;
+      check_field_rules(c, "", rules);
+      for (auto& r : rules)
+        if (std::none_of(all.begin(), all.end(), [&](const FieldError& x) { return x.path == r.path; })) all.push_back(r);
+      throw CaseError(std::move(all));
+    }
     if (where) *where = std::move(places);
     return c;
   } catch (const CaseError& e) {
@@ -211,7 +241,7 @@ void locate(std::vector<FieldError>& errors, const CaseLocations& where) {
   }
 }
 
-v1::CaseSpec load_case_file(const std::string& path, CaseLocations* where) {
+v1::CaseSpec load_case_file(const std::string& path, CaseLocations* where, CaseWarnings* warnings) {
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
   if (!ec && size > kMaxCaseBytes)
@@ -221,7 +251,35 @@ v1::CaseSpec load_case_file(const std::string& path, CaseLocations* where) {
   if (!in) throw CaseError({{"", path, "cannot open the case file"}});
   std::stringstream ss;
   ss << in.rdbuf();
-  return parse_case(ss.str(), where);
+  return parse_case(ss.str(), where, warnings);
+}
+
+std::string upgraded_case_text(const std::string& text, const CaseWarnings& warnings) {
+  // Each line's start, to turn a (line, column) into an offset.
+  std::vector<std::size_t> starts{0};
+  for (std::size_t i = 0; i < text.size(); ++i)
+    if (text[i] == '\n') starts.push_back(i + 1);
+  std::vector<std::pair<std::size_t, const CaseWarning*>> at;
+  for (const auto& w : warnings)
+    if (w.at.line >= 1 && std::size_t(w.at.line) <= starts.size())
+      at.emplace_back(starts[std::size_t(w.at.line) - 1] + std::size_t(w.at.column) - 1, &w);
+  std::sort(at.begin(), at.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::string out = text;
+  for (const auto& [offset, w] : at) {  // from the end, so earlier offsets stay right
+    std::size_t length = w->at.value.size();
+    if (offset < out.size() && (out[offset] == '"' || out[offset] == '\'')) length += 2;  // a quoted name
+    if (offset + length <= out.size()) out.replace(offset, length, w->write);
+  }
+  // The version, after the file's leading comments (or in place of an older one).
+  static const std::regex version(R"(^case_format:[^\n]*)", std::regex_constants::ECMAScript | std::regex_constants::multiline);
+  const std::string line = "case_format: " + std::to_string(kCaseFormat);
+  if (std::regex_search(out, version)) return std::regex_replace(out, version, line);
+  std::size_t pos = 0;
+  while (pos < out.size() && out[pos] == '#') {
+    const std::size_t nl = out.find('\n', pos);
+    pos = nl == std::string::npos ? out.size() : nl + 1;
+  }
+  return out.substr(0, pos) + line + "\n" + out.substr(pos);
 }
 
 std::string to_json(const v1::CaseSpec& c) {
@@ -352,6 +410,18 @@ void set_field(v1::CaseSpec& c, const std::string& path, const std::string& valu
   if (steps.size() == 2 && steps[0].key == "parameters" && !steps[1].key.empty()) steps.push_back({"value", 0, ""});
   json j = json::parse(to_json(c));
   json v = text_to_json(value, path);
+  // Enum values by any name a case file may use (wendland_c2, KERNEL_WENDLAND_C2, ...), one or a list.
+  if (const auto* f = field_at(steps); f && f->cpp_type() == google::protobuf::FieldDescriptor::CPPTYPE_ENUM) {
+    const auto name = [&](json& x) {
+      if (!x.is_string()) return;
+      std::string why;
+      const auto* e = enum_named(f->enum_type(), x.get<std::string>(), nullptr, &why);
+      if (!e) throw CaseError({{path, x.get<std::string>(), why}});
+      x = e->name();
+    };
+    if (v.is_array()) for (auto& x : v) name(x);
+    else name(v);
+  }
   // Text for a number field is an expression of the parameters, worked out below.
   const bool expression = v.is_string() && is_number(field_at(steps)) && v != "NaN" && v != "Infinity" && v != "-Infinity";
   // Walk the steps, creating messages left at their defaults; an index may name an existing item,

@@ -58,6 +58,13 @@ std::string known_list(const std::map<std::string, double>& known) {
   return s.empty() ? "the case declares none" : "the parameters are " + s;
 }
 
+// Why an expression's unknown name fails: text where a number belongs, in a case without
+// parameters, is most likely a typo for a number.
+std::string unknown_name(const std::string& name, const std::map<std::string, double>& known) {
+  if (known.empty()) return "is not a number, nor an expression of the case's parameters ('" + name + "': it declares none)";
+  return "unknown name '" + name + "' (" + known_list(known) + ")";
+}
+
 // "a.b[2].c" → {"a", "b", 2, "c"}: names, and the indices after them (-1: none).
 struct Step {
   std::string name;
@@ -181,7 +188,7 @@ void resolve_expressions(v1::CaseSpec& c) {
       }
       if (!ev.unknown.empty() || !ev.error.empty() || !std::isfinite(ev.value)) {
         errors.push_back({path, it->second,
-                          !ev.unknown.empty() ? "unknown name '" + ev.unknown + "' (" + known_list(known) + ")"
+                          !ev.unknown.empty() ? unknown_name(ev.unknown, known)
                           : !ev.error.empty() ? ev.error
                                               : "gives " + number_text(ev.value) + ", not a finite number"});
       } else {
@@ -203,7 +210,7 @@ void resolve_expressions(v1::CaseSpec& c) {
     if (path.rfind("parameters.", 0) == 0) continue;
     const Evaluation ev = evaluate(text, known);
     if (!ev.unknown.empty()) {
-      errors.push_back({path, text, "unknown name '" + ev.unknown + "' (" + known_list(known) + ")"});
+      errors.push_back({path, text, unknown_name(ev.unknown, known)});
       continue;
     }
     if (!ev.error.empty()) {

@@ -72,10 +72,59 @@ bool is_number_field(const FieldDescriptor* f) {
          t == FieldDescriptor::CPPTYPE_UINT32 || t == FieldDescriptor::CPPTYPE_UINT64;
 }
 
+using google::protobuf::EnumDescriptor;
+using google::protobuf::EnumValueDescriptor;
+
+std::string upper(std::string s) {
+  for (auto& c : s) c = char(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// "DensityDiffusionKind" → "DENSITY_DIFFUSION_KIND_": the prefix buf's rules give enum values.
+std::string enum_prefix(const EnumDescriptor* e) {
+  std::string p;
+  for (std::size_t i = 0; i < e->name().size(); ++i) {
+    const char c = e->name()[i];
+    if (i > 0 && std::isupper(static_cast<unsigned char>(c))) p += '_';
+    p += char(std::toupper(static_cast<unsigned char>(c)));
+  }
+  return p + "_";
+}
+
+bool unspecified(const EnumValueDescriptor* v) { return v->number() == 0 && v->name().find("UNSPECIFIED") != std::string::npos; }
+
+// How a case file's text names one of e's values: the value (null: none), and whether as this
+// release writes it. Accepted besides the short name: any letter case of it, the wire name, a
+// number, and an older release's name, the short name after a shorter form of the prefix
+// (SHIFTING_FULL for SHIFTING_MODE_FULL, DENSITY_DIFFUSION_FOURTAKAS, X_MIN for SIDE_X_MIN).
+std::pair<const EnumValueDescriptor*, bool> enum_value(const EnumDescriptor* e, const std::string& s) {
+  char* end = nullptr;
+  const long number = std::strtol(s.c_str(), &end, 10);
+  if (!s.empty() && end && *end == '\0') {
+    const auto* v = e->FindValueByNumber(int(number));
+    return {v && !unspecified(v) ? v : nullptr, false};
+  }
+  const std::string prefix = enum_prefix(e), u = upper(s);
+  for (int i = 0; i < e->value_count(); ++i) {
+    const auto* v = e->value(i);
+    if (unspecified(v)) continue;
+    const std::string short_name = short_enum_name(v), short_upper = upper(short_name);
+    if (s == short_name) return {v, true};
+    if (u == short_upper || s == v->name()) return {v, false};
+    // An older prefix: u = P + short, P a shorter head of the prefix ending at an underscore.
+    if (u.size() > short_upper.size() && u.compare(u.size() - short_upper.size(), short_upper.size(), short_upper) == 0) {
+      const std::string head = u.substr(0, u.size() - short_upper.size());
+      if (!head.empty() && head.back() == '_' && prefix.compare(0, head.size(), head) == 0) return {v, false};
+    }
+  }
+  return {nullptr, false};
+}
+
 struct Walker {
   std::vector<FieldError>& errors;
   CaseLocations& where;
   std::map<std::string, std::string>* expressions;
+  CaseWarnings* warnings;
   int depth = 0;
 
   void fail(const YAML::Node& n, const std::string& path, const std::string& value, const std::string& why) {
@@ -175,14 +224,22 @@ struct Walker {
     if (!v.IsScalar()) return fail(v, path, "", std::string("expected a single value (") + f->cpp_type_name() + "), not " + kind_of(v));
     const std::string& s = v.Scalar();
     if (f->cpp_type() == FieldDescriptor::CPPTYPE_ENUM) {
-      const auto* e = f->enum_type();
-      char* end = nullptr;
-      const long number = std::strtol(s.c_str(), &end, 10);
-      const bool by_number = !s.empty() && end && *end == '\0';
-      if ((by_number && e->FindValueByNumber(int(number))) || (!by_number && e->FindValueByName(s))) return;
-      std::string names;
-      for (int i = 0; i < e->value_count(); ++i) names += (i ? ", " : "") + e->value(i)->name();
-      return fail(v, path, s, "is not one of " + names);
+      bool canonical = false;
+      std::string why;
+      const auto* value = enum_named(f->enum_type(), s, &canonical, &why);
+      if (value) {
+        if (!canonical && warnings) {
+          CaseWarning w{{path, s, "an older name; write " + short_enum_name(value) + " (sphctl upgrade rewrites the file)"},
+                        short_enum_name(value)};
+          w.at.line = v.Mark().line + 1;
+          w.at.column = v.Mark().column + 1;
+          warnings->push_back(std::move(w));
+        }
+        YAML::Node node = v;
+        node = value->name();  // the wire name, for the JSON conversion
+        return;
+      }
+      return fail(v, path, s, why);
     }
     if (is_number_field(f) && !reads_as_number(s)) {
       if (!expressions) return fail(v, path, s, "is not a number");
@@ -197,9 +254,44 @@ struct Walker {
 
 }  // namespace
 
+std::string short_enum_name(const google::protobuf::EnumValueDescriptor* v) {
+  const std::string prefix = enum_prefix(v->type());
+  std::string n = v->name().rfind(prefix, 0) == 0 ? v->name().substr(prefix.size()) : v->name();
+  for (auto& c : n) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return n;
+}
+
+const EnumValueDescriptor* enum_named(const EnumDescriptor* e, const std::string& s, bool* canonical, std::string* why) {
+  const auto [value, exact] = enum_value(e, s);
+  if (canonical) *canonical = exact;
+  if (value) return value;
+  if (why) {
+    std::string names, nearest;
+    double best = 1e9;
+    const std::string asked = [&] {  // the name without a prefix the user may have copied
+      std::string a = s;
+      for (auto& c : a) c = char(std::tolower(static_cast<unsigned char>(c)));
+      std::string p = enum_prefix(e);
+      for (auto& c : p) c = char(std::tolower(static_cast<unsigned char>(c)));
+      return a.rfind(p, 0) == 0 ? a.substr(p.size()) : a;
+    }();
+    for (int i = 0; i < e->value_count(); ++i) {
+      if (unspecified(e->value(i))) continue;
+      const std::string n = short_enum_name(e->value(i));
+      names += (names.empty() ? "" : ", ") + n;
+      // A name it starts (wendland for wendland_c2) first, then the fewest edits.
+      const double d = !asked.empty() && n.rfind(asked, 0) == 0 ? 0.5 : double(edit_distance(asked, n));
+      if (d < best) best = d, nearest = n;
+    }
+    if (best > double(std::max<std::size_t>(2, asked.size() / 3))) nearest.clear();
+    *why = "is not one of " + names + (nearest.empty() ? "" : "; did you mean " + nearest + "?");
+  }
+  return nullptr;
+}
+
 void check_yaml(const YAML::Node& node, const Descriptor* type, const std::string& path, std::vector<FieldError>& errors,
-                CaseLocations& where, std::map<std::string, std::string>* expressions) {
-  Walker w{errors, where, expressions};
+                CaseLocations& where, std::map<std::string, std::string>* expressions, CaseWarnings* warnings) {
+  Walker w{errors, where, expressions, warnings};
   w.message(node, type, path);
 }
 

@@ -20,8 +20,19 @@ namespace sph::spec {
 // is an expression (CaseSpec.expressions): it goes to `expressions` (path → text), and the node
 // is set to 0 for the JSON conversion that follows; a parameter written as a bare value
 // (`U_oil: 0.085`) becomes its `value`. With `expressions` null, such text is an error.
+// An enum value may be written by its short name (`wendland_c2`), or, with a warning in
+// `warnings`, by its wire name or an older release's; the node is set to the wire name.
 void check_yaml(const YAML::Node& node, const google::protobuf::Descriptor* type, const std::string& path,
                 std::vector<FieldError>& errors, CaseLocations& where,
-                std::map<std::string, std::string>* expressions = nullptr);
+                std::map<std::string, std::string>* expressions = nullptr, CaseWarnings* warnings = nullptr);
+
+// The name a case file writes for an enum value: its name without the enum's prefix, in lower
+// case (KERNEL_WENDLAND_C2 → wendland_c2, SIDE_X_MIN → x_min).
+std::string short_enum_name(const google::protobuf::EnumValueDescriptor* v);
+
+// The value a case file's text names (see check_yaml): the value, whether as this release
+// writes it; or null and, in `why`, the choices and the nearest one.
+const google::protobuf::EnumValueDescriptor* enum_named(const google::protobuf::EnumDescriptor* e, const std::string& text,
+                                                        bool* canonical, std::string* why);
 
 }  // namespace sph::spec

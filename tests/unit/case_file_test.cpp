@@ -612,7 +612,7 @@ TEST(CaseFileErrors, EveryProblemAtOnceWithLineColumnAndSuggestion) {
     EXPECT_EQ(x[1].line, 4);
     EXPECT_NE(x[1].reason.find("`artificial`"), std::string::npos);
     EXPECT_EQ(x[2].path, "smoothing.kernel");
-    EXPECT_NE(x[2].reason.find("KERNEL_WENDLAND_C2"), std::string::npos);
+    EXPECT_NE(x[2].reason.find("did you mean wendland_c2?"), std::string::npos) << x[2].reason;
     EXPECT_EQ(x[3].path, "time.integrator");
     EXPECT_EQ(x[3].line, 6);
   }

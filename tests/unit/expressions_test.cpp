@@ -14,6 +14,8 @@
 
 #include <google/protobuf/util/message_differencer.h>
 
+#include <filesystem>
+
 #include "sph/driver/run.hpp"
 #include "sph/model/particles.hpp"
 #include "sph/scene/scene_builder.hpp"
@@ -216,12 +218,84 @@ TEST(Expressions, TheParameterizedYJunctionSweepGivesTheCasesOfTheIndexedOne) {
   }
 }
 
-// Every case file a release accepted goes on validating (tests/data/cases_v0).
-TEST(Expressions, OldCaseFilesStillValidate) {
+// Every case file a release accepted goes on validating (tests/data/cases_v0: the files as the
+// parameters came, and two from before the enum values took their enum's prefix), each older
+// enum name with a warning at its place naming the short name; `upgrade` rewrites each to the
+// same case with nothing left to warn about, and the shipped cases are all upgraded.
+TEST(CaseNames, OldCaseFilesStillValidateAndUpgradeToTheSameCase) {
   const std::string dir = SPH_TESTS_DIR "/data/cases_v0/";
-  for (const char* f : {"y_junction_2d.yaml", "duct_inlet_2d.yaml"}) {
-    const auto c = sph::spec::parse_case(slurp(dir + f));
+  for (const char* f : {"y_junction_2d.yaml", "duct_inlet_2d.yaml", "dam_break_2d_before_lint.yaml",
+                        "duct_periodic_2d_before_lint.yaml"}) {
+    const std::string text = slurp(dir + f);
+    sph::spec::CaseWarnings warnings;
+    const auto c = sph::spec::parse_case(text, nullptr, &warnings);
     EXPECT_TRUE(sph::spec::validate(c).empty()) << f;
+    EXPECT_GE(warnings.size(), 1u) << f;
+    for (const auto& w : warnings) {
+      EXPECT_GT(w.at.line, 0) << f;
+      EXPECT_NE(w.at.reason.find("write " + w.write), std::string::npos) << w.to_string();
+    }
+    sph::spec::CaseWarnings left;
+    auto upgraded = sph::spec::parse_case(sph::spec::upgraded_case_text(text, warnings), nullptr, &left);
+    EXPECT_TRUE(left.empty()) << f << ": " << (left.empty() ? "" : left[0].to_string());
+    EXPECT_EQ(upgraded.case_format(), sph::spec::kCaseFormat) << f;
+    upgraded.clear_case_format();
+    EXPECT_TRUE(google::protobuf::util::MessageDifferencer::Equals(upgraded, c)) << f;
+  }
+  for (const auto& e : std::filesystem::recursive_directory_iterator(SPH_CASES_DIR)) {
+    if (e.path().extension() != ".yaml" || e.path().parent_path().filename() == "sweeps") continue;
+    sph::spec::CaseWarnings warnings;
+    (void)sph::spec::load_case_file(e.path().string(), nullptr, &warnings);
+    EXPECT_TRUE(warnings.empty()) << e.path() << ": " << (warnings.empty() ? "" : warnings[0].to_string());
+  }
+}
+
+// Short names in every letter case, the wire names and an older release's are read as the same
+// value; a wrong name lists the short names, never the unspecified zero, with the nearest one.
+TEST(CaseNames, EnumValuesByTheirShortNamesWithDidYouMean) {
+  const std::string base = "name: t\ndimensions: 2\nparticle_spacing: 0.02\n"
+                           "fluid: { density: 1000, viscosity: { artificial: { alpha: 0.05 } } }\ngravity: { y: -9.81 }\n"
+                           "fluid_blocks: [ { box: { min: { x: 0, y: 0 }, max: { x: 1, y: 0.5 } } } ]\n"
+                           "time: { end_time: 0.1 }\n";
+  for (const char* name : {"cubic_spline", "CUBIC_SPLINE", "KERNEL_CUBIC_SPLINE", "2"}) {
+    sph::spec::CaseWarnings w;
+    const auto c = sph::spec::parse_case(base + "smoothing: { kernel: " + name + " }\n", nullptr, &w);
+    EXPECT_EQ(c.smoothing().kernel(), sph::v1::KERNEL_CUBIC_SPLINE) << name;
+    EXPECT_EQ(w.size(), std::string(name) == "cubic_spline" ? 0u : 1u) << name;
+  }
+  const auto c = sph::spec::parse_case(base + "shifting: { mode: SHIFTING_FULL }\n"
+                                              "containers: [ { inner: { min: { x: 0, y: 0 }, max: { x: 1, y: 1 } }, walls: [X_MIN, y_min] } ]\n");
+  EXPECT_EQ(c.shifting().mode(), sph::v1::SHIFTING_MODE_FULL);
+  EXPECT_EQ(c.containers(0).walls(0), sph::v1::SIDE_X_MIN);
+  EXPECT_EQ(c.containers(0).walls(1), sph::v1::SIDE_Y_MIN);
+  for (const char* wrong : {"KERNEL_WENDLAND", "wendland", "KERNEL_UNSPECIFIED", "unspecified"}) {
+    try {
+      (void)sph::spec::parse_case(base + "smoothing: { kernel: " + wrong + " }\n");
+      FAIL() << wrong << " accepted";
+    } catch (const sph::spec::CaseError& e) {
+      ASSERT_EQ(e.errors().size(), 1u) << e.what();
+      EXPECT_EQ(e.errors()[0].reason.find("is not one of wendland_c2, cubic_spline"), 0u) << e.what();
+      EXPECT_EQ(std::string(e.errors()[0].reason).find("unspecified"), std::string::npos) << e.what();
+    }
+  }
+  try {
+    (void)sph::spec::parse_case(base + "smoothing: { kernel: wendland }\n");
+  } catch (const sph::spec::CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean wendland_c2?"), std::string::npos) << e.what();
+    EXPECT_EQ(e.errors()[0].line, 8);
+  }
+  // An override takes the same names.
+  auto o = sph::spec::parse_case(base);
+  sph::spec::set_field(o, "smoothing.kernel", "cubic_spline");
+  EXPECT_EQ(o.smoothing().kernel(), sph::v1::KERNEL_CUBIC_SPLINE);
+  EXPECT_THROW(sph::spec::set_field(o, "smoothing.kernel", "cubic"), sph::spec::CaseError);
+  // A number field's wrong value, in words, without protobuf's type names; with the others.
+  try {
+    (void)sph::spec::parse_case(base + "stability: { max_density_error: -1 }\nshifting: { coefficient: abc }\n");
+    FAIL() << "accepted";
+  } catch (const sph::spec::CaseError& e) {
+    EXPECT_EQ(std::string(e.what()).find("TYPE_"), std::string::npos) << e.what();
+    EXPECT_EQ(e.errors().size(), 2u) << e.what();
   }
 }
 

@@ -57,8 +57,27 @@ class CaseError : public std::invalid_argument {
 // Parses YAML or JSON text (JSON is YAML too; both go through protobuf's JSON parser). Every
 // unknown field (with the nearest known name), bad enum name (with the choices) and wrong kind
 // of value is reported at once, each with its line and column. `where`: the place of every field.
-v1::CaseSpec parse_case(const std::string& text, CaseLocations* where = nullptr);
-v1::CaseSpec load_case_file(const std::string& path, CaseLocations* where = nullptr);
+// A name a case file may still use but should no longer write: an enum value by its wire name
+// (KERNEL_WENDLAND_C2) or by a name an older release used (SHIFTING_FULL, X_MIN), where the
+// case format now writes `wendland_c2`, `full`, `x_min`. `at` is the field, the name as written
+// and its place; `write` what to write there instead. sphctl prints each; `sphctl upgrade`
+// rewrites the file with them.
+struct CaseWarning {
+  FieldError at;
+  std::string write;
+  std::string to_string() const;
+};
+using CaseWarnings = std::vector<CaseWarning>;
+
+// The version of the case format this build writes (CaseSpec.case_format) and reads up to.
+inline constexpr int kCaseFormat = 2;
+
+v1::CaseSpec parse_case(const std::string& text, CaseLocations* where = nullptr, CaseWarnings* warnings = nullptr);
+v1::CaseSpec load_case_file(const std::string& path, CaseLocations* where = nullptr, CaseWarnings* warnings = nullptr);
+
+// The text of a case file with each warning's replacement written in place of the old name,
+// everything else (comments, layout) as it was, and `case_format` set to kCaseFormat.
+std::string upgraded_case_text(const std::string& text, const CaseWarnings& warnings);
 
 // Sets one field by its path (proto or JSON names, dots between levels, [i] for list items) to a
 // YAML/JSON value, e.g. set_field(c, "particle_spacing", "0.02"). Throws CaseError.
