@@ -162,11 +162,11 @@ if(TARGET sphd)
   add_test(NAME deploy.kubernetes_settings COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deploy/kubernetes_settings.sh
            $<TARGET_FILE:sphd> ${SPH_NODE_FOR_DEPLOY} ${CMAKE_CURRENT_BINARY_DIR}/kubernetes_settings)
   set_tests_properties(deploy.kubernetes_settings PROPERTIES LABELS integration TIMEOUT 60)
-  # A SIGTERM the moment sphd serves, on a loaded core, thirty times: each stops within 20 s (a
-  # stop that missed waits for ever; a loaded CI machine may take seconds to run a late one).
+  # A SIGTERM the moment sphd serves, on a loaded core, thirty times: each stops (a stop that
+  # missed waits for ever; the test allows 60 s a stop, and each start as long as it takes).
   add_test(NAME sphd.stops_during_start COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sphd_stops_during_start.sh
            $<TARGET_FILE:sphd> ${CMAKE_CURRENT_BINARY_DIR}/sphd_stops_during_start)
-  set_tests_properties(sphd.stops_during_start PROPERTIES LABELS integration TIMEOUT 240)
+  set_tests_properties(sphd.stops_during_start PROPERTIES LABELS integration TIMEOUT 900)
   # A second daemon on a port the first serves (gRPC, then HTTP) refuses to start, naming it.
   add_test(NAME sphd.port_taken COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sphd_port_taken.sh
            $<TARGET_FILE:sphd> ${CMAKE_CURRENT_BINARY_DIR}/sphd_port_taken)

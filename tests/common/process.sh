@@ -9,3 +9,16 @@ stopped_within() {
   kill -KILL "$pid"
   return 1
 }
+
+# served FILE PID: waits until FILE (a port file) is written or PID exits; returns 1 if it
+# exited first. How long a start takes is not what the tests check, and on a loaded machine it
+# can take many seconds: the wait lasts while the daemon runs, at most 300 s.
+served() {
+  local file="$1" pid="$2"
+  for _ in $(seq 3000); do
+    [ -s "$file" ] && return 0
+    kill -0 "$pid" 2>/dev/null || { [ -s "$file" ]; return; }
+    sleep 0.1
+  done
+  return 1
+}

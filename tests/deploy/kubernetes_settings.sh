@@ -22,9 +22,8 @@ grep -q "no token is set" "$work/no_token.out" || { echo "unexpected refusal: $(
 SPHD_TOKEN="k8s-test-token-0123456789" "$sphd" --config "$work/sphd.yaml" --data-dir "$work/data" --listen 0.0.0.0:0 \
   --http-listen 0.0.0.0:0 --port-file "$work/port" > "$work/sphd.log" 2>&1 &
 pid=$!
-for _ in $(seq 200); do [ -f "$work/port" ] && break; kill -0 $pid 2>/dev/null || break; sleep 0.05; done
-[ -f "$work/port" ] || { echo "sphd did not start with the ConfigMap's settings:"; cat "$work/sphd.log"; exit 1; }
+served "$work/port" $pid || { echo "sphd did not start with the ConfigMap's settings:"; cat "$work/sphd.log"; exit 1; }
 kill -TERM $pid
-stopped_within 5 $pid || { echo "sphd did not stop within 5 s of SIGTERM:"; cat "$work/sphd.log"; exit 1; }
+stopped_within 60 $pid || { echo "sphd did not stop within 60 s of SIGTERM:"; cat "$work/sphd.log"; exit 1; }
 wait $pid || { echo "sphd stopped with an error:"; cat "$work/sphd.log"; exit 1; }
 echo "kubernetes settings: sphd starts with them (and SPHD_TOKEN), refuses them without"

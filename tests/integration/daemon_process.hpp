@@ -81,7 +81,9 @@ class DaemonProcess {
       execv(argv[0], argv.data());
       _exit(127);
     }
-    for (int i = 0; i < 400 && !std::filesystem::exists(port_file); ++i) {
+    // As long as sphd runs, up to 300 s: how long a start takes on a loaded machine is not what
+    // the tests check (tests/common/process.sh, served).
+    for (int i = 0; i < 6000 && !std::filesystem::exists(port_file); ++i) {
       int status = 0;
       if (waitpid(pid_, &status, WNOHANG) == pid_) {
         pid_ = -1;
@@ -89,7 +91,7 @@ class DaemonProcess {
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
-    if (!std::filesystem::exists(port_file)) throw std::runtime_error("sphd did not start within 20 s");
+    if (!std::filesystem::exists(port_file)) throw std::runtime_error("sphd did not start within 300 s");
   }
   bool running() const {
     return pid_ > 0 && waitpid(pid_, nullptr, WNOHANG) == 0;

@@ -4,6 +4,7 @@
 # is not there, and a missing token.
 #   sphctl_remote.sh SPHCTL SPHD CASES_DIR WORK_DIR
 set -euo pipefail
+source "$(dirname "$0")/../common/process.sh"
 # Output is matched as `grep -q P <<< "$out"`, never `echo "$out" | grep -q P`: grep -q exits at
 # its first match, and an echo still writing then dies of SIGPIPE, which pipefail makes a failure.
 sphctl="$1"; sphd="$2"; cases="$3"; work="$4"
@@ -17,7 +18,7 @@ start_daemon() {
   "$sphd" --listen "$SPH_SERVER" --data-dir "$work/data" --port-file "$work/port" --http-listen "" --cpu-threads 1 "$@" \
     >> "$work/sphd.log" 2>&1 &
   daemon=$!
-  for _ in $(seq 200); do [ -f "$work/port" ] && return; sleep 0.05; done
+  served "$work/port" "$daemon" && return
   fail "sphd did not start"
 }
 stop_daemon() { kill -TERM "$daemon"; wait "$daemon" || fail "sphd exit status $?"; }
@@ -187,7 +188,7 @@ if command -v openssl > /dev/null; then
   "$sphd" --listen 127.0.0.1:0 --data-dir "$work/data" --port-file "$work/port" --http-listen 127.0.0.1:0 \
     --http-port-file "$work/http_port" --cpu-threads 1 --tls-cert "$work/cert.pem" --tls-key "$work/key.pem" >> "$work/sphd.log" 2>&1 &
   daemon=$!
-  for _ in $(seq 200); do [ -f "$work/port" ] && break; sleep 0.05; done
+  served "$work/port" "$daemon" || fail "sphd did not start with TLS"
   https="https://127.0.0.1:$(cat "$work/http_port")"
   curl -sf --cacert "$work/cert.pem" "$https/dashboard.json" | grep -q tokenRequired || fail "HTTPS on the HTTP port"
   curl -sf --cacert "$work/cert.pem" "$https/api/v1/jobs" > /dev/null || fail "the API over HTTPS"

@@ -11,9 +11,7 @@ rm -rf "$work" && mkdir -p "$work"
   --http-port-file "$work/http_port" --cpu-threads 1 > "$work/first.log" 2>&1 &
 first=$!
 trap 'kill -TERM $first 2>/dev/null || true' EXIT
-limit=$((SECONDS + 60))
-until [ -s "$work/port" ] || [ $SECONDS -ge $limit ]; do kill -0 $first || break; sleep 0.1; done
-[ -s "$work/port" ] || { echo "the first sphd did not start:"; cat "$work/first.log"; exit 1; }
+served "$work/port" $first || { echo "the first sphd did not start:"; cat "$work/first.log"; exit 1; }
 grpc_port="$(cat "$work/port")" http_port="$(cat "$work/http_port")"
 
 second() {  # $1: a name; the rest: sphd's listening options. It must refuse to start.

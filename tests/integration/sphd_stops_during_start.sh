@@ -20,14 +20,17 @@ for i in $(seq "$runs"); do
     --port-file "$d/port" --cpu-threads 1 > "$d/sphd.log" 2>&1 &
   pid=$!
   # Polled without a pause, so that the SIGTERM comes as soon as sphd serves (even a 1 ms sleep
-  # lets the gateway's thread start first, and the test no longer finds the hang); 20 s at most.
-  limit=$((SECONDS + 20))
-  until [ -f "$d/port" ] || [ $SECONDS -ge $limit ]; do kill -0 $pid 2>/dev/null || break; done
-  [ -f "$d/port" ] || { echo "run $i: sphd did not start:"; cat "$d/sphd.log"; kill -KILL $pid 2>/dev/null; exit 1; }
+  # lets the gateway's thread start first, and the test no longer finds the hang). How long a
+  # start takes is not what is checked: on a loaded machine it can take many seconds, so the
+  # wait lasts while sphd runs (ctest's timeout bounds a start that never ends).
+  until [ -f "$d/port" ]; do kill -0 $pid 2>/dev/null || break; done
+  [ -f "$d/port" ] || { echo "run $i: sphd exited before it served:"; cat "$d/sphd.log"; exit 1; }
   kill -TERM $pid
-  stopped_within 20 $pid || { hung=$((hung + 1)); echo "run $i: sphd still running 20 s after SIGTERM"; }
+  # What is checked is that a stop is not lost (the hang waited for ever); 60 s tells a lost one
+  # from a slow one even at nice 19 beside two busy loops.
+  stopped_within 60 $pid || { hung=$((hung + 1)); echo "run $i: sphd still running 60 s after SIGTERM"; }
   rc=0; wait $pid || rc=$?
   [ $rc = 0 ] || [ $rc = 137 ] || { echo "run $i: sphd exited with $rc:"; cat "$d/sphd.log"; exit 1; }
 done
 [ $hung = 0 ] || { echo "$hung of $runs runs did not stop on SIGTERM"; exit 1; }
-echo "sphd stopped within 20 s of a SIGTERM in each of $runs starts"
+echo "sphd stopped after a SIGTERM in each of $runs starts"

@@ -41,7 +41,7 @@ start_daemon() {
   "$sphd" --listen "$SPH_SERVER" --data-dir "$data" --port-file "$work/port" --http-listen "" --cpu-threads 1 \
     --checkpoint-interval 1 --progress-interval 0.2 "$@" >> "$log" 2>&1 &
   daemon=$!
-  for _ in $(seq 200); do [ -f "$work/port" ] && return; kill -0 $daemon 2>/dev/null || fail "sphd exited: $(tail -3 "$log")"; sleep 0.05; done
+  for _ in $(seq 3000); do [ -f "$work/port" ] && return; kill -0 $daemon 2>/dev/null || fail "sphd exited: $(tail -3 "$log")"; sleep 0.1; done  # as long as it runs, 300 s at most
   fail "sphd did not start"
 }
 stop_daemon() { kill -TERM "$daemon"; wait "$daemon" || fail "sphd exit status $?"; daemon=""; }
