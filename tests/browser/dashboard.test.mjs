@@ -176,6 +176,9 @@ test('submit the demo case through the page, watch it draw and complete', async 
   const summary = await page.locator('[data-testid=summary]').textContent({ timeout: 10000 });
   assert.match(summary, /completed/);
   assert.match(summary, /particle-steps\/s/);
+  // The case it ran, as sphd admitted it (every number worked out).
+  const resolved = await page.locator('[data-testid=resolved-case]').textContent({ timeout: 10000 });
+  assert.match(resolved, /"particleSpacing": 0\.02/);
   // The stored frames replace the live ones: the slider spans them and the canvas still draws.
   await waitFor('the slider over the stored frames', async () => (await page.locator('[data-testid=slider]').getAttribute('max')) === '10', 20000);
   await waitFor('the last stored frame drawn', async () => (await drawnPixels(page)) > 200, 20000);

@@ -6,6 +6,8 @@
 // routes, bad query numbers and a path trick each get their HTTP error with the gRPC code in a
 // JSON body, and the daemon stays up. The dashboard's files load without the token.
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <google/protobuf/util/json_util.h>
 #include <httplib.h>
 
@@ -265,7 +267,9 @@ TEST(HttpGateway, ACaseFileTextIsParsedAndCheckedWithoutQueueing) {
   EXPECT_EQ(r->status, 400);
   const auto refusal = nlohmann::json::parse(r->body);
   EXPECT_EQ(refusal["violations"][0]["field"], "particle_spacing");
-  EXPECT_NE(refusal["message"].get<std::string>().find("line 6, column 1:"), std::string::npos) << refusal["message"];
+  const auto line = 1 + std::count(bad.begin(), bad.begin() + std::ptrdiff_t(bad.find("particle_spacing: -0.02")), '\n');
+  EXPECT_NE(refusal["message"].get<std::string>().find("line " + std::to_string(line) + ", column 1:"), std::string::npos)
+      << refusal["message"];
   // An override is checked too.
   r = post({{"caseText", text}, {"overrides", {{{"path", "time.end_time"}, {"value", "-1"}}}}, {"validateOnly", true}});
   ASSERT_TRUE(r);

@@ -68,6 +68,8 @@ function query(params) {
 export const api = {
   listJobs: (params = {}) => call('GET', `jobs${query(params)}`).then((r) => r.jobs || []),
   getJob: (id) => call('GET', `jobs/${encodeURIComponent(id)}`).then((r) => r.job),
+  // The case the job runs as sphd admitted it: every expression worked out.
+  getJobCase: (id) => call('GET', `jobs/${encodeURIComponent(id)}`).then((r) => r.spec || {}),
   submitCase: (request) => call('POST', 'jobs', request),
   cancelJob: (id) => call('POST', `jobs/${encodeURIComponent(id)}:cancel`).then((r) => r.job),
   getSweep: (id) => call('GET', `sweeps/${encodeURIComponent(id)}`).then((r) => r.sweep),

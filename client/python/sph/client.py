@@ -158,6 +158,44 @@ def _set_path(root: Dict[str, Any], path: str, value: Any) -> None:
                 cur = cur[step]
 
 
+def _enum_prefix(enum) -> str:
+    return re.sub(r"(?<!^)([A-Z])", r"_\1", enum.name).upper() + "_"
+
+
+def _wire_enum_name(enum, text: str) -> str:
+    """An enum value as a case file may write it (its short name, `wendland_c2`, in any case; the
+    wire name; an older release's, `SHIFTING_FULL`, `X_MIN`) as its wire name, by the rule
+    sphctl and sphd read it (caselib's yaml_check.cpp); anything else as it is, for protobuf to refuse."""
+    prefix, upper = _enum_prefix(enum), text.upper()
+    for v in enum.values:
+        if v.number == 0 and "UNSPECIFIED" in v.name:
+            continue
+        short = v.name[len(prefix):] if v.name.startswith(prefix) else v.name
+        if upper in (short, v.name):
+            return v.name
+        head = upper[:-len(short)] if upper.endswith(short) else ""
+        if head.endswith("_") and prefix.startswith(head):
+            return v.name
+    return text
+
+
+def _wire_enum_names(data: Any, descriptor) -> None:
+    """Rewrites, in place, every enum value of a case dict to its wire name (ParseDict's)."""
+    if not isinstance(data, dict):
+        return
+    for key, value in data.items():
+        f = descriptor.fields_by_name.get(key) or next((x for x in descriptor.fields if x.json_name == key), None)
+        if f is None:
+            continue
+        items = value if isinstance(value, list) else [value]
+        if f.enum_type is not None:
+            fixed = [_wire_enum_name(f.enum_type, x) if isinstance(x, str) else x for x in items]
+            data[key] = fixed if isinstance(value, list) else fixed[0]
+        elif f.message_type is not None and not f.message_type.GetOptions().map_entry:
+            for x in items:
+                _wire_enum_names(x, f.message_type)
+
+
 def load_case(case: CaseLike, overrides: Optional[Mapping[str, Any]] = None) -> case_pb2.CaseSpec:
     """A case from a file (YAML or JSON), YAML text, a dict or a CaseSpec, with overrides
     {path: value} applied (a str value is read as YAML, as `sphctl --set` reads it)."""
@@ -182,6 +220,11 @@ def load_case(case: CaseLike, overrides: Optional[Mapping[str, Any]] = None) -> 
             raise CaseError(f"the case is not valid\n  case: {why}", [FieldViolation("", "", why)])
     for path, value in (overrides or {}).items():
         _set_path(data, path, yaml.safe_load(value) if isinstance(value, str) else value)
+    if data.get("parameters") or data.get("expressions"):
+        why = ("the case has parameters, whose expressions sphd works out: give its path or text to submit() "
+               "or sweep() (sph.load_case reads cases of plain numbers)")
+        raise CaseError(f"the case is not valid\n  parameters: {why}", [FieldViolation("parameters", "", why)])
+    _wire_enum_names(data, case_pb2.CaseSpec.DESCRIPTOR)
     try:
         return json_format.ParseDict(data, case_pb2.CaseSpec())
     except json_format.ParseError as e:

@@ -29,6 +29,23 @@ function summaryTable(r) {
   return t;
 }
 
+// The admitted case: its parameters (each with the value it ran with), then the whole case with
+// every number worked out, as sphd stores it.
+function caseView(spec) {
+  const out = [];
+  const params = Object.entries(spec.parameters || {}).sort(([a], [b]) => a.localeCompare(b));
+  const expressions = spec.expressions || {};
+  if (params.length) {
+    out.push(el('table', { class: 'summary', 'data-testid': 'parameters' },
+      el('tr', {}, el('th', {}, 'parameter'), el('th', {}, 'value'), el('th', {}, 'written as')),
+      params.map(([name, p]) => el('tr', {}, el('th', {}, p.unit ? `${name} (${p.unit})` : name),
+        el('td', {}, String(p.value ?? 0)), el('td', {}, expressions[`parameters.${name}.value`] || '')))));
+  }
+  out.push(el('details', {}, el('summary', {}, 'the resolved case (JSON)'),
+    el('pre', { class: 'log', 'data-testid': 'resolved-case' }, JSON.stringify(spec, null, 2))));
+  return out;
+}
+
 export async function jobPage(root, signal, id) {
   let job = await api.getJob(id);
   const head = el('div', { class: 'job-head', 'data-testid': 'job-head' });
@@ -44,6 +61,7 @@ export async function jobPage(root, signal, id) {
   const summary = el('div');
   const logBox = el('pre', { class: 'log', 'data-testid': 'log' });
   const files = el('div', { class: 'files' });
+  const caseBox = el('div', { 'data-testid': 'case' });
   root.append(
     el('h1', {}, `Job ${id}`), head,
     el('section', {}, el('h2', {}, 'Particles'),
@@ -51,8 +69,10 @@ export async function jobPage(root, signal, id) {
       viewBox),
     el('section', {}, el('h2', {}, 'Run'), dtLimit, plots),
     el('section', {}, el('h2', {}, 'Summary'), summary),
+    el('section', {}, el('h2', {}, 'Case'), caseBox),
     el('section', {}, el('h2', {}, 'Result files'), files),
     el('section', {}, el('h2', {}, 'Log'), logBox));
+  api.getJobCase(id).then((spec) => caseBox.append(...caseView(spec))).catch(() => caseBox.append('–'));
   const view = new ParticleView(viewBox, job.phaseNames || []);
   quantity.addEventListener('change', () => view.setQuantity(quantity.value));
   walls.addEventListener('change', () => view.setWalls(walls.checked));
