@@ -27,7 +27,7 @@
 #include "bench_cli.hpp"
 #include "sph/engine/device_name.hpp"
 #include "sph/driver/run.hpp"
-#include "sph/spec/case_file.hpp"
+#include "sph/caselib/case_file.hpp"
 
 static int run_bench(int argc, char** argv) {
   if (argc < 2) {
@@ -36,7 +36,7 @@ static int run_bench(int argc, char** argv) {
                  "[--wall-limit S] [--steps N] [--threads N] [--neighbour-skin S]\n");
     return 2;
   }
-  auto spec = sph::spec::load_case_file(argv[1]);
+  auto spec = sph::caselib::load_case_file(argv[1]);
   sph::RunOptions opt;
   double wall_limit_s = 0;
   long max_steps = 0;
@@ -53,7 +53,7 @@ static int run_bench(int argc, char** argv) {
       const std::string kv = argv[++i];
       const auto eq = kv.find('=');
       if (eq == std::string::npos) throw std::invalid_argument("--set wants PATH=VALUE, got " + kv);
-      sph::spec::set_field(spec, kv.substr(0, eq), kv.substr(eq + 1));
+      sph::caselib::set_field(spec, kv.substr(0, eq), kv.substr(eq + 1));
     } else if (a == "--device" && i + 1 < argc) {
       opt.device = sph::device_choice_from_name(argv[++i]);
     } else if (a == "--out" && i + 1 < argc) {
@@ -74,7 +74,7 @@ static int run_bench(int argc, char** argv) {
       throw std::invalid_argument("unknown argument " + a);
     }
   }
-  sph::SimulationConfig cfg = sph::spec::to_config(spec);
+  sph::SimulationConfig cfg = sph::caselib::to_config(spec);
   cfg.max_steps = max_steps;
   cfg.neighbour_skin = skin;
   // A progress line every 30 wall seconds (stderr), so a run cut short by a time limit still

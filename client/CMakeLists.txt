@@ -1,6 +1,6 @@
 # sphctl, the command-line client.
 add_executable(sphctl sphctl/main.cpp sphctl/progress_display.cpp sphctl/completion.cpp)
-target_link_libraries(sphctl PRIVATE sph::spec sph::core sph::version CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(sphctl PRIVATE sph::caselib sph::core sph::version CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(SPH_BUILD_SERVER)
   # The daemon's commands (submit, sweep, watch, list, show, cancel, fetch).
   target_sources(sphctl PRIVATE sphctl/remote_commands.cpp)

@@ -1,4 +1,4 @@
-# The wire contract, package sph.v1. Generated C++ in one library linked by spec/, client/, server/.
+# The wire contract, package sph.v1. Generated C++ in one library linked by caselib/, client/, server/.
 
 # A library of .proto files' messages (no RPC stubs), linking `deps`.
 function(sph_proto_library name)

@@ -24,7 +24,7 @@ add_library(sph_server
 )
 add_library(sph::server ALIAS sph_server)
 target_include_directories(sph_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(sph_server PUBLIC sph::service_proto sph::worker_proto sph::rpc_proto sph::spec sph::core SQLite::SQLite3 spdlog::spdlog
+target_link_libraries(sph_server PUBLIC sph::service_proto sph::worker_proto sph::rpc_proto sph::caselib sph::core SQLite::SQLite3 spdlog::spdlog
                       PRIVATE yaml-cpp PkgConfig::CPP_HTTPLIB nlohmann_json::nlohmann_json)
 
 add_executable(sphd src/main.cpp)

@@ -22,7 +22,7 @@ if(SPH_BUILD_SPEC)
   # The case format, and sphctl as a user runs it.
   add_executable(sph_case_file_tests unit/case_file_test.cpp unit/field_rules_test.cpp unit/field_label_test.cpp
                  unit/expressions_test.cpp)
-  target_link_libraries(sph_case_file_tests PRIVATE sph::spec GTest::gtest_main)
+  target_link_libraries(sph_case_file_tests PRIVATE sph::caselib GTest::gtest_main)
   target_compile_definitions(sph_case_file_tests PRIVATE SPH_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
                              SPH_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   gtest_discover_tests(sph_case_file_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
@@ -44,7 +44,7 @@ if(SPH_BUILD_SPEC)
   set_tests_properties(proto.buf_lint PROPERTIES LABELS unit)
   # The committed copies of what case.proto declares are this build's (regenerate them with
   # tools/update_generated.sh), and every shipped case validates against the schema.
-  foreach(pair "case.schema.json=spec/schema/case.schema.json" "case_defaults.hpp=core/include/sph/model/case_defaults.hpp"
+  foreach(pair "case.schema.json=caselib/schema/case.schema.json" "case_defaults.hpp=core/include/sph/model/case_defaults.hpp"
           "case-fields.md=docs/case-fields.md")
     string(REPLACE "=" ";" pair "${pair}")
     list(GET pair 0 built)
@@ -54,8 +54,8 @@ if(SPH_BUILD_SPEC)
     set_tests_properties(generated.up_to_date.${built} PROPERTIES LABELS unit)
   endforeach()
   file(GLOB shipped_cases ${PROJECT_SOURCE_DIR}/cases/*.yaml ${PROJECT_SOURCE_DIR}/cases/*/*.yaml)
-  add_test(NAME schema.shipped_cases COMMAND ${SPH_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/spec/schema/check_cases.py
-           ${PROJECT_SOURCE_DIR}/spec/schema/case.schema.json ${shipped_cases})
+  add_test(NAME schema.shipped_cases COMMAND ${SPH_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/caselib/schema/check_cases.py
+           ${PROJECT_SOURCE_DIR}/caselib/schema/case.schema.json ${shipped_cases})
   set_tests_properties(schema.shipped_cases PROPERTIES LABELS unit)
 endif()
 if(SPH_BUILD_SPEC AND SPH_BUILD_SERVER)
@@ -69,7 +69,7 @@ if(SPH_BUILD_SPEC AND SPH_BUILD_SERVER)
   gtest_discover_tests(sph_server_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
   add_executable(sph_sphd_tests integration/sphd_test.cpp)
-  target_link_libraries(sph_sphd_tests PRIVATE sph::service_proto sph::health_proto sph::spec GTest::gtest_main)
+  target_link_libraries(sph_sphd_tests PRIVATE sph::service_proto sph::health_proto sph::caselib GTest::gtest_main)
   target_compile_definitions(sph_sphd_tests PRIVATE SPHD_PATH="$<TARGET_FILE:sphd>"
                              SPH_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
                              SPH_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/sphd_work")
@@ -79,7 +79,7 @@ if(SPH_BUILD_SPEC AND SPH_BUILD_SERVER)
 
   # Hostile and careless requests, named clients, and the windows a kill -9 leaves.
   add_executable(sph_sphd_hostile_tests integration/sphd_hostile_test.cpp)
-  target_link_libraries(sph_sphd_hostile_tests PRIVATE sph::service_proto sph::rpc_proto sph::spec GTest::gtest_main)
+  target_link_libraries(sph_sphd_hostile_tests PRIVATE sph::service_proto sph::rpc_proto sph::caselib GTest::gtest_main)
   target_compile_definitions(sph_sphd_hostile_tests PRIVATE SPHD_PATH="$<TARGET_FILE:sphd>"
                              SPHCTL_PATH="$<TARGET_FILE:sphctl>" SPH_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
                              SPH_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/sphd_work")
@@ -92,7 +92,7 @@ if(SPH_BUILD_SPEC AND SPH_BUILD_SERVER)
 
   # The HTTP gateway against a real daemon, through cpp-httplib's client.
   add_executable(sph_http_gateway_tests integration/http_gateway_test.cpp)
-  target_link_libraries(sph_http_gateway_tests PRIVATE sph::service_proto sph::spec PkgConfig::CPP_HTTPLIB
+  target_link_libraries(sph_http_gateway_tests PRIVATE sph::service_proto sph::caselib PkgConfig::CPP_HTTPLIB
                         nlohmann_json::nlohmann_json GTest::gtest_main)
   target_compile_definitions(sph_http_gateway_tests PRIVATE SPHD_PATH="$<TARGET_FILE:sphd>"
                              SPH_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"

@@ -2,7 +2,7 @@
 """Fails on an include that points up or sideways across the layers (docs/architecture.md):
 
   core/:   physics < model < {engine, scene, io, analysis} < driver   (geometry beside physics)
-  spec/ may include core; server/ spec and core; client/ spec and core; core includes neither.
+  caselib/ may include core; server/ caselib and core; client/ caselib and core; core includes neither.
 
 Each part may include only itself and what LAYERS allows it; the table itself must be acyclic.
 Prints every offending line (file:line: include) and exits 1, or says what it checked.
@@ -13,7 +13,7 @@ import re
 import sys
 
 root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..")
-# part -> the parts it may include ("sph/<part>/..." for core's parts and for spec and server)
+# part -> the parts it may include ("sph/<part>/..." for core's parts and for caselib and server)
 LAYERS = {
     "physics": {"geometry"},
     "geometry": set(),
@@ -26,9 +26,9 @@ LAYERS = {
 }
 CORE = set(LAYERS)
 OUTER = {  # a top-level folder -> the include parts it may use
-    "spec": CORE | {"spec", "v1"},
-    "server": CORE | {"spec", "server", "v1"},
-    "client": CORE | {"spec", "client", "v1"},
+    "caselib": CORE | {"caselib", "v1"},
+    "server": CORE | {"caselib", "server", "v1"},
+    "client": CORE | {"caselib", "client", "v1"},
 }
 
 
@@ -63,7 +63,7 @@ def scan(path, allowed):
             bad.append(f"{os.path.relpath(path, root)}:{n}: {line.strip()}")
 
 
-for top in ("core", "spec", "server", "client"):
+for top in ("core", "caselib", "server", "client"):
     for dirpath, dirs, names in os.walk(os.path.join(root, top)):
         dirs[:] = [d for d in dirs if d not in ("node_modules", "python")]
         rel = os.path.relpath(dirpath, os.path.join(root, top)).split(os.sep)
@@ -86,4 +86,4 @@ if bad:
     print("includes across the layers (docs/architecture.md):")
     print("\n".join(bad))
     sys.exit(1)
-print(f"layers hold: {files} files of core/, spec/, server/ and client/")
+print(f"layers hold: {files} files of core/, caselib/, server/ and client/")

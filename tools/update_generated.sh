@@ -6,8 +6,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build="${1:-build/ci}"
 cmake --build "$build" --target case_declarations
-gen="$build/spec/generated"
-cp "$gen/case.schema.json" spec/schema/case.schema.json
+gen="$build/caselib/generated"
+cp "$gen/case.schema.json" caselib/schema/case.schema.json
 cp "$gen/case_defaults.hpp" core/include/sph/model/case_defaults.hpp
 cp "$gen/case-fields.md" docs/case-fields.md
-git status --short spec/schema/case.schema.json core/include/sph/model/case_defaults.hpp docs/case-fields.md
+git status --short caselib/schema/case.schema.json core/include/sph/model/case_defaults.hpp docs/case-fields.md

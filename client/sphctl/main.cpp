@@ -31,9 +31,9 @@
 #include "sph/engine/device_name.hpp"
 #include "sph/driver/run.hpp"
 #include "sph/io/summary_json.hpp"
-#include "sph/spec/admission.hpp"
-#include "sph/spec/case_file.hpp"
-#include "sph/spec/study.hpp"
+#include "sph/caselib/admission.hpp"
+#include "sph/caselib/case_file.hpp"
+#include "sph/caselib/study.hpp"
 #include "sph/version.hpp"
 
 namespace {
@@ -42,47 +42,47 @@ std::atomic<bool> g_cancel{false};  // set by SIGINT/SIGTERM only; read by the r
 extern "C" void on_signal(int) { g_cancel.store(true); }
 
 sph::v1::CaseSpec load_with_overrides(const std::string& path, const std::vector<std::string>& sets,
-                                      sph::spec::CaseLocations* where_out = nullptr) {
-  sph::spec::CaseLocations local;
-  sph::spec::CaseLocations& where = where_out ? *where_out : local;
-  sph::spec::CaseWarnings warnings;
-  auto c = sph::spec::load_case_file(path, &where, &warnings);
+                                      sph::caselib::CaseLocations* where_out = nullptr) {
+  sph::caselib::CaseLocations local;
+  sph::caselib::CaseLocations& where = where_out ? *where_out : local;
+  sph::caselib::CaseWarnings warnings;
+  auto c = sph::caselib::load_case_file(path, &where, &warnings);
   for (const auto& w : warnings) std::fprintf(stderr, "%s: %s\n", path.c_str(), w.to_string().c_str());
   for (const auto& s : sets) {
     const auto eq = s.find('=');
     if (eq == std::string::npos)
-      throw sph::spec::CaseError({{s, "", "--set takes PATH=VALUE, e.g. particle_spacing=0.02"}});
-    sph::spec::set_field(c, s.substr(0, eq), s.substr(eq + 1));
+      throw sph::caselib::CaseError({{s, "", "--set takes PATH=VALUE, e.g. particle_spacing=0.02"}});
+    sph::caselib::set_field(c, s.substr(0, eq), s.substr(eq + 1));
     // An overridden field's value is not the one in the file: its errors name no line.
     const std::string p = s.substr(0, eq);
     for (auto it = where.lower_bound(p); it != where.end() && it->first.compare(0, p.size(), p) == 0;)
       it = where.erase(it);
   }
   // Every problem at once, each at its line in the file (the daemon checks the same rules again).
-  auto errors = sph::spec::validate(c);
+  auto errors = sph::caselib::validate(c);
   if (!errors.empty()) {
-    sph::spec::locate(errors, where);
-    throw sph::spec::CaseError(std::move(errors));
+    sph::caselib::locate(errors, where);
+    throw sph::caselib::CaseError(std::move(errors));
   }
   return c;
 }
 
 // The case as sphd would admit it (its rules, then `limits`), every error at its line in the file.
 sph::SimulationConfig admitted(const std::string& path, const std::vector<std::string>& sets,
-                               const sph::spec::AdmissionLimits& limits, sph::v1::CaseSpec* spec_out = nullptr) {
-  sph::spec::CaseLocations where;
+                               const sph::caselib::AdmissionLimits& limits, sph::v1::CaseSpec* spec_out = nullptr) {
+  sph::caselib::CaseLocations where;
   const auto c = load_with_overrides(path, sets, &where);
   if (spec_out) *spec_out = c;
   try {
-    return sph::spec::admit_case(c, limits).config;
-  } catch (const sph::spec::CaseError& e) {
+    return sph::caselib::admit_case(c, limits).config;
+  } catch (const sph::caselib::CaseError& e) {
     auto errors = e.errors();
-    sph::spec::locate(errors, where);
-    throw sph::spec::CaseError(std::move(errors));
+    sph::caselib::locate(errors, where);
+    throw sph::caselib::CaseError(std::move(errors));
   }
 }
 
-void print_case_errors(const sph::spec::CaseError& e, const std::string& file, bool json) {
+void print_case_errors(const sph::caselib::CaseError& e, const std::string& file, bool json) {
   if (json) {
     nlohmann::json j;
     j["status"] = "invalid_case";
@@ -103,16 +103,16 @@ int run_study_command(const std::string& case_path, const std::vector<std::strin
                       const std::string& error_name, std::string out_dir, sph::DeviceChoice device, int threads,
                       bool json, bool plain) {
   const auto base = load_with_overrides(case_path, sets);
-  sph::spec::StudyOptions opt;
+  sph::caselib::StudyOptions opt;
   const auto eq = vary.find('=');
   if (eq == std::string::npos || eq + 1 >= vary.size())
-    throw sph::spec::CaseError({{"--vary", vary, "takes PATH=V1,V2,..., e.g. particle_spacing=1e-4,5e-5"}});
+    throw sph::caselib::CaseError({{"--vary", vary, "takes PATH=V1,V2,..., e.g. particle_spacing=1e-4,5e-5"}});
   opt.parameter = vary.substr(0, eq);
   std::stringstream list(vary.substr(eq + 1));
   for (std::string v; std::getline(list, v, ',');)
     if (!v.empty()) opt.values.push_back(v);
   opt.error = error_name;
-  if (out_dir.empty()) out_dir = "runs/" + sph::spec::to_config(base).name + "_study";
+  if (out_dir.empty()) out_dir = "runs/" + sph::caselib::to_config(base).name + "_study";
   opt.out_dir = out_dir;
   opt.run.device = device;
   opt.run.threads = threads;
@@ -120,7 +120,7 @@ int run_study_command(const std::string& case_path, const std::vector<std::strin
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   sph::cli::ProgressDisplay display(json ? stderr : stdout, plain);
-  const auto r = sph::spec::run_study(base, opt, &display);
+  const auto r = sph::caselib::run_study(base, opt, &display);
   display.finish();
   if (json) {
     nlohmann::json j;
@@ -330,15 +330,15 @@ int main(int argc, char** argv) {
     }
     if (*upgrade) {
       std::ifstream in(case_path);
-      if (!in) throw sph::spec::CaseError({{"", case_path, "cannot open the case file"}});
+      if (!in) throw sph::caselib::CaseError({{"", case_path, "cannot open the case file"}});
       std::stringstream text;
       text << in.rdbuf();
-      sph::spec::CaseWarnings warnings;
-      const auto before = sph::spec::parse_case(text.str(), nullptr, &warnings);
-      const std::string upgraded = sph::spec::upgraded_case_text(text.str(), warnings);
+      sph::caselib::CaseWarnings warnings;
+      const auto before = sph::caselib::parse_case(text.str(), nullptr, &warnings);
+      const std::string upgraded = sph::caselib::upgraded_case_text(text.str(), warnings);
       // The upgraded file must say the same case, with nothing left to upgrade.
-      sph::spec::CaseWarnings left;
-      auto after = sph::spec::parse_case(upgraded, nullptr, &left);
+      sph::caselib::CaseWarnings left;
+      auto after = sph::caselib::parse_case(upgraded, nullptr, &left);
       after.clear_case_format();
       auto was = before;
       was.clear_case_format();
@@ -347,15 +347,15 @@ int main(int argc, char** argv) {
       const std::string target = upgrade_out.empty() ? case_path : upgrade_out;
       std::ofstream(target) << upgraded;
       std::printf("%s: %zu name%s replaced, case_format %d\n", target.c_str(), warnings.size(),
-                  warnings.size() == 1 ? "" : "s", sph::spec::kCaseFormat);
+                  warnings.size() == 1 ? "" : "s", sph::caselib::kCaseFormat);
       return 0;
     }
     if (*val) {
       // The rules sphd applies before it queues a case, with its default limits.
       sph::v1::CaseSpec spec;
-      const auto cfg = admitted(case_path, sets, sph::spec::AdmissionLimits{}, &spec);
+      const auto cfg = admitted(case_path, sets, sph::caselib::AdmissionLimits{}, &spec);
       if (resolved) {
-        std::cout << sph::spec::to_json(spec) << "\n";
+        std::cout << sph::caselib::to_json(spec) << "\n";
         return 0;
       }
       if (json) std::cout << nlohmann::json{{"status", "valid"}, {"name", cfg.name}}.dump() << "\n";
@@ -371,7 +371,7 @@ int main(int argc, char** argv) {
 #ifdef SPH_HAVE_GRPC_CLIENT
       if (!token_file.empty()) {
         std::ifstream f(token_file);
-        if (!f) throw sph::spec::CaseError({{"--token-file", token_file, "cannot read the file"}});
+        if (!f) throw sph::caselib::CaseError({{"--token-file", token_file, "cannot read the file"}});
         std::getline(f, remote.token);
       }
       remote.json = json;
@@ -424,11 +424,11 @@ int main(int argc, char** argv) {
 #endif
     }
     if (!partition.empty() || !account.empty() || !qos.empty() || !time_limit.empty())
-      throw sph::spec::CaseError({{"--partition", "", "--partition, --account, --qos and --time-limit ask a daemon's "
+      throw sph::caselib::CaseError({{"--partition", "", "--partition, --account, --qos and --time-limit ask a daemon's "
                                                       "Slurm cluster; run --local runs here (drop them, or drop --local)"}});
     // sphd's rules, without a daemon's limits on size: this machine's own run.
     sph::v1::CaseSpec spec;
-    const sph::SimulationConfig cfg = admitted(case_path, sets, sph::spec::unlimited(), &spec);
+    const sph::SimulationConfig cfg = admitted(case_path, sets, sph::caselib::unlimited(), &spec);
     if (out_dir.empty()) out_dir = "runs/" + cfg.name;
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
@@ -440,7 +440,7 @@ int main(int argc, char** argv) {
     opt.checkpoint_interval_s = checkpoint_every;
     opt.resume = resume;
     opt.device = device_choice;
-    opt.case_json = sph::spec::to_json(spec);
+    opt.case_json = sph::caselib::to_json(spec);
     const sph::RunSummary s = sph::run_case(cfg, opt, &display);
     display.finish();
     if (json) {
@@ -461,16 +461,16 @@ int main(int argc, char** argv) {
       std::printf("ParaView: open %s/frames.xdmf\n", abs_out.c_str());
     }
     return s.status == sph::RunStatus::kCompleted ? 0 : 1;
-  } catch (const sph::spec::CaseError& e) {
+  } catch (const sph::caselib::CaseError& e) {
     print_case_errors(e, case_path, json);
     return 2;
-  } catch (const sph::spec::CaseTooLarge& e) {
+  } catch (const sph::caselib::CaseTooLarge& e) {
     if (json) std::cout << nlohmann::json{{"status", "too_large"}, {"file", case_path}, {"reason", e.what()}}.dump(2) << "\n";
     else std::fprintf(stderr, "%s: the case is too large for sphd's default limits: %s\n", case_path.c_str(), e.what());
     return 2;
   } catch (const std::invalid_argument& e) {
     // The scene itself does not fit (e.g. a periodic axis too short for the support).
-    print_case_errors(sph::spec::CaseError({{"", "", e.what()}}), case_path, json);
+    print_case_errors(sph::caselib::CaseError({{"", "", e.what()}}), case_path, json);
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sphctl: %s\n", e.what());

@@ -18,8 +18,8 @@
 #include <thread>
 
 #include "progress_display.hpp"
-#include "sph/spec/case_file.hpp"
-#include "sph/spec/regime_map.hpp"
+#include "sph/caselib/case_file.hpp"
+#include "sph/caselib/regime_map.hpp"
 #include "sph/v1/service.grpc.pb.h"
 
 namespace sph::cli {
@@ -80,12 +80,12 @@ std::unique_ptr<v1::SimulationService::Stub> connect(const RemoteOptions& r) {
     grpc::SslCredentialsOptions o;
     if (!r.tls_ca.empty()) {
       std::ifstream f(r.tls_ca);
-      if (!f) throw spec::CaseError({{"--tls-ca", r.tls_ca, "cannot read the file"}});
+      if (!f) throw caselib::CaseError({{"--tls-ca", r.tls_ca, "cannot read the file"}});
       std::stringstream ss;
       ss << f.rdbuf();
       o.pem_root_certs = ss.str();
       if (o.pem_root_certs.find("-----BEGIN CERTIFICATE-----") == std::string::npos)
-        throw spec::CaseError({{"--tls-ca", r.tls_ca, "is not a PEM certificate (-----BEGIN CERTIFICATE-----)"}});
+        throw caselib::CaseError({{"--tls-ca", r.tls_ca, "is not a PEM certificate (-----BEGIN CERTIFICATE-----)"}});
     }
     creds = grpc::SslCredentials(o);
   } else {
@@ -479,7 +479,7 @@ int remote_fetch(const RemoteOptions& r, const std::string& job_id, const std::s
   for (const auto& name : files)
     if (!plain_file_name(name)) {
       std::fprintf(stderr, "sphctl fetch: '%s' is not a plain file name (letters, digits, '.', '_', '-'); refused\n",
-                   spec::clamp_echo(name, 120).c_str());
+                   caselib::clamp_echo(name, 120).c_str());
       return names.empty() ? 5 : 2;
     }
   std::filesystem::create_directories(dir);
@@ -522,13 +522,13 @@ int remote_regime_map(const RemoteOptions& r, RegimeMapRequest m) {
   auto stub = connect(r);
   v1::Sweep sweep;
   if (const auto s = get_sweep(*stub, r, sweep_id, &sweep); !s.ok()) return report(s, r, "regime-map");
-  std::vector<spec::RegimePoint> points;
+  std::vector<caselib::RegimePoint> points;
   for (const auto& id : sweep.job_ids()) {
     v1::Job j;
     if (const auto s = get_job(*stub, r, id, &j); !s.ok()) return report(s, r, "regime-map");
     if (x_path.empty() && j.overrides_size() >= 1) x_path = j.overrides(0).path();
     if (y_path.empty() && j.overrides_size() >= 2) y_path = j.overrides(1).path();
-    spec::RegimePoint p;
+    caselib::RegimePoint p;
     p.job_id = id;
     p.state = state_name(j.state());
     p.regime = j.result().regime();
@@ -556,21 +556,21 @@ int remote_regime_map(const RemoteOptions& r, RegimeMapRequest m) {
       if (a.path() == path && !a.label().empty()) return a.label();
     return path + " (m/s)";
   };
-  std::optional<spec::ReferenceMap> reference;
+  std::optional<caselib::ReferenceMap> reference;
   if (!m.reference.empty()) {
     try {
-      reference = spec::read_reference_map(m.reference);
-    } catch (const spec::CaseError& e) {
+      reference = caselib::read_reference_map(m.reference);
+    } catch (const caselib::CaseError& e) {
       std::fprintf(stderr, "sphctl regime-map: --reference %s\n", e.what());
       return 2;
     }
   }
   std::filesystem::create_directories(dir);
-  spec::RegimeMapAxes axes{x_path, y_path, title(x_path, m.x_label), title(y_path, m.y_label), !m.linear};
+  caselib::RegimeMapAxes axes{x_path, y_path, title(x_path, m.x_label), title(y_path, m.y_label), !m.linear};
   const auto csv = (std::filesystem::path(dir) / "regime_map.csv").string();
   const auto svg = (std::filesystem::path(dir) / "regime_map.svg").string();
-  spec::write_regime_map_csv(points, axes, csv);
-  spec::write_regime_map_svg(points, axes, "Flow-pattern map, sweep " + sweep_id, svg, reference ? &*reference : nullptr);
+  caselib::write_regime_map_csv(points, axes, csv);
+  caselib::write_regime_map_svg(points, axes, "Flow-pattern map, sweep " + sweep_id, svg, reference ? &*reference : nullptr);
   if (r.json) {
     std::cout << nlohmann::json{{"csv", csv}, {"svg", svg}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
@@ -588,21 +588,21 @@ v1::SubmitSweepRequest load_sweep_file(const std::string& path) {
   try {
     root = YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {
-    throw spec::CaseError({{"", "", path + ": " + e.what()}});
+    throw caselib::CaseError({{"", "", path + ": " + e.what()}});
   }
-  if (!root.IsMap()) throw spec::CaseError({{"", "", path + ": a sweep file is a map (case, grid or points, ...)"}});
+  if (!root.IsMap()) throw caselib::CaseError({{"", "", path + ": a sweep file is a map (case, grid or points, ...)"}});
   v1::SubmitSweepRequest req;
   for (const auto& kv : root) {
     const auto k = kv.first.as<std::string>();
     if (k != "case" && k != "set" && k != "grid" && k != "points" && k != "label" && k != "priority" && k != "device" &&
         k != "study_error" && k != "cluster")
-      throw spec::CaseError({{k, "", "unknown key of a sweep file (case, set, grid, points, label, priority, device, "
+      throw caselib::CaseError({{k, "", "unknown key of a sweep file (case, set, grid, points, label, priority, device, "
                                      "study_error, cluster)"}});
   }
-  if (!root["case"]) throw spec::CaseError({{"case", "", "required: the base case file (relative to the sweep file)"}});
+  if (!root["case"]) throw caselib::CaseError({{"case", "", "required: the base case file (relative to the sweep file)"}});
   auto case_path = std::filesystem::path(root["case"].as<std::string>());
   if (case_path.is_relative()) case_path = std::filesystem::path(path).parent_path() / case_path;
-  *req.mutable_base() = spec::load_case_file(case_path.string());
+  *req.mutable_base() = caselib::load_case_file(case_path.string());
   const auto scalar = [](const YAML::Node& n) {
     if (n.IsScalar()) return n.as<std::string>();
     YAML::Emitter e;
@@ -611,23 +611,23 @@ v1::SubmitSweepRequest load_sweep_file(const std::string& path) {
   };
   // `set`: overrides of the base case that every point shares (a spacing, a span).
   if (const auto common = root["set"]) {
-    if (!common.IsMap()) throw spec::CaseError({{"set", "", "a map of field path (or parameter) to value"}});
-    for (const auto& kv : common) spec::set_field(*req.mutable_base(), kv.first.as<std::string>(), scalar(kv.second));
+    if (!common.IsMap()) throw caselib::CaseError({{"set", "", "a map of field path (or parameter) to value"}});
+    for (const auto& kv : common) caselib::set_field(*req.mutable_base(), kv.first.as<std::string>(), scalar(kv.second));
   }
-  if (root["grid"] && root["points"]) throw spec::CaseError({{"grid", "", "give grid or points, not both"}});
+  if (root["grid"] && root["points"]) throw caselib::CaseError({{"grid", "", "give grid or points, not both"}});
   if (const auto g = root["grid"]) {
-    if (!g.IsMap()) throw spec::CaseError({{"grid", "", "a map of field path to a list of values"}});
+    if (!g.IsMap()) throw caselib::CaseError({{"grid", "", "a map of field path to a list of values"}});
     for (const auto& kv : g) {
       auto* axis = req.mutable_grid()->add_axes();
       axis->set_path(kv.first.as<std::string>());
       if (!kv.second.IsSequence())
-        throw spec::CaseError({{"grid." + axis->path(), scalar(kv.second), "a list of values, e.g. [0.1, 0.2]"}});
+        throw caselib::CaseError({{"grid." + axis->path(), scalar(kv.second), "a list of values, e.g. [0.1, 0.2]"}});
       for (const auto& v : kv.second) axis->add_values(scalar(v));
     }
   } else if (const auto pts = root["points"]) {
-    if (!pts.IsSequence()) throw spec::CaseError({{"points", "", "a list of maps of field path to value"}});
+    if (!pts.IsSequence()) throw caselib::CaseError({{"points", "", "a list of maps of field path to value"}});
     for (std::size_t i = 0; i < pts.size(); ++i) {
-      if (!pts[i].IsMap()) throw spec::CaseError({{"points[" + std::to_string(i) + "]", "", "a map of field path to value"}});
+      if (!pts[i].IsMap()) throw caselib::CaseError({{"points[" + std::to_string(i) + "]", "", "a map of field path to value"}});
       auto* p = req.mutable_list()->add_points();
       for (const auto& kv : pts[i]) {
         auto* o = p->add_overrides();
@@ -641,17 +641,17 @@ v1::SubmitSweepRequest load_sweep_file(const std::string& path) {
   if (root["device"]) req.set_device(parse_device(root["device"].as<std::string>()));
   if (root["study_error"]) req.set_study_error(root["study_error"].as<std::string>());
   if (const auto c = root["cluster"]) {
-    if (!c.IsMap()) throw spec::CaseError({{"cluster", "", "a map: partition, account, qos, time_limit"}});
+    if (!c.IsMap()) throw caselib::CaseError({{"cluster", "", "a map: partition, account, qos, time_limit"}});
     for (const auto& kv : c) {
       const auto k = kv.first.as<std::string>();
-      if (!kv.second.IsScalar()) throw spec::CaseError({{"cluster." + k, "", "a single value"}});
+      if (!kv.second.IsScalar()) throw caselib::CaseError({{"cluster." + k, "", "a single value"}});
       const auto v = kv.second.as<std::string>();
       auto* cl = req.mutable_cluster();
       if (k == "partition") cl->set_partition(v);
       else if (k == "account") cl->set_account(v);
       else if (k == "qos") cl->set_qos(v);
       else if (k == "time_limit") cl->set_time_limit(v);
-      else throw spec::CaseError({{"cluster." + k, "", "unknown key (partition, account, qos, time_limit)"}});
+      else throw caselib::CaseError({{"cluster." + k, "", "unknown key (partition, account, qos, time_limit)"}});
     }
   }
   return req;
@@ -661,7 +661,7 @@ void add_vary_axes(v1::SubmitSweepRequest& req, const std::vector<std::string>& 
   for (const auto& v : vary) {
     const auto eq = v.find('=');
     if (eq == std::string::npos || eq + 1 >= v.size())
-      throw spec::CaseError({{"--vary", v, "takes PATH=V1,V2,..., e.g. fluid_blocks[0].velocity.x=0.1,0.2"}});
+      throw caselib::CaseError({{"--vary", v, "takes PATH=V1,V2,..., e.g. fluid_blocks[0].velocity.x=0.1,0.2"}});
     auto* axis = req.mutable_grid()->add_axes();
     axis->set_path(v.substr(0, eq));
     std::stringstream list(v.substr(eq + 1));

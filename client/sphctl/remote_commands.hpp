@@ -43,7 +43,7 @@ int remote_fetch(const RemoteOptions& r, const std::string& job_id, const std::s
 // its values of the fields `x_path` and `y_path` (default: the sweep's first two overrides),
 // its axes named `x_label` and `y_label` (default: the sweep's own title of the field, e.g.
 // "oil velocity (m/s)"), drawn over a published map's lines when `reference` names one (JSON,
-// spec::read_reference_map).
+// caselib::read_reference_map).
 struct RegimeMapRequest {
   std::string sweep_id, x_path, y_path, x_label, y_label, dir;
   bool linear = false;
@@ -52,7 +52,7 @@ struct RegimeMapRequest {
 int remote_regime_map(const RemoteOptions& r, RegimeMapRequest m);
 
 // A sweep file (docs/cli.md): `case:` (path, relative to the file), `grid:` or `points:`,
-// optional `label`, `priority`, `device`, `study_error`. Throws spec::CaseError.
+// optional `label`, `priority`, `device`, `study_error`. Throws caselib::CaseError.
 v1::SubmitSweepRequest load_sweep_file(const std::string& path);
 // `--vary PATH=V1,V2` options as the axes of a grid.
 void add_vary_axes(v1::SubmitSweepRequest& req, const std::vector<std::string>& vary);

@@ -10,7 +10,7 @@
 
 #include "sph/server/frame_encoding.hpp"
 #include "sph/server/listen_address.hpp"
-#include "sph/spec/case_file.hpp"
+#include "sph/caselib/case_file.hpp"
 
 namespace sph::server {
 namespace {
@@ -87,7 +87,7 @@ void answer(httplib::Response& res, const Message& m) {
 Refused parse_body(const httplib::Request& req, Message& into) {
   const auto st = google::protobuf::util::JsonStringToMessage(req.body, &into);
   if (!st.ok())
-    return bad_field("body: " + spec::clamp_echo(std::string(st.message()), 4 * spec::kMaxEchoedChars));
+    return bad_field("body: " + caselib::clamp_echo(std::string(st.message()), 4 * caselib::kMaxEchoedChars));
   return std::nullopt;
 }
 
@@ -120,7 +120,7 @@ Refused query_number(const httplib::Request& req, const char* name, double lo, d
   char* end = nullptr;
   out = std::strtod(text.c_str(), &end);
   if (text.empty() || end != text.c_str() + text.size() || !(out >= lo && out <= hi))
-    return bad_field(std::string(name) + ": '" + spec::clamp_echo(text, spec::kMaxEchoedChars) + "' is not a number in [" +
+    return bad_field(std::string(name) + ": '" + caselib::clamp_echo(text, caselib::kMaxEchoedChars) + "' is not a number in [" +
                      nlohmann::json(lo).dump() + ", " + nlohmann::json(hi).dump() + "]");
   return std::nullopt;
 }
@@ -310,7 +310,7 @@ void HttpGateway::routes() {
       return;
     }
     if (res.status == 404 && res.body.empty())
-      return refuse_http(res, refuse(RefusalCode::kNotFound, "NOT_FOUND", "no route " + spec::clamp_echo(req.path, 120)));
+      return refuse_http(res, refuse(RefusalCode::kNotFound, "NOT_FOUND", "no route " + caselib::clamp_echo(req.path, 120)));
   });
 }
 

@@ -8,7 +8,7 @@
 
 #include "sph/driver/run.hpp"
 #include "sph/io/summary_json.hpp"
-#include "sph/spec/case_file.hpp"
+#include "sph/caselib/case_file.hpp"
 
 namespace sph::server {
 namespace {
@@ -135,7 +135,7 @@ JobOutcome run_job(const StoredJob& job, const JobPlacement& where, const Runner
   EventObserver obs(events, log, on_progress);
   JobOutcome out;
   try {
-    const SimulationConfig cfg = spec::to_config(job.spec);
+    const SimulationConfig cfg = caselib::to_config(job.spec);
     RunOptions opt;
     opt.out_dir = settings.job_dir.string();
     opt.device = where.device;
@@ -146,7 +146,7 @@ JobOutcome run_job(const StoredJob& job, const JobPlacement& where, const Runner
     opt.resume = true;  // a job that ran before (daemon stopped or killed) goes on from its checkpoint
     opt.cancel = &control.stop;
     opt.max_wall_s = settings.max_run_time_s;
-    opt.case_json = spec::to_json(job.spec);
+    opt.case_json = caselib::to_json(job.spec);
     std::ostringstream where_text;
     where_text << "running on " << (where.device == DeviceChoice::kCuda ? "GPU " + std::to_string(where.cuda_device) : "the CPU")
                << " with " << where.threads << " thread" << (where.threads == 1 ? "" : "s");

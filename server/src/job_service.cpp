@@ -17,12 +17,12 @@
 #include <thread>
 
 #include "sph/io/frame_writer.hpp"
-#include "sph/spec/admission.hpp"
+#include "sph/caselib/admission.hpp"
 #include "sph/server/job_runner.hpp"
 #include "sph/server/wall_clock.hpp"
-#include "sph/spec/case_file.hpp"
-#include "sph/spec/field_label.hpp"
-#include "sph/spec/study.hpp"
+#include "sph/caselib/case_file.hpp"
+#include "sph/caselib/field_label.hpp"
+#include "sph/caselib/study.hpp"
 
 namespace sph::server {
 namespace {
@@ -31,7 +31,7 @@ namespace {
 // INVALID_ARGUMENT's message: one line per bad field, "path = 'value': reason", the first
 // kMaxErrorLines of them (each already clamped by CaseError), so the reply stays small.
 constexpr std::size_t kMaxErrorLines = 50;
-Refusal invalid(const spec::CaseError& e, const std::string& where = "") {
+Refusal invalid(const caselib::CaseError& e, const std::string& where = "") {
   std::ostringstream m;
   m << (where.empty() ? "the case is not valid" : where + ": the case is not valid");
   const auto& errors = e.errors();
@@ -124,7 +124,7 @@ std::optional<StoredJob> JobService::visible_job(const std::string& id, const Ca
 }
 
 Refusal JobService::not_found_job(const std::string& id) {
-  return refuse(RefusalCode::kNotFound, "NOT_FOUND", "no job '" + spec::clamp_echo(id, spec::kMaxEchoedChars) + "'");
+  return refuse(RefusalCode::kNotFound, "NOT_FOUND", "no job '" + caselib::clamp_echo(id, caselib::kMaxEchoedChars) + "'");
 }
 
 Refused JobService::check_device(v1::Device d) const {
@@ -151,7 +151,7 @@ Refused JobService::check_cluster(const v1::ClusterRequest& c) const {
                              ch == ',' || ch == ':';
                     });
     if (!ok)
-      return bad_field(std::string("cluster.") + name + ": '" + spec::clamp_echo(*value, spec::kMaxEchoedChars) +
+      return bad_field(std::string("cluster.") + name + ": '" + caselib::clamp_echo(*value, caselib::kMaxEchoedChars) +
                        "' is not a Slurm name (letters, digits, _ - . , : and at most 64 of them)");
   }
   static const std::regex time_limit(R"(^(UNLIMITED|INFINITE|\d+|\d+:\d{1,2}|\d+:\d{1,2}:\d{1,2}|\d+-\d+(:\d{1,2}(:\d{1,2})?)?)$)");
@@ -178,24 +178,24 @@ Refused JobService::submit_case(const Caller& who, const v1::SubmitCaseRequest* 
   if (auto s = check_device(req->device())) return s;
   if (auto s = check_label(req->label())) return s;
   if (auto s = check_cluster(req->cluster())) return s;
-  spec::AdmittedCase a;
+  caselib::AdmittedCase a;
   v1::CaseSpec spec;
   // A case file's text is parsed here, as sphctl parses a file: errors name lines and columns.
-  spec::CaseLocations where;
+  caselib::CaseLocations where;
   try {
-    spec = req->has_spec() ? req->spec() : spec::parse_case(req->case_text(), &where);
+    spec = req->has_spec() ? req->spec() : caselib::parse_case(req->case_text(), &where);
     for (const auto& o : req->overrides()) {
-      spec::set_field(spec, o.path(), o.value());
+      caselib::set_field(spec, o.path(), o.value());
       // An overridden field's value is not the file's: its errors name no line (as sphctl's).
       for (auto it = where.lower_bound(o.path()); it != where.end() && it->first.compare(0, o.path().size(), o.path()) == 0;)
         it = where.erase(it);
     }
-    a = spec::admit_case(spec, settings_.limits);
-  } catch (const spec::CaseError& e) {
+    a = caselib::admit_case(spec, settings_.limits);
+  } catch (const caselib::CaseError& e) {
     auto errors = e.errors();
-    spec::locate(errors, where);
-    return invalid(spec::CaseError(std::move(errors)));
-  } catch (const spec::CaseTooLarge& e) {
+    caselib::locate(errors, where);
+    return invalid(caselib::CaseError(std::move(errors)));
+  } catch (const caselib::CaseTooLarge& e) {
     return refuse(RefusalCode::kResourceExhausted, "CASE_TOO_LARGE", e.what());
   } catch (const std::bad_alloc&) {
     return refuse(RefusalCode::kResourceExhausted, "OUT_OF_MEMORY", "admitting the case ran out of memory");
@@ -292,10 +292,10 @@ Refused JobService::submit_sweep(const Caller& who, const v1::SubmitSweepRequest
   // The base: a message, or a case file's text parsed here; then the overrides every point shares.
   v1::CaseSpec base;
   try {
-    spec::CaseLocations where;
-    base = req->base_text().empty() ? req->base() : spec::parse_case(req->base_text(), &where);
-    for (const auto& o : req->base_overrides()) spec::set_field(base, o.path(), o.value());
-  } catch (const spec::CaseError& e) {
+    caselib::CaseLocations where;
+    base = req->base_text().empty() ? req->base() : caselib::parse_case(req->base_text(), &where);
+    for (const auto& o : req->base_overrides()) caselib::set_field(base, o.path(), o.value());
+  } catch (const caselib::CaseError& e) {
     return invalid(e, "base");
   }
   // Every point is admitted before any is queued.
@@ -305,13 +305,13 @@ Refused JobService::submit_sweep(const Caller& who, const v1::SubmitSweepRequest
     const std::string where = "points[" + std::to_string(k) + "]";
     std::string name;
     try {
-      for (const auto& o : points[k]) spec::set_field(point, o.path(), o.value());
-      auto admitted = spec::admit_case(point, settings_.limits);
+      for (const auto& o : points[k]) caselib::set_field(point, o.path(), o.value());
+      auto admitted = caselib::admit_case(point, settings_.limits);
       name = admitted.config.name;
       point = std::move(admitted.spec);  // every expression worked out for this point
-    } catch (const spec::CaseError& e) {
+    } catch (const caselib::CaseError& e) {
       return invalid(e, where);
-    } catch (const spec::CaseTooLarge& e) {
+    } catch (const caselib::CaseTooLarge& e) {
       return refuse(RefusalCode::kResourceExhausted, "CASE_TOO_LARGE", where + ": " + e.what());
     } catch (const std::bad_alloc&) {
       return refuse(RefusalCode::kResourceExhausted, "OUT_OF_MEMORY", where + ": admitting the point ran out of memory");
@@ -392,7 +392,7 @@ Refused JobService::list_jobs(const Caller& who, const v1::ListJobsRequest* req,
 
 Refused JobService::sweep_of(const std::string& id, const Caller& who, v1::Sweep* out) {
   const auto rec = store_.sweep(id);
-  const auto not_found = refuse(RefusalCode::kNotFound, "NOT_FOUND", "no sweep '" + spec::clamp_echo(id, spec::kMaxEchoedChars) + "'");
+  const auto not_found = refuse(RefusalCode::kNotFound, "NOT_FOUND", "no sweep '" + caselib::clamp_echo(id, caselib::kMaxEchoedChars) + "'");
   if (!rec) return not_found;
   const auto jobs = store_.sweep_jobs(id);
   if (!jobs.empty() && !who.may_see(jobs[0].owner())) return not_found;
@@ -424,12 +424,12 @@ Refused JobService::sweep_of(const std::string& id, const Caller& who, v1::Sweep
       for (const auto& p : paths) {
         auto* a = out->add_axes();
         a->set_path(p);
-        a->set_label(spec::field_label(first->spec, p));
+        a->set_label(caselib::field_label(first->spec, p));
       }
   out->set_completed(completed);
   out->set_failed(failed);
   out->set_total(int(jobs.size()));
-  if (ended == int(jobs.size()) && lx.size() >= 2) out->set_observed_order(spec::fit_slope(lx, ly));
+  if (ended == int(jobs.size()) && lx.size() >= 2) out->set_observed_order(caselib::fit_slope(lx, ly));
   return std::nullopt;
 }
 
@@ -543,7 +543,7 @@ Refused JobService::fetch_file(const Caller& who, const v1::FetchFileRequest* re
     std::string have;
     for (const auto& f : files) have += (have.empty() ? "" : ", ") + f;
     return refuse(RefusalCode::kNotFound, "NOT_FOUND", "name: job " + req->job_id() + " has no file '" +
-                                             spec::clamp_echo(req->name(), spec::kMaxEchoedChars) +
+                                             caselib::clamp_echo(req->name(), caselib::kMaxEchoedChars) +
                                              "'; it has: " + (have.empty() ? "none yet" : have));
   }
   // The engine is still writing these: a copy taken now may be torn. job.log is appended line

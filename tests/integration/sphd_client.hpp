@@ -11,7 +11,7 @@
 #include <thread>
 #include <vector>
 
-#include "sph/spec/case_file.hpp"
+#include "sph/caselib/case_file.hpp"
 #include "sph/v1/service.grpc.pb.h"
 
 namespace sph::test {
@@ -24,7 +24,7 @@ inline std::filesystem::path work_dir(const std::string& name) {
 
 // The quick-start dam break, coarse (about 1,700 particles): ~0.5 s of wall time per 0.1 s.
 inline v1::CaseSpec demo(double end_time, double dp = 0.04) {
-  auto c = spec::load_case_file(std::string(SPH_CASES_DIR) + "/demo.yaml");
+  auto c = caselib::load_case_file(std::string(SPH_CASES_DIR) + "/demo.yaml");
   c.set_particle_spacing(dp);
   c.mutable_time()->set_end_time(end_time);
   c.mutable_time()->set_output_interval(std::min(0.05, end_time));

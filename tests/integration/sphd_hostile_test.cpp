@@ -553,7 +553,7 @@ TEST(SphdHostile, EveryNumericFieldAtTheExtremesIsJudgedAlikeBySphdAndSphctl) {
       std::ofstream(file) << text;
     }
     std::vector<std::string> paths;
-    numeric_paths(spec::parse_case(text), "", paths);
+    numeric_paths(caselib::parse_case(text), "", paths);
     ASSERT_GT(paths.size(), 20u) << name;
     for (const auto& path : paths)
       for (const auto& value : values) {

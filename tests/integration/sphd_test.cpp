@@ -17,7 +17,7 @@
 #include "daemon_process.hpp"
 #include "sphd_client.hpp"
 #include "grpc/health/v1/health.grpc.pb.h"
-#include "sph/spec/case_file.hpp"
+#include "sph/caselib/case_file.hpp"
 
 namespace sph::test {
 namespace {
@@ -386,8 +386,8 @@ TEST(Sphd, BoundedFuzzOfMalformedCasesIsRefusedAndTheDaemonKeepsServing) {
     if (rng() % 4 == 0) t.resize(rng() % t.size());
     v1::CaseSpec c;
     try {
-      c = spec::parse_case(t);
-    } catch (const spec::CaseError&) {
+      c = caselib::parse_case(t);
+    } catch (const caselib::CaseError&) {
       continue;
     }
     c.mutable_time()->set_end_time(std::min(c.time().end_time(), 0.01));

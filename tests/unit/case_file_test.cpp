@@ -11,7 +11,7 @@
 #include "sph/driver/run.hpp"
 #include "sph/model/particles.hpp"
 #include "sph/scene/scene_builder.hpp"
-#include "sph/spec/case_file.hpp"
+#include "sph/caselib/case_file.hpp"
 #include "good_case.hpp"
 
 namespace {
@@ -19,22 +19,22 @@ namespace {
 const char* const kGood = sph::test::kGoodCase;
 
 // The first error's path for a case with one field changed.
-std::vector<sph::spec::FieldError> errors_with(const std::string& path, const std::string& value) {
-  auto c = sph::spec::parse_case(kGood);
-  sph::spec::set_field(c, path, value);
-  return sph::spec::validate(c);
+std::vector<sph::caselib::FieldError> errors_with(const std::string& path, const std::string& value) {
+  auto c = sph::caselib::parse_case(kGood);
+  sph::caselib::set_field(c, path, value);
+  return sph::caselib::validate(c);
 }
 
-bool has_error(const std::vector<sph::spec::FieldError>& e, const std::string& path) {
+bool has_error(const std::vector<sph::caselib::FieldError>& e, const std::string& path) {
   for (const auto& x : e)
     if (x.path == path) return true;
   return false;
 }
 
 TEST(CaseFile, GoodCaseTranslates) {
-  const auto c = sph::spec::parse_case(kGood);
-  EXPECT_TRUE(sph::spec::validate(c).empty());
-  const sph::SimulationConfig cfg = sph::spec::to_config(c);
+  const auto c = sph::caselib::parse_case(kGood);
+  EXPECT_TRUE(sph::caselib::validate(c).empty());
+  const sph::SimulationConfig cfg = sph::caselib::to_config(c);
   EXPECT_EQ(cfg.dims, 2);
   EXPECT_DOUBLE_EQ(cfg.dp, 0.02);
   EXPECT_EQ(cfg.viscosity, sph::ViscosityType::kArtificial);
@@ -47,33 +47,33 @@ TEST(CaseFile, GoodCaseTranslates) {
 }
 
 TEST(CaseFile, JsonAndCamelCaseAreAccepted) {
-  const auto c = sph::spec::parse_case(
+  const auto c = sph::caselib::parse_case(
       R"({"dimensions": 2, "particleSpacing": 0.02, "fluid": {"density": 1000, "soundSpeed": 20,
           "viscosity": {"laminar": {"kinematicViscosity": 1e-6}}},
           "fluidBlocks": [{"box": {"min": {}, "max": {"x": 1, "y": 1}}}], "time": {"endTime": 1}})");
-  EXPECT_TRUE(sph::spec::validate(c).empty());
-  EXPECT_EQ(sph::spec::to_config(c).viscosity, sph::ViscosityType::kLaminar);
+  EXPECT_TRUE(sph::caselib::validate(c).empty());
+  EXPECT_EQ(sph::caselib::to_config(c).viscosity, sph::ViscosityType::kLaminar);
 }
 
 TEST(CaseFile, SyntaxAndSchemaErrorsNameTheField) {
-  EXPECT_THROW(sph::spec::parse_case("dimensions: [2"), sph::spec::CaseError);
-  EXPECT_THROW(sph::spec::parse_case("- 1\n- 2"), sph::spec::CaseError);
+  EXPECT_THROW(sph::caselib::parse_case("dimensions: [2"), sph::caselib::CaseError);
+  EXPECT_THROW(sph::caselib::parse_case("- 1\n- 2"), sph::caselib::CaseError);
   try {
-    sph::spec::parse_case("dimensions: 2\nfluid: { densty: 1000 }\n");
+    sph::caselib::parse_case("dimensions: 2\nfluid: { densty: 1000 }\n");
     FAIL() << "an unknown field must be refused";
-  } catch (const sph::spec::CaseError& e) {
+  } catch (const sph::caselib::CaseError& e) {
     EXPECT_NE(std::string(e.what()).find("densty"), std::string::npos) << e.what();
   }
   try {
-    sph::spec::parse_case("dimensions: two\n");
+    sph::caselib::parse_case("dimensions: two\n");
     FAIL() << "a string for an int must be refused";
-  } catch (const sph::spec::CaseError& e) {
+  } catch (const sph::caselib::CaseError& e) {
     EXPECT_NE(std::string(e.what()).find("dimensions"), std::string::npos) << e.what();
   }
   try {
-    sph::spec::parse_case("smoothing: { kernel: KERNEL_GAUSSIAN }\n");
+    sph::caselib::parse_case("smoothing: { kernel: KERNEL_GAUSSIAN }\n");
     FAIL() << "an unknown enum must be refused";
-  } catch (const sph::spec::CaseError& e) {
+  } catch (const sph::caselib::CaseError& e) {
     EXPECT_NE(std::string(e.what()).find("kernel"), std::string::npos) << e.what();
   }
 }
@@ -100,10 +100,10 @@ TEST(CaseFile, BadValuesNameFieldValueAndReason) {
 }
 
 TEST(CaseFile, PeriodicLengthMustFitTheLatticeAndTheSupport) {
-  auto c = sph::spec::parse_case(kGood);
-  sph::spec::set_field(c, "domain.box", "{min: {x: 0, y: -0.5}, max: {x: 0.105, y: 2}}");
-  sph::spec::set_field(c, "domain.periodic_x", "true");
-  const auto e = sph::spec::validate(c);
+  auto c = sph::caselib::parse_case(kGood);
+  sph::caselib::set_field(c, "domain.box", "{min: {x: 0, y: -0.5}, max: {x: 0.105, y: 2}}");
+  sph::caselib::set_field(c, "domain.periodic_x", "true");
+  const auto e = sph::caselib::validate(c);
   EXPECT_TRUE(has_error(e, "domain.box.max.x")) << (e.empty() ? "" : e[0].to_string());
 }
 
@@ -116,11 +116,11 @@ TEST(CaseFile, ReferencesMustFitTheScene) {
 
 TEST(CaseFile, FluidMustNotOverlapWalls) {
   EXPECT_TRUE(has_error(errors_with("fluid_blocks[0].box.min.x", "-0.2"), "fluid_blocks[0].box.min.x"));
-  auto c = sph::spec::parse_case(kGood);
-  sph::spec::set_field(c, "walls[0].box", "{min: {x: 0.4, y: 0.2}, max: {x: 0.6, y: 0.4}}");
-  EXPECT_TRUE(has_error(sph::spec::validate(c), "fluid_blocks[0].box"));
-  sph::spec::set_field(c, "walls[0].box", "{min: {x: 0.4, y: 0.5}, max: {x: 0.6, y: 0.7}}");  // touching only
-  EXPECT_FALSE(has_error(sph::spec::validate(c), "fluid_blocks[0].box"));
+  auto c = sph::caselib::parse_case(kGood);
+  sph::caselib::set_field(c, "walls[0].box", "{min: {x: 0.4, y: 0.2}, max: {x: 0.6, y: 0.4}}");
+  EXPECT_TRUE(has_error(sph::caselib::validate(c), "fluid_blocks[0].box"));
+  sph::caselib::set_field(c, "walls[0].box", "{min: {x: 0.4, y: 0.5}, max: {x: 0.6, y: 0.7}}");  // touching only
+  EXPECT_FALSE(has_error(sph::caselib::validate(c), "fluid_blocks[0].box"));
 }
 
 const char* kTwoPhase = R"(
@@ -140,16 +140,16 @@ containers: [ { inner: { min: { x: 0, y: 0 }, max: { x: 1, y: 1 } }, walls: [SID
 time: { end_time: 0.1 }
 )";
 
-std::vector<sph::spec::FieldError> two_phase_errors_with(const std::string& path, const std::string& value) {
-  auto c = sph::spec::parse_case(kTwoPhase);
-  sph::spec::set_field(c, path, value);
-  return sph::spec::validate(c);
+std::vector<sph::caselib::FieldError> two_phase_errors_with(const std::string& path, const std::string& value) {
+  auto c = sph::caselib::parse_case(kTwoPhase);
+  sph::caselib::set_field(c, path, value);
+  return sph::caselib::validate(c);
 }
 
 TEST(CaseFile, TwoPhaseCaseTranslates) {
-  const auto c = sph::spec::parse_case(kTwoPhase);
-  EXPECT_TRUE(sph::spec::validate(c).empty());
-  const auto cfg = sph::spec::to_config(c);
+  const auto c = sph::caselib::parse_case(kTwoPhase);
+  EXPECT_TRUE(sph::caselib::validate(c).empty());
+  const auto cfg = sph::caselib::to_config(c);
   ASSERT_TRUE(cfg.two_phase());
   EXPECT_DOUBLE_EQ(cfg.phases[1].rho0, 840);
   EXPECT_DOUBLE_EQ(cfg.phases[1].alpha, 0.045);
@@ -184,13 +184,13 @@ TEST(CaseFile, BadTwoPhaseInputsNameTheirField) {
 }
 
 TEST(CaseFile, ToConfigThrowsWithAllErrors) {
-  auto c = sph::spec::parse_case(kGood);
-  sph::spec::set_field(c, "fluid.density", "-1");
-  sph::spec::set_field(c, "time.end_time", "-1");
+  auto c = sph::caselib::parse_case(kGood);
+  sph::caselib::set_field(c, "fluid.density", "-1");
+  sph::caselib::set_field(c, "time.end_time", "-1");
   try {
-    sph::spec::to_config(c);
+    sph::caselib::to_config(c);
     FAIL();
-  } catch (const sph::spec::CaseError& e) {
+  } catch (const sph::caselib::CaseError& e) {
     EXPECT_EQ(e.errors().size(), 2u);
   }
 }
@@ -200,8 +200,8 @@ TEST(CaseFile, EveryShippedCaseIsValid) {
   for (const auto& f : std::filesystem::recursive_directory_iterator(SPH_CASES_DIR)) {
     if (f.path().extension() != ".yaml" || f.path().parent_path().filename() == "sweeps") continue;
     examples += f.path().parent_path().filename() == "examples";
-    const auto c = sph::spec::load_case_file(f.path().string());
-    const auto e = sph::spec::validate(c);
+    const auto c = sph::caselib::load_case_file(f.path().string());
+    const auto e = sph::caselib::validate(c);
     EXPECT_TRUE(e.empty()) << f.path() << ": " << (e.empty() ? "" : e[0].to_string());
     ++n;
   }
@@ -215,7 +215,7 @@ TEST(CaseFile, EveryShippedCaseWithTurnedOrCutBlocksBuilds) {
   int n = 0;
   for (const auto& f : std::filesystem::directory_iterator(SPH_CASES_DIR)) {
     if (f.path().extension() != ".yaml") continue;
-    const auto cfg = sph::spec::to_config(sph::spec::load_case_file(f.path().string()));
+    const auto cfg = sph::caselib::to_config(sph::caselib::load_case_file(f.path().string()));
     bool checked = false;
     for (const auto& b : cfg.fluid) checked = checked || b.rotation.active() || !b.cuts.empty();
     for (const auto& w : cfg.walls) checked = checked || w.rotation.active() || !w.cuts.empty();
@@ -268,9 +268,9 @@ bool passes(const sph::InitialParticles& scene, double dp, double x0, double x1,
 // than 1.2 dp. The GPU run of the seed's pairs lost particles through a 3 dp hole beside the
 // splitter and 1.2-1.5 dp wedges where the legs meet the duct, and stopped (left_domain).
 TEST(CaseFile, TheYJunctionsWallsHaveNoGapWiderThanOneAndAFifthSpacings) {
-  auto c = sph::spec::load_case_file(std::string(SPH_CASES_DIR) + "/y_junction_2d.yaml");
-  sph::spec::set_field(c, "U_water", "0.16");
-  const auto cfg = sph::spec::to_config(c);
+  auto c = sph::caselib::load_case_file(std::string(SPH_CASES_DIR) + "/y_junction_2d.yaml");
+  sph::caselib::set_field(c, "U_water", "0.16");
+  const auto cfg = sph::caselib::to_config(c);
   const auto scene = sph::build_scene(cfg, sph::smoothing_length(cfg.dims, cfg.dp, cfg.coefh), sph::scene_sound_speeds(cfg));
   const double dp = cfg.dp, gap = 1.2 * dp;
   struct Joint { const char* name; double x0, x1, y0, y1; std::array<double, 2> seed, outside; };
@@ -289,7 +289,7 @@ TEST(CaseFile, TheYJunctionsWallsHaveNoGapWiderThanOneAndAFifthSpacings) {
     EXPECT_TRUE(passes(scene, dp, j.x0, j.x1, j.y0, j.y1, j.seed, j.outside, 0.7 * dp)) << j.name;
   }
   // The released geometry (tests/data/cases_v0) had the holes.
-  const auto old_cfg = sph::spec::to_config(sph::spec::load_case_file(SPH_TESTS_DIR "/data/cases_v0/y_junction_2d.yaml"));
+  const auto old_cfg = sph::caselib::to_config(sph::caselib::load_case_file(SPH_TESTS_DIR "/data/cases_v0/y_junction_2d.yaml"));
   const auto old_scene =
       sph::build_scene(old_cfg, sph::smoothing_length(old_cfg.dims, old_cfg.dp, old_cfg.coefh), sph::scene_sound_speeds(old_cfg));
   EXPECT_TRUE(passes(old_scene, dp, -0.03, 0.01, -0.01, 0.01, {0.005, 0.0}, {-0.02, 0.0}, 1.5 * dp)) << "the old splitter";
@@ -298,12 +298,12 @@ TEST(CaseFile, TheYJunctionsWallsHaveNoGapWiderThanOneAndAFifthSpacings) {
 
 // A block turned by 90° about its corner: the same lattice, each point turned; its velocity too.
 TEST(CaseFile, TurnedBlocksTurnTheirLatticeAndVelocity) {
-  auto c = sph::spec::parse_case(kGood);
+  auto c = sph::caselib::parse_case(kGood);
   c.clear_containers();
-  sph::spec::set_field(c, "fluid_blocks[0].box", "{min: {x: 0, y: 0}, max: {x: 0.2, y: 0.08}}");
-  sph::spec::set_field(c, "fluid_blocks[0].velocity", "{x: 1}");
-  sph::spec::set_field(c, "fluid_blocks[0].rotation", "{angle_deg: 90, pivot: {x: 0, y: 0}}");
-  const auto cfg = sph::spec::to_config(c);
+  sph::caselib::set_field(c, "fluid_blocks[0].box", "{min: {x: 0, y: 0}, max: {x: 0.2, y: 0.08}}");
+  sph::caselib::set_field(c, "fluid_blocks[0].velocity", "{x: 1}");
+  sph::caselib::set_field(c, "fluid_blocks[0].rotation", "{angle_deg: 90, pivot: {x: 0, y: 0}}");
+  const auto cfg = sph::caselib::to_config(c);
   EXPECT_NEAR(cfg.fluid[0].velocity[0], 0, 1e-15);
   EXPECT_NEAR(cfg.fluid[0].velocity[1], 1, 1e-15);
   EXPECT_FALSE(cfg.fluid[0].hydrostatic);
@@ -317,10 +317,10 @@ TEST(CaseFile, TurnedBlocksTurnTheirLatticeAndVelocity) {
 }
 
 TEST(CaseFile, TurnedBlocksThatOverlapAreRefused) {
-  auto c = sph::spec::parse_case(kGood);
+  auto c = sph::caselib::parse_case(kGood);
   // A wall turned 45° through the fluid: the box checks cannot see it; the scene builder does.
-  sph::spec::set_field(c, "walls", "[{box: {min: {x: 0.2, y: 0.2}, max: {x: 0.8, y: 0.26}}, rotation: {angle_deg: 45, pivot: {x: 0.5, y: 0.23}}}]");
-  const auto cfg = sph::spec::to_config(c);
+  sph::caselib::set_field(c, "walls", "[{box: {min: {x: 0.2, y: 0.2}, max: {x: 0.8, y: 0.26}}, rotation: {angle_deg: 45, pivot: {x: 0.5, y: 0.23}}}]");
+  const auto cfg = sph::caselib::to_config(c);
   try {
     sph::build_scene(cfg, 0.03, 30.0);
     FAIL() << "overlap not found";
@@ -333,7 +333,7 @@ TEST(CaseFile, TurnedBlocksThatOverlapAreRefused) {
 // own side. Nothing doubled at the seam (no pair closer than 0.6·dp) and nothing lost (the count
 // within one seam row of the two legs' area over dp²).
 TEST(CaseFile, CutBlocksMeetAtAMitreWithoutOverlapOrHole) {
-  auto c = sph::spec::parse_case(kGood);
+  auto c = sph::caselib::parse_case(kGood);
   c.clear_containers();
   c.set_particle_spacing(0.01);
   // The horizontal leg (y in [0, 0.1]) ends at x = 1; the turned leg starts there and rises at
@@ -342,11 +342,11 @@ TEST(CaseFile, CutBlocksMeetAtAMitreWithoutOverlapOrHole) {
   const double a = 22.5 * 3.14159265358979323846 / 180, nx = std::cos(a), ny = std::sin(a);
   const std::string cut_up = "[{point: {x: 1, y: 0.05}, normal: {x: " + std::to_string(nx) + ", y: " + std::to_string(ny) + "}}]";
   const std::string cut_back = "[{point: {x: 1, y: 0.05}, normal: {x: " + std::to_string(-nx) + ", y: " + std::to_string(-ny) + "}}]";
-  sph::spec::set_field(c, "fluid_blocks", "[{box: {min: {x: 0, y: 0}, max: {x: 1.1, y: 0.1}}, cuts: " + cut_back +
+  sph::caselib::set_field(c, "fluid_blocks", "[{box: {min: {x: 0, y: 0}, max: {x: 1.1, y: 0.1}}, cuts: " + cut_back +
                                               "}, {box: {min: {x: 0.9, y: 0}, max: {x: 2, y: 0.1}}, rotation: {angle_deg: 45, pivot: {x: 1, y: 0.05}}, cuts: " +
                                               cut_up + "}]");
-  ASSERT_TRUE(sph::spec::validate(c).empty()) << sph::spec::validate(c)[0].to_string();
-  const auto cfg = sph::spec::to_config(c);
+  ASSERT_TRUE(sph::caselib::validate(c).empty()) << sph::caselib::validate(c)[0].to_string();
+  const auto cfg = sph::caselib::to_config(c);
   EXPECT_FALSE(cfg.fluid[0].hydrostatic) << "a cut block starts at ρ0";
   const auto scene = sph::build_scene(cfg, 0.013, 30.0);  // throws on any pair closer than dp/2
   double closest = 1e9;
@@ -363,28 +363,28 @@ TEST(CaseFile, CutBlocksMeetAtAMitreWithoutOverlapOrHole) {
 }
 
 TEST(CaseFile, InclinationTurnsGravity) {
-  auto c = sph::spec::parse_case(kGood);
+  auto c = sph::caselib::parse_case(kGood);
   c.set_inclination_deg(90);
-  auto cfg = sph::spec::to_config(c);
+  auto cfg = sph::caselib::to_config(c);
   EXPECT_NEAR(cfg.gravity[0], -9.81, 1e-12) << "vertical: gravity against the flow along x";
   EXPECT_NEAR(cfg.gravity[1], 0, 1e-12);
   c.set_inclination_deg(30);
-  cfg = sph::spec::to_config(c);
+  cfg = sph::caselib::to_config(c);
   EXPECT_NEAR(cfg.gravity[0], -9.81 * 0.5, 1e-12);
   EXPECT_NEAR(cfg.gravity[1], -9.81 * std::sqrt(3.0) / 2, 1e-12);
   EXPECT_TRUE(has_error(errors_with("inclination_deg", "120"), "inclination_deg"));
   EXPECT_TRUE(has_error(errors_with("fluid_blocks[0].rotation", "{angle_deg: 400}"), "fluid_blocks[0].rotation.angle_deg"));
-  auto s = sph::spec::parse_case(kGood);
-  sph::spec::set_field(s, "fluid_blocks[0].sphere", "{center: {x: 0.5, y: 0.2}, radius: 0.1}");
-  sph::spec::set_field(s, "fluid_blocks[0].rotation", "{angle_deg: 10}");
-  EXPECT_TRUE(has_error(sph::spec::validate(s), "fluid_blocks[0].rotation"));
+  auto s = sph::caselib::parse_case(kGood);
+  sph::caselib::set_field(s, "fluid_blocks[0].sphere", "{center: {x: 0.5, y: 0.2}, radius: 0.1}");
+  sph::caselib::set_field(s, "fluid_blocks[0].rotation", "{angle_deg: 10}");
+  EXPECT_TRUE(has_error(sph::caselib::validate(s), "fluid_blocks[0].rotation"));
 }
 
 // open_boundaries: each bad field named; the shipped channel translates to planes and bands.
 TEST(CaseFile, OpenBoundariesAreCheckedAndTranslated) {
   const auto path = std::string(SPH_CASES_DIR) + "/channel_inlet_2d.yaml";
-  auto good = sph::spec::load_case_file(path);
-  const auto cfg = sph::spec::to_config(good);
+  auto good = sph::caselib::load_case_file(path);
+  const auto cfg = sph::caselib::to_config(good);
   ASSERT_TRUE(cfg.open_boundary.enabled);
   EXPECT_DOUBLE_EQ(cfg.open_boundary.outlet_x, 0.04);
   ASSERT_EQ(cfg.open_boundary.inlet.size(), 1u);
@@ -392,9 +392,9 @@ TEST(CaseFile, OpenBoundariesAreCheckedAndTranslated) {
   EXPECT_DOUBLE_EQ(cfg.open_boundary.inlet[0].section.max[1], 0.01);
   EXPECT_DOUBLE_EQ(cfg.open_boundary.spares, 0.3);
   auto bad = [&](const std::string& field, const std::string& value, const std::string& expect) {
-    auto c = sph::spec::load_case_file(path);
-    sph::spec::set_field(c, field, value);
-    const auto e = sph::spec::validate(c);
+    auto c = sph::caselib::load_case_file(path);
+    sph::caselib::set_field(c, field, value);
+    const auto e = sph::caselib::validate(c);
     std::string got;
     for (const auto& x : e) got += " [" + x.path + ": " + x.reason + "]";
     EXPECT_TRUE(has_error(e, expect)) << field << " = " << value << " should be refused at " << expect << "; got" << got;
@@ -414,47 +414,47 @@ TEST(CaseFile, OpenBoundariesAreCheckedAndTranslated) {
   bad("open_boundaries.inlet[0].fluctuation", "0.05", "open_boundaries.inlet[0].fluctuation_period");  // no period
   {
     // Two bands of one phase that fluctuate differently: refused at the second, naming the first.
-    auto c = sph::spec::load_case_file(path);
-    sph::spec::set_field(c, "open_boundaries.inlet[0].max", "0.005");
-    sph::spec::set_field(c, "open_boundaries.inlet[1]", "{min: 0.005, max: 0.01, velocity: 0.1}");
-    sph::spec::set_field(c, "open_boundaries.inlet[0].fluctuation", "0.05");
-    sph::spec::set_field(c, "open_boundaries.inlet[0].fluctuation_period", "0.1");
-    const auto e = sph::spec::validate(c);
+    auto c = sph::caselib::load_case_file(path);
+    sph::caselib::set_field(c, "open_boundaries.inlet[0].max", "0.005");
+    sph::caselib::set_field(c, "open_boundaries.inlet[1]", "{min: 0.005, max: 0.01, velocity: 0.1}");
+    sph::caselib::set_field(c, "open_boundaries.inlet[0].fluctuation", "0.05");
+    sph::caselib::set_field(c, "open_boundaries.inlet[0].fluctuation_period", "0.1");
+    const auto e = sph::caselib::validate(c);
     ASSERT_TRUE(has_error(e, "open_boundaries.inlet[1].fluctuation"));
     for (const auto& x : e)
       if (x.path == "open_boundaries.inlet[1].fluctuation")
         EXPECT_EQ(x.reason, "must match inlet[0] of the same phase: 0.05 (period 0.1 s)");
-    sph::spec::set_field(c, "open_boundaries.inlet[1].fluctuation", "0.05");
-    sph::spec::set_field(c, "open_boundaries.inlet[1].fluctuation_period", "0.1");
-    EXPECT_FALSE(has_error(sph::spec::validate(c), "open_boundaries.inlet[1].fluctuation"));
-    const auto f = sph::spec::to_config(c);
+    sph::caselib::set_field(c, "open_boundaries.inlet[1].fluctuation", "0.05");
+    sph::caselib::set_field(c, "open_boundaries.inlet[1].fluctuation_period", "0.1");
+    EXPECT_FALSE(has_error(sph::caselib::validate(c), "open_boundaries.inlet[1].fluctuation"));
+    const auto f = sph::caselib::to_config(c);
     EXPECT_DOUBLE_EQ(f.open_boundary.inlet[1].fluctuation, 0.05);
     EXPECT_DOUBLE_EQ(f.open_boundary.inlet[1].fluctuation_period, 0.1);
   }
   // An outlet alone (the Y-junction's): no bands, accepted and translated with none; a
   // developed-channel reference, which needs the inlet's flux, is then refused.
-  const auto yj = sph::spec::to_config(sph::spec::load_case_file(std::string(SPH_CASES_DIR) + "/y_junction_2d.yaml"));
+  const auto yj = sph::caselib::to_config(sph::caselib::load_case_file(std::string(SPH_CASES_DIR) + "/y_junction_2d.yaml"));
   ASSERT_TRUE(yj.open_boundary.enabled);
   EXPECT_TRUE(yj.open_boundary.inlet.empty());
   EXPECT_DOUBLE_EQ(yj.open_boundary.outlet_x, 3.0);
-  auto no_bands = sph::spec::load_case_file(path);
+  auto no_bands = sph::caselib::load_case_file(path);
   no_bands.mutable_open_boundaries()->clear_inlet();
-  EXPECT_TRUE(has_error(sph::spec::validate(no_bands), "reference.developed_channel"));
+  EXPECT_TRUE(has_error(sph::caselib::validate(no_bands), "reference.developed_channel"));
 }
 
 }  // namespace
 
 // Overrides and case texts a hostile or careless client may send: each refused with its path and
 // why, within the limits of case_file.hpp, never by crashing, looping or allocating without end.
-sph::spec::CaseError override_error(const std::string& path, const std::string& value) {
-  auto c = sph::spec::parse_case(kGood);
+sph::caselib::CaseError override_error(const std::string& path, const std::string& value) {
+  auto c = sph::caselib::parse_case(kGood);
   try {
-    sph::spec::set_field(c, path, value);
-  } catch (const sph::spec::CaseError& e) {
+    sph::caselib::set_field(c, path, value);
+  } catch (const sph::caselib::CaseError& e) {
     return e;
   }
   ADD_FAILURE() << path << " = " << value.substr(0, 40) << " was accepted";
-  return sph::spec::CaseError({});
+  return sph::caselib::CaseError({});
 }
 
 TEST(CaseFileBounds, ListIndicesAreWholeNumbersUpToTheNextItem) {
@@ -466,9 +466,9 @@ TEST(CaseFileBounds, ListIndicesAreWholeNumbersUpToTheNextItem) {
     EXPECT_EQ(e.errors()[0].path, p);
   }
   // Index 1 of a one-block list adds a block; index 0 changes the one there.
-  auto c = sph::spec::parse_case(kGood);
-  sph::spec::set_field(c, "fluid_blocks[0].velocity.x", "0.5");
-  sph::spec::set_field(c, "fluid_blocks[1].box", "{min: {x: 0, y: 0.6}, max: {x: 0.2, y: 0.8}}");
+  auto c = sph::caselib::parse_case(kGood);
+  sph::caselib::set_field(c, "fluid_blocks[0].velocity.x", "0.5");
+  sph::caselib::set_field(c, "fluid_blocks[1].box", "{min: {x: 0, y: 0.6}, max: {x: 0.2, y: 0.8}}");
   ASSERT_EQ(c.fluid_blocks_size(), 2);
   EXPECT_EQ(c.fluid_blocks(0).velocity().x(), 0.5);
 }
@@ -496,40 +496,40 @@ TEST(CaseFileBounds, AliasExpansionIsBounded) {
   }
   EXPECT_LT(laughs.size(), 1200u);
   try {
-    (void)sph::spec::parse_case(laughs);
+    (void)sph::caselib::parse_case(laughs);
     ADD_FAILURE() << "billion laughs accepted";
-  } catch (const sph::spec::CaseError& e) {
+  } catch (const sph::caselib::CaseError& e) {
     EXPECT_NE(std::string(e.what()).find("expands to more than"), std::string::npos) << e.what();
   }
   // The same as an override's value.
   EXPECT_NE(std::string(override_error("name", laughs).what()).find("expands to more than"), std::string::npos);
   // An alias inside its own anchor is a cycle.
   try {
-    (void)sph::spec::parse_case("x: &x {y: *x}\n");
+    (void)sph::caselib::parse_case("x: &x {y: *x}\n");
     ADD_FAILURE() << "recursive alias accepted";
-  } catch (const sph::spec::CaseError& e) {
+  } catch (const sph::caselib::CaseError& e) {
     EXPECT_NE(std::string(e.what()).find("deeper than"), std::string::npos) << e.what();
   }
-  EXPECT_THROW((void)sph::spec::parse_case("? [a, b]\n: 1\n"), sph::spec::CaseError);  // a list as a key
+  EXPECT_THROW((void)sph::caselib::parse_case("? [a, b]\n: 1\n"), sph::caselib::CaseError);  // a list as a key
 }
 
 TEST(CaseFileBounds, ErrorsEchoAtMostAFewHundredBytesOfAValue) {
   const std::string huge(1 << 20, 'n');
-  auto c = sph::spec::parse_case(kGood);
-  sph::spec::set_field(c, "name", "'" + std::string(1000, 'n') + "'");
-  const auto errors = sph::spec::validate(c);
+  auto c = sph::caselib::parse_case(kGood);
+  sph::caselib::set_field(c, "name", "'" + std::string(1000, 'n') + "'");
+  const auto errors = sph::caselib::validate(c);
   ASSERT_TRUE(has_error(errors, "name"));
   try {
-    (void)sph::spec::to_config(c);
+    (void)sph::caselib::to_config(c);
     ADD_FAILURE();
-  } catch (const sph::spec::CaseError& e) {
+  } catch (const sph::caselib::CaseError& e) {
     EXPECT_LT(std::string(e.what()).size(), 600u);
   }
   // An unknown field of a megabyte: protobuf's message names it; the error stays small.
   try {
-    (void)sph::spec::parse_case(huge + ": 1\n");
+    (void)sph::caselib::parse_case(huge + ": 1\n");
     ADD_FAILURE();
-  } catch (const sph::spec::CaseError& e) {
+  } catch (const sph::caselib::CaseError& e) {
     EXPECT_LT(std::string(e.what()).size(), 1000u);
   }
 }
@@ -538,24 +538,24 @@ TEST(CaseFileBounds, ListsAreBounded) {
   std::string blocks = "[";
   for (int i = 0; i < 1001; ++i) blocks += std::string(i ? ", " : "") + "{box: {min: {x: 0, y: 0}, max: {x: 0.1, y: 0.1}}}";
   blocks += "]";
-  auto c = sph::spec::parse_case(kGood);
-  sph::spec::set_field(c, "fluid_blocks", blocks);
-  EXPECT_TRUE(has_error(sph::spec::validate(c), "fluid_blocks"));
+  auto c = sph::caselib::parse_case(kGood);
+  sph::caselib::set_field(c, "fluid_blocks", blocks);
+  EXPECT_TRUE(has_error(sph::caselib::validate(c), "fluid_blocks"));
 }
 
 // A reference sample at an output time that k · output_interval misses by rounding (3 × 0.1 is
 // 0.30000000000000004): both the frame and the sample are taken, at one stop.
 TEST(CaseFileRun, SampleTimesAndFrameTimesDoNotLoseEachOther) {
-  auto c = sph::spec::load_case_file(std::string(SPH_CASES_DIR) + "/couette_2d.yaml");
-  sph::spec::set_field(c, "particle_spacing", "1e-4");
-  sph::spec::set_field(c, "time.end_time", "0.5");
-  sph::spec::set_field(c, "reference.couette.sample_times", "[0.3, 0.5]");
+  auto c = sph::caselib::load_case_file(std::string(SPH_CASES_DIR) + "/couette_2d.yaml");
+  sph::caselib::set_field(c, "particle_spacing", "1e-4");
+  sph::caselib::set_field(c, "time.end_time", "0.5");
+  sph::caselib::set_field(c, "reference.couette.sample_times", "[0.3, 0.5]");
   const auto out = std::filesystem::temp_directory_path() / "sph_frame_sample_times";
   std::filesystem::remove_all(out);
   sph::RunOptions o;
   o.out_dir = out.string();
   o.threads = 1;
-  const sph::RunSummary s = sph::run_case(sph::spec::to_config(c), o);
+  const sph::RunSummary s = sph::run_case(sph::caselib::to_config(c), o);
   ASSERT_EQ(s.status, sph::RunStatus::kCompleted);
   EXPECT_EQ(s.frames, 6) << "frames at 0, 0.1, ..., 0.5";
   EXPECT_FALSE(s.errors.empty());
@@ -573,9 +573,9 @@ TEST(CaseFileErrors, AKeyWrittenTwiceIsRefusedWithBothLines) {
       "smoothing: { coef_h: 1.2, coefH: 1.5 }\n"
       "particle_spacing: 0.01\n";
   try {
-    (void)sph::spec::parse_case(text);
+    (void)sph::caselib::parse_case(text);
     FAIL() << "accepted";
-  } catch (const sph::spec::CaseError& e) {
+  } catch (const sph::caselib::CaseError& e) {
     const auto& x = e.errors();
     ASSERT_EQ(x.size(), 2u) << e.what();
     EXPECT_EQ(x[0].path, "smoothing.coef_h");
@@ -599,9 +599,9 @@ TEST(CaseFileErrors, EveryProblemAtOnceWithLineColumnAndSuggestion) {
       "smoothing: { kernel: KERNEL_WENDLAND }\n"
       "time: { end_time: 0.1, integrator: [a] }\n";
   try {
-    (void)sph::spec::parse_case(text);
+    (void)sph::caselib::parse_case(text);
     FAIL() << "accepted";
-  } catch (const sph::spec::CaseError& e) {
+  } catch (const sph::caselib::CaseError& e) {
     const auto& x = e.errors();
     ASSERT_EQ(x.size(), 4u) << e.what();
     EXPECT_EQ(x[0].path, "particle_spacng");
@@ -617,12 +617,12 @@ TEST(CaseFileErrors, EveryProblemAtOnceWithLineColumnAndSuggestion) {
     EXPECT_EQ(x[3].line, 6);
   }
   // A rule's error on a field the file writes gets that field's place.
-  sph::spec::CaseLocations where;
-  const auto c = sph::spec::parse_case(std::string(kGood).replace(std::string(kGood).find("density: 1000"), 13,
+  sph::caselib::CaseLocations where;
+  const auto c = sph::caselib::parse_case(std::string(kGood).replace(std::string(kGood).find("density: 1000"), 13,
                                                                   "density: -1"),
                                        &where);
-  auto errors = sph::spec::validate(c);
-  sph::spec::locate(errors, where);
+  auto errors = sph::caselib::validate(c);
+  sph::caselib::locate(errors, where);
   ASSERT_TRUE(has_error(errors, "fluid.density"));
   for (const auto& e : errors)
     if (e.path == "fluid.density") EXPECT_EQ(e.line, 5) << e.to_string();

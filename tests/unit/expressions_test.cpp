@@ -1,4 +1,4 @@
-// Parameters, expressions and named parts of a case (spec/src/expressions.cpp, case_file.cpp):
+// Parameters, expressions and named parts of a case (caselib/src/expressions.cpp, case_file.cpp):
 // each number written as an expression takes its value at reading and again after an override;
 // every failure is reported at once with the field, the expression, its line and column; parts
 // are addressed by name; and the seed's Y-junction, now written with parameters, gives each
@@ -19,7 +19,7 @@
 #include "sph/driver/run.hpp"
 #include "sph/model/particles.hpp"
 #include "sph/scene/scene_builder.hpp"
-#include "sph/spec/case_file.hpp"
+#include "sph/caselib/case_file.hpp"
 
 namespace {
 
@@ -42,14 +42,14 @@ containers:
 time: { end_time: 0.1, output_interval: 0.05 }
 )yaml";
 
-bool has_error(const sph::spec::CaseError& e, const std::string& path, const std::string& words) {
-  return std::any_of(e.errors().begin(), e.errors().end(), [&](const sph::spec::FieldError& f) {
+bool has_error(const sph::caselib::CaseError& e, const std::string& path, const std::string& words) {
+  return std::any_of(e.errors().begin(), e.errors().end(), [&](const sph::caselib::FieldError& f) {
     return f.path == path && f.reason.find(words) != std::string::npos;
   });
 }
 
 TEST(Expressions, AreWorkedOutWhenTheCaseIsRead) {
-  const auto c = sph::spec::parse_case(kParameterized);
+  const auto c = sph::caselib::parse_case(kParameterized);
   EXPECT_DOUBLE_EQ(c.fluid().sound_speed(), 10 * std::sqrt(9.81 * 0.5));
   EXPECT_DOUBLE_EQ(c.gravity().y(), -9.81);
   EXPECT_DOUBLE_EQ(c.fluid_blocks(0).box().max().y(), 0.5);
@@ -59,25 +59,25 @@ TEST(Expressions, AreWorkedOutWhenTheCaseIsRead) {
   EXPECT_EQ(c.parameters().at("H").unit(), "m");
   EXPECT_EQ(c.expressions().at("fluid.sound_speed"), "c0");
   EXPECT_EQ(c.expressions().at("containers[0].inner.max.y"), "max(1, 2 * H)");
-  EXPECT_TRUE(sph::spec::validate(c).empty());
+  EXPECT_TRUE(sph::caselib::validate(c).empty());
 }
 
 TEST(Expressions, AnOverrideOfAParameterMovesEveryNumberWrittenWithIt) {
-  auto c = sph::spec::parse_case(kParameterized);
-  sph::spec::set_field(c, "H", "0.8");  // by its bare name, as a sweep point writes it
+  auto c = sph::caselib::parse_case(kParameterized);
+  sph::caselib::set_field(c, "H", "0.8");  // by its bare name, as a sweep point writes it
   EXPECT_DOUBLE_EQ(c.fluid_blocks(0).box().max().y(), 0.8);
   EXPECT_DOUBLE_EQ(c.containers(0).inner().max().y(), 1.6);
   EXPECT_DOUBLE_EQ(c.fluid().sound_speed(), 10 * std::sqrt(9.81 * 0.8));  // through c0
-  sph::spec::set_field(c, "parameters.W", "1.5");
+  sph::caselib::set_field(c, "parameters.W", "1.5");
   EXPECT_DOUBLE_EQ(c.containers(0).inner().max().x(), 3.0);
   // An override of a field written as an expression replaces it; one written as text is one.
-  sph::spec::set_field(c, "containers[0].inner.max.x", "4");
-  sph::spec::set_field(c, "W", "1");
+  sph::caselib::set_field(c, "containers[0].inner.max.x", "4");
+  sph::caselib::set_field(c, "W", "1");
   EXPECT_DOUBLE_EQ(c.containers(0).inner().max().x(), 4.0);
   EXPECT_EQ(c.expressions().count("containers[0].inner.max.x"), 0u);
-  sph::spec::set_field(c, "fluid_blocks[0].box.max.x", "W / 2");
+  sph::caselib::set_field(c, "fluid_blocks[0].box.max.x", "W / 2");
   EXPECT_DOUBLE_EQ(c.fluid_blocks(0).box().max().x(), 0.5);
-  sph::spec::set_field(c, "W", "1.6");
+  sph::caselib::set_field(c, "W", "1.6");
   EXPECT_DOUBLE_EQ(c.fluid_blocks(0).box().max().x(), 0.8);
 }
 
@@ -86,9 +86,9 @@ TEST(Expressions, EveryFailureAtOnceWithTheFieldTheExpressionAndItsPlace) {
   text.replace(text.find("max: { x: W, y: H }"), 19, "max: { x: Wd, y: H }");
   text.replace(text.find("\"2 * W\""), 7, "\"2 * W +\"");
   try {
-    (void)sph::spec::parse_case(text);
+    (void)sph::caselib::parse_case(text);
     FAIL() << "accepted";
-  } catch (const sph::spec::CaseError& e) {
+  } catch (const sph::caselib::CaseError& e) {
     ASSERT_EQ(e.errors().size(), 2u) << e.what();
     EXPECT_TRUE(has_error(e, "fluid_blocks[0].box.max.x", "unknown name 'Wd' (the parameters are H, W, c0, g)")) << e.what();
     EXPECT_TRUE(has_error(e, "containers[0].inner.max.x", "not an expression muparser reads")) << e.what();
@@ -98,51 +98,51 @@ TEST(Expressions, EveryFailureAtOnceWithTheFieldTheExpressionAndItsPlace) {
   }
   // A parameter that depends on itself, through another, is named with the cycle.
   try {
-    (void)sph::spec::parse_case(std::string(kParameterized).replace(std::string(kParameterized).find("W: 1"), 4,
+    (void)sph::caselib::parse_case(std::string(kParameterized).replace(std::string(kParameterized).find("W: 1"), 4,
                                                                      "W: \"2 * V\"\n  V: W"));
     FAIL() << "accepted";
-  } catch (const sph::spec::CaseError& e) {
+  } catch (const sph::caselib::CaseError& e) {
     EXPECT_TRUE(has_error(e, "parameters.V.value", "depends on itself")) << e.what();
   }
   // A whole-number field must come out whole; a result must be finite.
   std::string layers = kParameterized;
   layers.replace(layers.find("walls: [SIDE_X_MIN"), 0, "layers: \"H * 5\"\n    ");
   try {
-    (void)sph::spec::parse_case(layers);
+    (void)sph::caselib::parse_case(layers);
     FAIL() << "accepted";
-  } catch (const sph::spec::CaseError& e) {
+  } catch (const sph::caselib::CaseError& e) {
     EXPECT_TRUE(has_error(e, "containers[0].layers", "not a whole number")) << e.what();
   }
-  EXPECT_THROW(sph::spec::parse_case(std::string(kParameterized).replace(std::string(kParameterized).find("W: 1"), 4, "W: 1 / 0")),
-               sph::spec::CaseError);
+  EXPECT_THROW(sph::caselib::parse_case(std::string(kParameterized).replace(std::string(kParameterized).find("W: 1"), 4, "W: 1 / 0")),
+               sph::caselib::CaseError);
   // Text where a number belongs without parameters: unknown name, at its line.
-  auto c = sph::spec::parse_case(kParameterized);
+  auto c = sph::caselib::parse_case(kParameterized);
   try {
-    sph::spec::set_field(c, "fluid.density", "rho");
+    sph::caselib::set_field(c, "fluid.density", "rho");
     FAIL() << "accepted";
-  } catch (const sph::spec::CaseError& e) {
+  } catch (const sph::caselib::CaseError& e) {
     EXPECT_TRUE(has_error(e, "fluid.density", "unknown name 'rho'")) << e.what();
   }
-  EXPECT_THROW(sph::spec::set_field(c, "U_oli", "1"), sph::spec::CaseError);  // neither a field nor a parameter
+  EXPECT_THROW(sph::caselib::set_field(c, "U_oli", "1"), sph::caselib::CaseError);  // neither a field nor a parameter
 }
 
 TEST(Expressions, APartIsAddressedByItsNameAndNamesAreUnique) {
-  auto c = sph::spec::parse_case(kParameterized);
-  sph::spec::set_field(c, "fluid_blocks[water].velocity.x", "0.5");
+  auto c = sph::caselib::parse_case(kParameterized);
+  sph::caselib::set_field(c, "fluid_blocks[water].velocity.x", "0.5");
   EXPECT_DOUBLE_EQ(c.fluid_blocks(0).velocity().x(), 0.5);
-  sph::spec::set_field(c, "containers[tank].layers", "3");
+  sph::caselib::set_field(c, "containers[tank].layers", "3");
   EXPECT_EQ(c.containers(0).layers(), 3);
   try {
-    sph::spec::set_field(c, "fluid_blocks[oil].velocity.x", "0.5");
+    sph::caselib::set_field(c, "fluid_blocks[oil].velocity.x", "0.5");
     FAIL() << "accepted";
-  } catch (const sph::spec::CaseError& e) {
+  } catch (const sph::caselib::CaseError& e) {
     EXPECT_NE(std::string(e.what()).find("no item of that name (its names: water)"), std::string::npos) << e.what();
   }
-  sph::spec::set_field(c, "fluid_blocks[1].box.min.x", "1.2");
-  sph::spec::set_field(c, "fluid_blocks[1].box.max.x", "1.4");
-  sph::spec::set_field(c, "fluid_blocks[1].box.max.y", "0.2");
-  sph::spec::set_field(c, "fluid_blocks[1].name", "water");
-  const auto errors = sph::spec::validate(c);
+  sph::caselib::set_field(c, "fluid_blocks[1].box.min.x", "1.2");
+  sph::caselib::set_field(c, "fluid_blocks[1].box.max.x", "1.4");
+  sph::caselib::set_field(c, "fluid_blocks[1].box.max.y", "0.2");
+  sph::caselib::set_field(c, "fluid_blocks[1].name", "water");
+  const auto errors = sph::caselib::validate(c);
   EXPECT_TRUE(std::any_of(errors.begin(), errors.end(), [](const auto& e) {
     return e.path == "fluid_blocks[1].name" && e.reason.find("also the name of fluid_blocks[0]") != std::string::npos;
   })) << (errors.empty() ? "no error" : errors[0].to_string());
@@ -161,8 +161,8 @@ std::string slurp(const std::string& path) {
 // particles. Compared on the engine's view (to_config) and on the scene it builds.
 TEST(Expressions, TheParameterizedYJunctionSweepGivesTheCasesOfTheIndexedOne) {
   const std::string dir = SPH_TESTS_DIR "/data/cases_v0/";
-  const auto old_base = sph::spec::parse_case(slurp(dir + "y_junction_2d.yaml"));
-  const auto new_base = sph::spec::parse_case(slurp(SPH_CASES_DIR "/y_junction_2d.yaml"));
+  const auto old_base = sph::caselib::parse_case(slurp(dir + "y_junction_2d.yaml"));
+  const auto new_base = sph::caselib::parse_case(slurp(SPH_CASES_DIR "/y_junction_2d.yaml"));
   struct Pair { const char* oil; const char* water; };
   const Pair pairs[] = {{"0.085", "0.16"}, {"0.25", "0.20"}, {"0.65", "0.16"}, {"0.085", "1.00"}};
   // The old sweep's points, in its order (cases 1, 2, 4, 3).
@@ -185,11 +185,11 @@ TEST(Expressions, TheParameterizedYJunctionSweepGivesTheCasesOfTheIndexedOne) {
   for (std::size_t k = 0; k < 4; ++k) {
     ASSERT_EQ(old_points[k].size(), 20u) << "point " << k;
     auto was = old_base;
-    for (const auto& [path, value] : old_points[k]) sph::spec::set_field(was, path, value);
+    for (const auto& [path, value] : old_points[k]) sph::caselib::set_field(was, path, value);
     auto now = new_base;
-    sph::spec::set_field(now, "U_oil", pairs[k].oil);
-    sph::spec::set_field(now, "U_water", pairs[k].water);
-    const auto a = sph::spec::to_config(was), b = sph::spec::to_config(now);
+    sph::caselib::set_field(now, "U_oil", pairs[k].oil);
+    sph::caselib::set_field(now, "U_water", pairs[k].water);
+    const auto a = sph::caselib::to_config(was), b = sph::caselib::to_config(now);
     ASSERT_EQ(a.fluid.size(), b.fluid.size());
     for (std::size_t i = 0; i < a.fluid.size(); ++i)
       for (int d = 0; d < 3; ++d) {
@@ -227,25 +227,25 @@ TEST(CaseNames, OldCaseFilesStillValidateAndUpgradeToTheSameCase) {
   for (const char* f : {"y_junction_2d.yaml", "duct_inlet_2d.yaml", "dam_break_2d_before_lint.yaml",
                         "duct_periodic_2d_before_lint.yaml"}) {
     const std::string text = slurp(dir + f);
-    sph::spec::CaseWarnings warnings;
-    const auto c = sph::spec::parse_case(text, nullptr, &warnings);
-    EXPECT_TRUE(sph::spec::validate(c).empty()) << f;
+    sph::caselib::CaseWarnings warnings;
+    const auto c = sph::caselib::parse_case(text, nullptr, &warnings);
+    EXPECT_TRUE(sph::caselib::validate(c).empty()) << f;
     EXPECT_GE(warnings.size(), 1u) << f;
     for (const auto& w : warnings) {
       EXPECT_GT(w.at.line, 0) << f;
       EXPECT_NE(w.at.reason.find("write " + w.write), std::string::npos) << w.to_string();
     }
-    sph::spec::CaseWarnings left;
-    auto upgraded = sph::spec::parse_case(sph::spec::upgraded_case_text(text, warnings), nullptr, &left);
+    sph::caselib::CaseWarnings left;
+    auto upgraded = sph::caselib::parse_case(sph::caselib::upgraded_case_text(text, warnings), nullptr, &left);
     EXPECT_TRUE(left.empty()) << f << ": " << (left.empty() ? "" : left[0].to_string());
-    EXPECT_EQ(upgraded.case_format(), sph::spec::kCaseFormat) << f;
+    EXPECT_EQ(upgraded.case_format(), sph::caselib::kCaseFormat) << f;
     upgraded.clear_case_format();
     EXPECT_TRUE(google::protobuf::util::MessageDifferencer::Equals(upgraded, c)) << f;
   }
   for (const auto& e : std::filesystem::recursive_directory_iterator(SPH_CASES_DIR)) {
     if (e.path().extension() != ".yaml" || e.path().parent_path().filename() == "sweeps") continue;
-    sph::spec::CaseWarnings warnings;
-    (void)sph::spec::load_case_file(e.path().string(), nullptr, &warnings);
+    sph::caselib::CaseWarnings warnings;
+    (void)sph::caselib::load_case_file(e.path().string(), nullptr, &warnings);
     EXPECT_TRUE(warnings.empty()) << e.path() << ": " << (warnings.empty() ? "" : warnings[0].to_string());
   }
 }
@@ -258,42 +258,42 @@ TEST(CaseNames, EnumValuesByTheirShortNamesWithDidYouMean) {
                            "fluid_blocks: [ { box: { min: { x: 0, y: 0 }, max: { x: 1, y: 0.5 } } } ]\n"
                            "time: { end_time: 0.1 }\n";
   for (const char* name : {"cubic_spline", "CUBIC_SPLINE", "KERNEL_CUBIC_SPLINE", "2"}) {
-    sph::spec::CaseWarnings w;
-    const auto c = sph::spec::parse_case(base + "smoothing: { kernel: " + name + " }\n", nullptr, &w);
+    sph::caselib::CaseWarnings w;
+    const auto c = sph::caselib::parse_case(base + "smoothing: { kernel: " + name + " }\n", nullptr, &w);
     EXPECT_EQ(c.smoothing().kernel(), sph::v1::KERNEL_CUBIC_SPLINE) << name;
     EXPECT_EQ(w.size(), std::string(name) == "cubic_spline" ? 0u : 1u) << name;
   }
-  const auto c = sph::spec::parse_case(base + "shifting: { mode: SHIFTING_FULL }\n"
+  const auto c = sph::caselib::parse_case(base + "shifting: { mode: SHIFTING_FULL }\n"
                                               "containers: [ { inner: { min: { x: 0, y: 0 }, max: { x: 1, y: 1 } }, walls: [X_MIN, y_min] } ]\n");
   EXPECT_EQ(c.shifting().mode(), sph::v1::SHIFTING_MODE_FULL);
   EXPECT_EQ(c.containers(0).walls(0), sph::v1::SIDE_X_MIN);
   EXPECT_EQ(c.containers(0).walls(1), sph::v1::SIDE_Y_MIN);
   for (const char* wrong : {"KERNEL_WENDLAND", "wendland", "KERNEL_UNSPECIFIED", "unspecified"}) {
     try {
-      (void)sph::spec::parse_case(base + "smoothing: { kernel: " + wrong + " }\n");
+      (void)sph::caselib::parse_case(base + "smoothing: { kernel: " + wrong + " }\n");
       FAIL() << wrong << " accepted";
-    } catch (const sph::spec::CaseError& e) {
+    } catch (const sph::caselib::CaseError& e) {
       ASSERT_EQ(e.errors().size(), 1u) << e.what();
       EXPECT_EQ(e.errors()[0].reason.find("is not one of wendland_c2, cubic_spline"), 0u) << e.what();
       EXPECT_EQ(std::string(e.errors()[0].reason).find("unspecified"), std::string::npos) << e.what();
     }
   }
   try {
-    (void)sph::spec::parse_case(base + "smoothing: { kernel: wendland }\n");
-  } catch (const sph::spec::CaseError& e) {
+    (void)sph::caselib::parse_case(base + "smoothing: { kernel: wendland }\n");
+  } catch (const sph::caselib::CaseError& e) {
     EXPECT_NE(std::string(e.what()).find("did you mean wendland_c2?"), std::string::npos) << e.what();
     EXPECT_EQ(e.errors()[0].line, 8);
   }
   // An override takes the same names.
-  auto o = sph::spec::parse_case(base);
-  sph::spec::set_field(o, "smoothing.kernel", "cubic_spline");
+  auto o = sph::caselib::parse_case(base);
+  sph::caselib::set_field(o, "smoothing.kernel", "cubic_spline");
   EXPECT_EQ(o.smoothing().kernel(), sph::v1::KERNEL_CUBIC_SPLINE);
-  EXPECT_THROW(sph::spec::set_field(o, "smoothing.kernel", "cubic"), sph::spec::CaseError);
+  EXPECT_THROW(sph::caselib::set_field(o, "smoothing.kernel", "cubic"), sph::caselib::CaseError);
   // A number field's wrong value, in words, without protobuf's type names; with the others.
   try {
-    (void)sph::spec::parse_case(base + "stability: { max_density_error: -1 }\nshifting: { coefficient: abc }\n");
+    (void)sph::caselib::parse_case(base + "stability: { max_density_error: -1 }\nshifting: { coefficient: abc }\n");
     FAIL() << "accepted";
-  } catch (const sph::spec::CaseError& e) {
+  } catch (const sph::caselib::CaseError& e) {
     EXPECT_EQ(std::string(e.what()).find("TYPE_"), std::string::npos) << e.what();
     EXPECT_EQ(e.errors().size(), 2u) << e.what();
   }

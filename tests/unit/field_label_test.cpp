@@ -1,12 +1,12 @@
 // Axis titles of swept fields (field_label.hpp): a velocity named by the fluid that carries it,
 // a top-level field in words with its unit, an unknown field as its path.
-#include "sph/spec/field_label.hpp"
+#include "sph/caselib/field_label.hpp"
 
 #include <gtest/gtest.h>
 
-#include "sph/spec/case_file.hpp"
+#include "sph/caselib/case_file.hpp"
 
-namespace sph::spec {
+namespace sph::caselib {
 namespace {
 
 TEST(FieldLabel, NamesWhatTheSweepVaries) {
@@ -25,4 +25,4 @@ TEST(FieldLabel, NamesWhatTheSweepVaries) {
 }
 
 }  // namespace
-}  // namespace sph::spec
+}  // namespace sph::caselib

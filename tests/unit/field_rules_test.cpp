@@ -11,7 +11,7 @@
 #include <google/protobuf/descriptor.h>
 
 #include "sph/model/case_defaults.hpp"
-#include "sph/spec/case_file.hpp"
+#include "sph/caselib/case_file.hpp"
 #include "good_case.hpp"
 #include "sph/v1/field_rule.pb.h"
 
@@ -20,10 +20,10 @@ namespace {
 const char* const kGood = sph::test::kGoodCase;
 
 std::vector<std::string> errors_with(const std::string& path, const std::string& value) {
-  auto c = sph::spec::parse_case(kGood);
-  sph::spec::set_field(c, path, value);
+  auto c = sph::caselib::parse_case(kGood);
+  sph::caselib::set_field(c, path, value);
   std::vector<std::string> out;
-  for (const auto& e : sph::spec::validate(c)) out.push_back(e.to_string());
+  for (const auto& e : sph::caselib::validate(c)) out.push_back(e.to_string());
   return out;
 }
 
@@ -69,28 +69,28 @@ time: { end_time: 0.1, output_interval: 0.05 }
       "stability.max_density_error"};
   int refused = 0;
   for (const auto& path : paths) {
-    auto c = sph::spec::parse_case(with_every_part);
-    sph::spec::set_field(c, path, "0");
-    const auto errors = sph::spec::validate(c);
+    auto c = sph::caselib::parse_case(with_every_part);
+    sph::caselib::set_field(c, path, "0");
+    const auto errors = sph::caselib::validate(c);
     const bool named = std::any_of(errors.begin(), errors.end(), [&](const auto& e) { return e.path == path; });
     EXPECT_TRUE(named) << path << " = 0 was accepted";
     refused += named;
   }
   EXPECT_EQ(refused, int(paths.size()));
   // Where 0 is inside the range it is used: blin = 0 turns the SPS model's isotropic part off.
-  auto c = sph::spec::parse_case(with_every_part);
-  sph::spec::set_field(c, "fluid.viscosity.laminar_sps.blin", "0");
-  EXPECT_EQ(sph::spec::to_config(c).sps_blin, 0.0);
+  auto c = sph::caselib::parse_case(with_every_part);
+  sph::caselib::set_field(c, "fluid.viscosity.laminar_sps.blin", "0");
+  EXPECT_EQ(sph::caselib::to_config(c).sps_blin, 0.0);
   // The name likewise: written empty, it is refused.
   std::string unnamed = kGood;
   unnamed.replace(unnamed.find("name: t"), 7, "name: ''");
-  const auto errors = sph::spec::validate(sph::spec::parse_case(unnamed));
+  const auto errors = sph::caselib::validate(sph::caselib::parse_case(unnamed));
   EXPECT_TRUE(std::any_of(errors.begin(), errors.end(), [](const auto& e) { return e.path == "name"; }));
 }
 
 TEST(FieldRules, AFieldLeftOutTakesItsDeclaredDefault) {
-  auto c = sph::spec::parse_case(kGood);
-  const auto cfg = sph::spec::to_config(c);
+  auto c = sph::caselib::parse_case(kGood);
+  const auto cfg = sph::caselib::to_config(c);
   EXPECT_EQ(cfg.coefh, sph::case_defaults::smoothing_coef_h);
   EXPECT_EQ(cfg.cfl, sph::case_defaults::time_cfl);
   EXPECT_EQ(cfg.gamma, sph::case_defaults::fluid_gamma);

@@ -10,7 +10,7 @@
 
 #include "sph/server/job_service.hpp"
 #include "sph/server/scheduler.hpp"
-#include "sph/spec/case_file.hpp"
+#include "sph/caselib/case_file.hpp"
 
 namespace sph::server {
 namespace {
@@ -55,7 +55,7 @@ struct Daemon {
 
 v1::SubmitCaseRequest small_demo() {
   v1::SubmitCaseRequest req;
-  *req.mutable_spec() = spec::load_case_file(std::string(SPH_CASES_DIR) + "/demo.yaml");
+  *req.mutable_spec() = caselib::load_case_file(std::string(SPH_CASES_DIR) + "/demo.yaml");
   req.mutable_spec()->set_particle_spacing(0.04);
   req.mutable_spec()->mutable_time()->set_end_time(0.02);
   req.set_device(v1::DEVICE_CPU);
@@ -142,7 +142,7 @@ TEST(JobService, AFeedFasterThanATenthOfTheSoundSpeedIsRefusedAtAdmission) {
                        {"y_junction_2d.yaml", "walls[0].motion.velocity.x", "2", "walls[0].motion.velocity"}};
   for (const auto& f : fast) {
     v1::SubmitCaseRequest req;
-    *req.mutable_spec() = spec::load_case_file(std::string(SPH_CASES_DIR) + "/" + f.file);
+    *req.mutable_spec() = caselib::load_case_file(std::string(SPH_CASES_DIR) + "/" + f.file);
     auto* o = req.add_overrides();
     o->set_path(f.path);
     o->set_value(f.value);
@@ -166,7 +166,7 @@ TEST(JobService, APistonThatWouldCrushItsReservoirOrAnOutletNothingFeedsIsRefuse
   const Caller alice = d.as("alice-token-0123456789");
   const auto admit = [&](const std::vector<std::pair<std::string, std::string>>& overrides) {
     v1::SubmitCaseRequest req;
-    *req.mutable_spec() = spec::load_case_file(std::string(SPH_CASES_DIR) + "/y_junction_2d.yaml");
+    *req.mutable_spec() = caselib::load_case_file(std::string(SPH_CASES_DIR) + "/y_junction_2d.yaml");
     for (const auto& [path, value] : overrides) {
       auto* o = req.add_overrides();
       o->set_path(path);

@@ -13,7 +13,7 @@
 
 #include "sph/driver/run.hpp"
 #include "sph/io/frame_writer.hpp"
-#include "sph/spec/case_file.hpp"
+#include "sph/caselib/case_file.hpp"
 
 namespace {
 
@@ -31,9 +31,9 @@ void all_finite(const std::vector<float>& v, const char* what) {
 }
 
 void check(const Extreme& e) {
-  auto spec = sph::spec::load_case_file(std::string(SPH_CASES_DIR) + "/" + e.file);
-  for (const auto& [k, v] : e.sets) sph::spec::set_field(spec, k, v);
-  const sph::SimulationConfig cfg = sph::spec::to_config(spec);
+  auto spec = sph::caselib::load_case_file(std::string(SPH_CASES_DIR) + "/" + e.file);
+  for (const auto& [k, v] : e.sets) sph::caselib::set_field(spec, k, v);
+  const sph::SimulationConfig cfg = sph::caselib::to_config(spec);
   sph::RunOptions opt;
   opt.device = sph::DeviceChoice::kCpu;
   opt.out_dir = (std::filesystem::temp_directory_path() / (std::string("sph_stability_") + e.name)).string();

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "sph/driver/run.hpp"
-#include "sph/spec/case_file.hpp"
+#include "sph/caselib/case_file.hpp"
 
 #ifndef SPH_CASES_DIR
 #error "SPH_CASES_DIR must name the cases/ folder"
@@ -42,9 +42,9 @@ std::string cases_dir() {
 }
 
 sph::RunSummary run_case_file(const std::string& file, const Overrides& sets) {
-  auto spec = sph::spec::load_case_file(cases_dir() + "/" + file);
-  for (const auto& [k, v] : sets) sph::spec::set_field(spec, k, v);
-  const sph::SimulationConfig cfg = sph::spec::to_config(spec);
+  auto spec = sph::caselib::load_case_file(cases_dir() + "/" + file);
+  for (const auto& [k, v] : sets) sph::caselib::set_field(spec, k, v);
+  const sph::SimulationConfig cfg = sph::caselib::to_config(spec);
   sph::RunOptions opt;
   opt.device = test_device();
   opt.out_dir = (std::filesystem::temp_directory_path() / ("sph_validation_" + cfg.name)).string();

@@ -55,7 +55,7 @@ export function progressBar(fraction) {
   return el('span', { class: 'bar', title: `${(num(fraction) * 100).toFixed(1)} %` }, bar);
 }
 
-// Regime colours: the same as sphctl regime-map's SVG (spec/src/regime_map.cpp).
+// Regime colours: the same as sphctl regime-map's SVG (caselib/src/regime_map.cpp).
 export const REGIME_COLOURS = {
   stratified_smooth: '#1f77b4', stratified_wavy: '#17becf', dispersed: '#d62728',
   dual_continuous: '#9467bd', slug: '#ff7f0e', annular: '#2ca02c',

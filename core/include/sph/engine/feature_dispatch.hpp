@@ -7,7 +7,7 @@
 // SPS) × density diffusion × shifting
 // for one phase; for two phases also surface tension on/off, with δ-SPH none or Fourtakas (the
 // Molteni form has no hydrostatic correction, and within a layered phase it drives the very
-// drift Fourtakas removes; spec/ refuses it for two phases).
+// drift Fourtakas removes; caselib/ refuses it for two phases).
 #include <stdexcept>
 #include <utility>
 

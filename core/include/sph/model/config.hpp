@@ -1,5 +1,5 @@
 #pragma once
-// The engine's plain C++ configuration of one run. core/ knows nothing of protobuf: spec/
+// The engine's plain C++ configuration of one run. core/ knows nothing of protobuf: caselib/
 // translates a user's CaseSpec into this, after validating it field by field. A field a case may
 // leave out starts at the default case.proto declares for it (case_defaults.hpp, generated).
 #include <array>

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "sph/server/access.hpp"
-#include "sph/spec/admission.hpp"
+#include "sph/caselib/admission.hpp"
 #include "sph/server/job_events.hpp"
 #include "sph/server/job_store.hpp"
 #include "sph/server/refusal.hpp"
@@ -31,7 +31,7 @@ struct ServiceSettings {
   AccessTable access;  // no tokens: every caller an anonymous admin
   int gpus = 0;
   int max_queued = 1000;
-  spec::AdmissionLimits limits;
+  caselib::AdmissionLimits limits;
   bool cluster = false;  // jobs go to a cluster (the Slurm backend): a request may carry a ClusterRequest
 };
 

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <set>
 
-namespace sph::spec {
+namespace sph::caselib {
 namespace {
 
 using google::protobuf::FieldDescriptor;
@@ -226,4 +226,4 @@ void resolve_expressions(v1::CaseSpec& c) {
   if (!errors.empty()) throw CaseError(std::move(errors));
 }
 
-}  // namespace sph::spec
+}  // namespace sph::caselib

@@ -1,4 +1,4 @@
-#include "sph/spec/study.hpp"
+#include "sph/caselib/study.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,9 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "sph/spec/case_file.hpp"
+#include "sph/caselib/case_file.hpp"
 
-namespace sph::spec {
+namespace sph::caselib {
 
 double fit_slope(const std::vector<double>& x, const std::vector<double>& y) {
   const std::size_t n = std::min(x.size(), y.size());
@@ -195,4 +195,4 @@ void write_study_svg(const StudyResult& r, const StudyOptions& opt, const std::s
   std::ofstream(path) << s.str();
 }
 
-}  // namespace sph::spec
+}  // namespace sph::caselib

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace sph::spec {
+namespace sph::caselib {
 
 struct RegimePoint {
   double x = 0, y = 0;     // the two swept fields' values
@@ -45,4 +45,4 @@ void write_regime_map_svg(const std::vector<RegimePoint>& points, const RegimeMa
 // The colour of each label on the map (fixed, so maps compare).
 std::string regime_colour(const std::string& regime);
 
-}  // namespace sph::spec
+}  // namespace sph::caselib

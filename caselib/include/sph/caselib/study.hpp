@@ -9,7 +9,7 @@
 #include "sph/driver/run.hpp"
 #include "sph/v1/case.pb.h"
 
-namespace sph::spec {
+namespace sph::caselib {
 
 struct StudyOptions {
   std::string parameter = "particle_spacing";  // the field varied (a --set path)
@@ -48,4 +48,4 @@ void write_study_svg(const StudyResult& r, const StudyOptions& opt, const std::s
 // Least-squares slope of y against x (both already logged); 0 with fewer than two points.
 double fit_slope(const std::vector<double>& x, const std::vector<double>& y);
 
-}  // namespace sph::spec
+}  // namespace sph::caselib

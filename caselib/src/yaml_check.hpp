@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "sph/spec/case_file.hpp"
+#include "sph/caselib/case_file.hpp"
 
-namespace sph::spec {
+namespace sph::caselib {
 
 // Checks `node` as a `type`; appends every problem to `errors` and the place of every field it
 // visits to `where` (path → line, column). A number field written as text that is not a number
@@ -35,4 +35,4 @@ std::string short_enum_name(const google::protobuf::EnumValueDescriptor* v);
 const google::protobuf::EnumValueDescriptor* enum_named(const google::protobuf::EnumDescriptor* e, const std::string& text,
                                                         bool* canonical, std::string* why);
 
-}  // namespace sph::spec
+}  // namespace sph::caselib

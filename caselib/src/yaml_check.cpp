@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <map>
 
-namespace sph::spec {
+namespace sph::caselib {
 namespace {
 
 using google::protobuf::Descriptor;
@@ -295,4 +295,4 @@ void check_yaml(const YAML::Node& node, const Descriptor* type, const std::strin
   w.message(node, type, path);
 }
 
-}  // namespace sph::spec
+}  // namespace sph::caselib

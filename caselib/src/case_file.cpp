@@ -1,4 +1,4 @@
-#include "sph/spec/case_file.hpp"
+#include "sph/caselib/case_file.hpp"
 
 #include "expressions.hpp"
 #include "field_rules.hpp"
@@ -18,7 +18,7 @@
 #include <regex>
 #include <sstream>
 
-namespace sph::spec {
+namespace sph::caselib {
 namespace {
 
 using nlohmann::json;
@@ -463,4 +463,4 @@ void set_field(v1::CaseSpec& c, const std::string& path, const std::string& valu
   resolve_expressions(c);
 }
 
-}  // namespace sph::spec
+}  // namespace sph::caselib

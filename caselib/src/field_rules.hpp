@@ -8,9 +8,9 @@
 
 #include <google/protobuf/message.h>
 
-#include "sph/spec/case_file.hpp"
+#include "sph/caselib/case_file.hpp"
 
-namespace sph::spec {
+namespace sph::caselib {
 
 // Appends one error for each number of `m` (and of every message it holds) outside its declared
 // range, its path from `prefix` ("time.cfl", "phases[1].gamma"). A field whose rule names a
@@ -23,4 +23,4 @@ std::string value_text(double v);
 // The rule's range as the error and the docs say it: "in [0.5, 3]", "> 0", "≥ 1", "2 or 3".
 std::string range_text(const v1::FieldRule& rule, bool integer);
 
-}  // namespace sph::spec
+}  // namespace sph::caselib

@@ -6,10 +6,10 @@
 
 #include "sph/v1/case.pb.h"
 
-namespace sph::spec {
+namespace sph::caselib {
 
 // A label for `path` (as an override names it) in case `c`; the path itself with a unit when
 // no better name is known, and the bare path when not even a unit is.
 std::string field_label(const v1::CaseSpec& c, const std::string& path);
 
-}  // namespace sph::spec
+}  // namespace sph::caselib

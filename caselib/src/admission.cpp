@@ -1,4 +1,4 @@
-#include "sph/spec/admission.hpp"
+#include "sph/caselib/admission.hpp"
 
 #include "expressions.hpp"
 
@@ -11,9 +11,9 @@
 #include "sph/driver/run.hpp"
 #include "sph/scene/scene_builder.hpp"
 #include "sph/scene/scene_scale.hpp"
-#include "sph/spec/case_file.hpp"
+#include "sph/caselib/case_file.hpp"
 
-namespace sph::spec {
+namespace sph::caselib {
 namespace {
 
 std::string approx(double v) {
@@ -283,4 +283,4 @@ AdmissionLimits unlimited() {
   return l;
 }
 
-}  // namespace sph::spec
+}  // namespace sph::caselib

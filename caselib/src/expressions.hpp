@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "sph/spec/case_file.hpp"
+#include "sph/caselib/case_file.hpp"
 
-namespace sph::spec {
+namespace sph::caselib {
 
 // Evaluates every expression of `c` and sets its field. Throws CaseError with every failure at
 // once, each naming the field, the expression, and the unknown name or the bad value.
@@ -24,4 +24,4 @@ std::string set_number(v1::CaseSpec& c, const std::string& path, double value);
 // functions or constants (sin, max, _pi, ...).
 bool valid_parameter_name(const std::string& name);
 
-}  // namespace sph::spec
+}  // namespace sph::caselib

@@ -12,7 +12,7 @@
 #include "sph/model/config.hpp"
 #include "sph/v1/case.pb.h"
 
-namespace sph::spec {
+namespace sph::caselib {
 
 // What one case file or one override may hold. A hostile or mistaken input (a file of aliases
 // that expands a billion times, a path of a million steps, a 300-million-element index) is
@@ -91,4 +91,4 @@ SimulationConfig to_config(const v1::CaseSpec& c);
 
 std::string to_json(const v1::CaseSpec& c);
 
-}  // namespace sph::spec
+}  // namespace sph::caselib

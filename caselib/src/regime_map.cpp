@@ -1,4 +1,4 @@
-#include "sph/spec/regime_map.hpp"
+#include "sph/caselib/regime_map.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sph/spec/case_file.hpp"
+#include "sph/caselib/case_file.hpp"
 
-namespace sph::spec {
+namespace sph::caselib {
 namespace {
 
 std::string csv_field(const std::string& s) {
@@ -191,4 +191,4 @@ void write_regime_map_svg(const std::vector<RegimePoint>& points, const RegimeMa
   f << "</svg>\n";
 }
 
-}  // namespace sph::spec
+}  // namespace sph::caselib

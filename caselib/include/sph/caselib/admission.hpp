@@ -12,7 +12,7 @@
 #include "sph/model/config.hpp"
 #include "sph/v1/case.pb.h"
 
-namespace sph::spec {
+namespace sph::caselib {
 
 // The case needs more of the machine than the daemon accepts (RESOURCE_EXHAUSTED).
 class CaseTooLarge : public std::runtime_error {
@@ -44,4 +44,4 @@ AdmittedCase admit_case(const v1::CaseSpec& spec, const AdmissionLimits& limits)
 // No limits on size or steps: the physics rules and the scene alone (a run on one's own machine).
 AdmissionLimits unlimited();
 
-}  // namespace sph::spec
+}  // namespace sph::caselib

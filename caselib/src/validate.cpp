@@ -13,10 +13,10 @@
 #include "sph/model/case_defaults.hpp"
 #include "sph/physics/kernels.hpp"
 #include "sph/scene/scene_builder.hpp"
-#include "sph/spec/case_file.hpp"
+#include "sph/caselib/case_file.hpp"
 #include "expressions.hpp"
 
-namespace sph::spec {
+namespace sph::caselib {
 namespace {
 
 class Checker {
@@ -732,4 +732,4 @@ SimulationConfig to_config(const v1::CaseSpec& c) {
   return s;
 }
 
-}  // namespace sph::spec
+}  // namespace sph::caselib

@@ -1,15 +1,15 @@
 # Case files (YAML/JSON → sph.v1.CaseSpec → validated → core's SimulationConfig). Shared by
 # sphctl's local run and sphd, so a case is checked by the same rules wherever it is submitted.
-add_library(sph_spec src/case_file.cpp src/yaml_check.cpp src/validate.cpp src/field_rules.cpp src/study.cpp src/regime_map.cpp src/field_label.cpp src/admission.cpp src/expressions.cpp)
-add_library(sph::spec ALIAS sph_spec)
-target_include_directories(sph_spec PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+add_library(sph_caselib src/case_file.cpp src/yaml_check.cpp src/validate.cpp src/field_rules.cpp src/study.cpp src/regime_map.cpp src/field_label.cpp src/admission.cpp src/expressions.cpp)
+add_library(sph::caselib ALIAS sph_caselib)
+target_include_directories(sph_caselib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # muparser (Debian's libmuparser-dev): the case's expressions of its parameters.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
-target_link_libraries(sph_spec PUBLIC sph::proto sph::core PRIVATE yaml-cpp nlohmann_json::nlohmann_json PkgConfig::MUPARSER)
+target_link_libraries(sph_caselib PUBLIC sph::proto sph::core PRIVATE yaml-cpp nlohmann_json::nlohmann_json PkgConfig::MUPARSER)
 
 # What case.proto declares of each field (unit, default, range, description), written three ways
-# by spec/schema/generate.py: the JSON Schema of case files, the engine's defaults
+# by caselib/schema/generate.py: the JSON Schema of case files, the engine's defaults
 # (core/include/sph/model/case_defaults.hpp) and the field reference (docs/case-fields.md). The
 # committed copies are what the build compiles and the docs show; the test generated.up_to_date
 # fails when one differs from this build's.

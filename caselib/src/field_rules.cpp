@@ -5,7 +5,7 @@
 
 #include "sph/v1/field_rule.pb.h"
 
-namespace sph::spec {
+namespace sph::caselib {
 namespace {
 
 using google::protobuf::FieldDescriptor;
@@ -97,4 +97,4 @@ void check_field_rules(const google::protobuf::Message& m, const std::string& pr
   }
 }
 
-}  // namespace sph::spec
+}  // namespace sph::caselib

@@ -1,9 +1,9 @@
-#include "sph/spec/field_label.hpp"
+#include "sph/caselib/field_label.hpp"
 
 #include <map>
 #include <regex>
 
-namespace sph::spec {
+namespace sph::caselib {
 namespace {
 
 // Units of the case's leaf fields, as case.proto documents them.
@@ -65,4 +65,4 @@ std::string field_label(const v1::CaseSpec& c, const std::string& path) {
   return with_unit(path, leaf);
 }
 
-}  // namespace sph::spec
+}  // namespace sph::caselib
