@@ -268,25 +268,29 @@ bool passes(const sph::InitialParticles& scene, double dp, double x0, double x1,
 // than 1.2 dp. The GPU run of the seed's pairs lost particles through a 3 dp hole beside the
 // splitter and 1.2-1.5 dp wedges where the legs meet the duct, and stopped (left_domain).
 TEST(CaseFile, TheYJunctionsWallsHaveNoGapWiderThanOneAndAFifthSpacings) {
-  auto c = sph::caselib::load_case_file(std::string(SPH_CASES_DIR) + "/y_junction_2d.yaml");
-  sph::caselib::set_field(c, "U_water", "0.16");
-  const auto cfg = sph::caselib::to_config(c);
-  const auto scene = sph::build_scene(cfg, sph::smoothing_length(cfg.dims, cfg.dp, cfg.coefh), sph::scene_sound_speeds(cfg));
-  const double dp = cfg.dp, gap = 1.2 * dp;
-  struct Joint { const char* name; double x0, x1, y0, y1; std::array<double, 2> seed, outside; };
-  const Joint joints[] = {
-      {"lower junction", -0.02, 0.02, -0.03, 0.0, {0.01, -0.005}, {0.01, -0.02}},
-      {"upper junction", -0.02, 0.02, 0.0, 0.03, {0.01, 0.005}, {0.01, 0.02}},
-      {"splitter", -0.03, 0.01, -0.01, 0.01, {0.005, 0.0}, {-0.02, 0.0}},
-      {"lower bend", -0.095, -0.055, -0.1, -0.06, {-0.085, -0.0772}, {-0.06, -0.095}},
-      {"upper bend", -0.095, -0.055, 0.06, 0.1, {-0.085, 0.0772}, {-0.06, 0.095}},
-      {"lower plate", -0.21, -0.19, -0.1, -0.055, {-0.195, -0.0772}, {-0.195, -0.09}},
-      {"upper plate", -0.21, -0.19, 0.055, 0.1, {-0.195, 0.0772}, {-0.195, 0.09}},
-  };
-  for (const auto& j : joints) {
-    EXPECT_FALSE(passes(scene, dp, j.x0, j.x1, j.y0, j.y1, j.seed, j.outside, gap)) << j.name << ": a gap over 1.2 dp";
-    // The finder itself: counting only gaps under 0.7 dp as closed, every wall is porous.
-    EXPECT_TRUE(passes(scene, dp, j.x0, j.x1, j.y0, j.y1, j.seed, j.outside, 0.7 * dp)) << j.name;
+  const double dp = 5e-4, gap = 1.2 * dp;
+  for (const std::string file : {"y_junction_2d.yaml", "y_junction_inlets_2d.yaml"}) {
+    auto c = sph::caselib::load_case_file(std::string(SPH_CASES_DIR) + "/" + file);
+    sph::caselib::set_field(c, "U_water", "0.16");
+    const auto cfg = sph::caselib::to_config(c);
+    ASSERT_EQ(cfg.dp, dp);
+    const auto scene = sph::build_scene(cfg, sph::smoothing_length(cfg.dims, cfg.dp, cfg.coefh), sph::scene_sound_speeds(cfg));
+    struct Joint { const char* name; double x0, x1, y0, y1; std::array<double, 2> seed, outside; };
+    const Joint joints[] = {
+        {"lower junction", -0.02, 0.02, -0.03, 0.0, {0.01, -0.005}, {0.01, -0.02}},
+        {"upper junction", -0.02, 0.02, 0.0, 0.03, {0.01, 0.005}, {0.01, 0.02}},
+        {"splitter", -0.03, 0.01, -0.01, 0.01, {0.005, 0.0}, {-0.02, 0.0}},
+        {"lower bend", -0.095, -0.055, -0.1, -0.06, {-0.085, -0.0772}, {-0.06, -0.095}},
+        {"upper bend", -0.095, -0.055, 0.06, 0.1, {-0.085, 0.0772}, {-0.06, 0.095}},
+        {"lower plate", -0.21, -0.19, -0.1, -0.055, {-0.195, -0.0772}, {-0.195, -0.09}},
+        {"upper plate", -0.21, -0.19, 0.055, 0.1, {-0.195, 0.0772}, {-0.195, 0.09}},
+    };
+    for (const auto& j : joints) {
+      if (file != "y_junction_2d.yaml" && std::string(j.name).find("plate") != std::string::npos) continue;  // no reservoirs
+      EXPECT_FALSE(passes(scene, dp, j.x0, j.x1, j.y0, j.y1, j.seed, j.outside, gap)) << file << ", " << j.name << ": a gap over 1.2 dp";
+      // The finder itself: counting only gaps under 0.7 dp as closed, every wall is porous.
+      EXPECT_TRUE(passes(scene, dp, j.x0, j.x1, j.y0, j.y1, j.seed, j.outside, 0.7 * dp)) << file << ", " << j.name;
+    }
   }
   // The released geometry (tests/data/cases_v0) had the holes.
   const auto old_cfg = sph::caselib::to_config(sph::caselib::load_case_file(SPH_TESTS_DIR "/data/cases_v0/y_junction_2d.yaml"));
