@@ -4,12 +4,15 @@
 # x-velocities; 5 s. This file is the seed's case 1 (oil 0.085, water 0.16 m/s: smooth stratified);
 # cases/sweeps/duct_regime_map.yaml sweeps the four velocity pairs. At the seed's dp (7.5e-5 m) the duct
 # holds about 1.8 million fluid particles: a GPU case (docs/ducts.md). For a quick look:
-#   sphctl run --local cases/duct_periodic_2d.yaml --set particle_spacing=2.5e-4 --set domain.box.max.x=0.1 \
-#       --set fluid_blocks[0].box.max.x=0.1 --set fluid_blocks[1].box.max.x=0.1 --set containers[0].inner.max.x=0.1
+#   sphctl run --local cases/duct_periodic_2d.yaml --set particle_spacing=2.5e-4 --set L=0.1
 case_format: 2
 name: duct_periodic_2d
 dimensions: 2
 particle_spacing: 7.5e-5
+parameters:
+  U_oil: { value: 0.085, unit: m/s, description: "the oil layer's start velocity" }
+  U_water: { value: 0.16, unit: m/s, description: "the water layer's start velocity" }
+  L: { value: 0.9999, unit: m, description: "the period: a whole number of particle_spacing" }
 smoothing: { kernel: wendland_c2, coef_h: 1.2 }
 phases:
   - name: water
@@ -24,17 +27,20 @@ density_diffusion: { kind: fourtakas, delta: 0.1 }
 shifting: { mode: full }
 gravity: { y: -9.81 }
 fluid_blocks:
-  - box: { min: { x: 0, y: 0 }, max: { x: 0.9999, y: 0.005 } }
+  - name: water_layer
+    box: { min: { x: 0, y: 0 }, max: { x: L, y: 0.005 } }
     phase: 0
-    velocity: { x: 0.16 }
-  - box: { min: { x: 0, y: 0.005 }, max: { x: 0.9999, y: 0.010 } }
+    velocity: { x: U_water }
+  - name: oil_layer
+    box: { min: { x: 0, y: 0.005 }, max: { x: L, y: 0.010 } }
     phase: 1
-    velocity: { x: 0.085 }
+    velocity: { x: U_oil }
 containers:
-  - inner: { min: { x: 0, y: 0 }, max: { x: 0.9999, y: 0.010 } }
+  - name: duct
+    inner: { min: { x: 0, y: 0 }, max: { x: L, y: 0.010 } }
     walls: [y_min, y_max]
 domain:
-  box: { min: { x: 0, y: -0.001 }, max: { x: 0.9999, y: 0.011 } }
+  box: { min: { x: 0, y: -0.001 }, max: { x: L, y: 0.011 } }
   periodic_x: true
 time: { end_time: 5.0, output_interval: 0.1, integrator: symplectic }
 stability: { max_density_error: 0.05 }

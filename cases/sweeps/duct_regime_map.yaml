@@ -4,11 +4,7 @@
 case: ../duct_periodic_2d.yaml
 label: seed duct regimes
 points:
-  - fluid_blocks[1].velocity.x: 0.085    # case 1
-    fluid_blocks[0].velocity.x: 0.16
-  - fluid_blocks[1].velocity.x: 0.25    # case 2
-    fluid_blocks[0].velocity.x: 0.20
-  - fluid_blocks[1].velocity.x: 0.085    # case 3
-    fluid_blocks[0].velocity.x: 1.00
-  - fluid_blocks[1].velocity.x: 0.65    # case 4
-    fluid_blocks[0].velocity.x: 0.16
+  - { U_oil: 0.085, U_water: 0.16 }   # case 1
+  - { U_oil: 0.25, U_water: 0.20 }    # case 2
+  - { U_oil: 0.085, U_water: 1.00 }   # case 3
+  - { U_oil: 0.65, U_water: 0.16 }    # case 4
