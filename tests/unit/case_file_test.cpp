@@ -405,7 +405,7 @@ TEST(CaseFile, OpenBoundariesAreCheckedAndTranslated) {
   };
   bad("open_boundaries.outlet_x", "-0.01", "open_boundaries.outlet_x");
   bad("open_boundaries.layers", "40", "open_boundaries.layers");
-  bad("open_boundaries.spares", "3", "open_boundaries.spares");
+  bad("open_boundaries.spares", "101", "open_boundaries.spares");
   bad("open_boundaries.inlet[0].velocity", "-0.1", "open_boundaries.inlet[0].velocity");
   bad("open_boundaries.inlet[0].phase", "1", "open_boundaries.inlet[0].phase");
   bad("open_boundaries.inlet[0].max", "-1", "open_boundaries.inlet[0].max");
