@@ -14,6 +14,7 @@
 #include "sph/engine/cpu/interaction_loop.hpp"
 #include "sph/engine/guard.hpp"
 #include "sph/engine/pair_params.hpp"
+#include "sph/engine/particle_step.hpp"
 #include "sph/model/particles.hpp"
 #include "sph/engine/solver.hpp"
 #include "sph/physics/open_boundary.hpp"
@@ -231,47 +232,56 @@ class CpuSolver final : public Solver {
     return guard::step_from_reductions(cfg_, prm_, max_f2, max_visc, passes_->nu_max, dt_cap);
   }
 
-  // Checks the new state written into the alternate buffers; the first failure found (lowest
-  // code first, as on the GPU).
-  std::optional<GuardFailure> check_new_state() const {
-    const std::ptrdiff_t n = std::ptrdiff_t(s_.size());
-    long bad = -1;
-    int what = kGuardOk;
-    double value = 0;
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      if (!is_fluid(i) || is_parked(zone(i))) continue;
-      double p[D], v = 0;
-      float u[D];
-      for (int d = 0; d < D; ++d) {
-        p[d] = pos_alt_[d][i];
-        u[d] = vel_alt_[d][i];
-      }
-      const int w = check_state<D>(limits_, p, u, rho_alt_[i], v, phase_of(std::size_t(i)));
-      if (w) {
-#pragma omp critical(sph_guard)
-        if (bad < 0 || w < what) {
-          bad = long(i);
-          what = w;
-          value = v;
-        }
-      }
+  // The state and rates as the per-particle rules read them (engine/particle_step.hpp); taken
+  // after each sort, which swaps the arrays.
+  StepView<D> step_view() {
+    StepView<D> v{};
+    const bool shifting = passes_->shifting;
+    for (int d = 0; d < D; ++d) {
+      v.pos[d] = s_.pos[d].data();
+      v.vel[d] = s_.vel[d].data();
+      v.pos_old[d] = s_.pos_old[d].empty() ? nullptr : s_.pos_old[d].data();
+      v.vel_old[d] = s_.vel_old[d].data();
+      v.pos_new[d] = pos_alt_[d].data();
+      v.vel_new[d] = vel_alt_[d].data();
+      v.acc[d] = der_.acc[d].data();
+      v.shift_dr[d] = shifting ? der_.shift_dr[d].data() : nullptr;
+      v.shift_dv[d] = shifting ? der_.shift_dv[d].data() : nullptr;
     }
-    if (bad < 0) return std::nullopt;
-    const long pid = long(s_.id[bad]);
-    if (what == kGuardNonFinite) return guard::non_finite_state(pid);
-    if (what == kGuardDensity) return guard::density_error(pid, value, cfg_.max_density_error);
-    return guard::left_domain(pid, value);
+    v.rho = s_.rho.data();
+    v.rho_old = s_.rho_old.data();
+    v.rho_new = rho_alt_.data();
+    v.body = s_.body.data();
+    v.drho = der_.drho.data();
+    v.shift_drho = shifting ? der_.shift_drho.data() : nullptr;
+    v.zone = open() ? s_.zone.data() : nullptr;
+    return v;
   }
 
-  // Particle shifting of fluid particle i's new state (rates from the last force evaluation).
-  void shift(std::ptrdiff_t i, double dt, double* p, float* u, float& rho) const {
-    float dr[D], dv[D];
-    for (int d = 0; d < D; ++d) {
-      dr[d] = der_.shift_dr[d][i];
-      dv[d] = der_.shift_dv[d][i];
+  // The guard's first failure over a parallel loop: the lowest code wins (as on the GPU).
+  struct GuardFinding {
+    long index = -1;
+    int code = kGuardOk;
+    double value = 0;
+
+    void offer(std::ptrdiff_t i, int code_i, double value_i) {
+      if (!code_i) return;
+#pragma omp critical(sph_guard)
+      if (index < 0 || code_i < code) {
+        index = long(i);
+        code = code_i;
+        value = value_i;
+      }
     }
-    apply_shift<D>(dt, dr, dv, der_.shift_drho[i], p, u, rho);
+  };
+
+  // The failure the guard found in a new state, in the user's words.
+  std::optional<GuardFailure> failure_of(const GuardFinding& g) const {
+    if (g.index < 0) return std::nullopt;
+    const long pid = long(s_.id[g.index]);
+    if (g.code == kGuardNonFinite) return guard::non_finite_state(pid);
+    if (g.code == kGuardDensity) return guard::density_error(pid, g.value, cfg_.max_density_error);
+    return guard::left_domain(pid, g.value);
   }
 
   void ensure_alt() {
@@ -283,9 +293,8 @@ class CpuSolver final : public Solver {
     rho_alt_.resize(n);
   }
 
-  // Verlet (Verlet 1967; Carvalho 2021, §3.4.1, its typo corrected):
-  //   v^{n+1} = v^{n-1} + 2Δt F^n,  r^{n+1} = r^n + Δt v^n + ½Δt² F^n,  ρ^{n+1} = ρ^{n-1} + 2Δt R^n;
-  // every N_s-th step the Euler step v^{n+1} = v^n + Δt F^n, ρ^{n+1} = ρ^n + Δt R^n.
+  // Verlet (physics/integration.hpp): the new state into the alternate buffers, guarded, then
+  // swapped in.
   StepResult verlet_step(double dt_cap) {
     sort_and_evaluate();
     if (open()) extrapolate_buffers();
@@ -296,39 +305,19 @@ class CpuSolver final : public Solver {
     const VerletStep st = VerletStep::make(r.dt, euler);
     const float rho0 = float(limits_.rho0);
     const PrescribedMotion* motions = motions_.data();
-    const bool shifting = passes_->shifting;
+    const StepView<D> v = step_view();
+    GuardFinding found;
     const std::ptrdiff_t n = std::ptrdiff_t(s_.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-      if (is_fluid(i)) {
-        double p[D];
-        float u[D];
-        // Open boundaries: a buffer particle keeps its velocity (the forces' a = 0 below), a
-        // parked one stays as it is.
-        const std::uint8_t z = zone(i);
-        const bool forced = integrates_forces(z), parked = is_parked(z);
-        for (int d = 0; d < D; ++d) {
-          const float a = forced ? der_.acc[d][i] : 0.f;
-          p[d] = parked ? s_.pos[d][i] : st.position(s_.pos[d][i], s_.vel[d][i], a);
-          u[d] = forced ? st.velocity(s_.vel[d][i], s_.vel_old[d][i], a) : s_.vel[d][i];
-        }
-        float rho = forced ? st.density(s_.rho[i], s_.rho_old[i], der_.drho[i]) : s_.rho[i];
-        if (shifting && forced) shift(i, r.dt, p, u, rho);
-        for (int d = 0; d < D; ++d) {
-          pos_alt_[d][i] = limits_.wrap(d, p[d]);
-          vel_alt_[d][i] = u[d];
-        }
-        rho_alt_[i] = rho;
-      } else {
-        rho_alt_[i] = boundary_density(st.density(s_.rho[i], s_.rho_old[i], der_.drho[i]), rho0);
-        const std::uint16_t b = s_.body[i];
-        for (int d = 0; d < D; ++d) {
-          pos_alt_[d][i] = limits_.wrap(d, s_.pos[d][i] + body_displacement(motions, b, t_, r.dt, d));
-          vel_alt_[d][i] = float(body_velocity(motions, b, t_ + r.dt, d));
-        }
-      }
+      const int k = int(i);
+      const bool fluid = is_fluid(i);
+      ParticleUpdate<D> u = fluid ? verlet_fluid<D>(v, k, st) : verlet_wall<D>(v, k, st, motions, t_, rho0);
+      write_update<D>(limits_, v.pos_new, v.vel_new, v.rho_new, k, u, v.pos);
+      double value = 0;
+      if (fluid) found.offer(i, guard_code<D>(v, limits_, k, u, phase_of(std::size_t(i)), value), value);
     }
-    if (auto f = check_new_state()) {
+    if (auto f = failure_of(found)) {
       r.failure = f;
       return r;
     }
@@ -345,9 +334,8 @@ class CpuSolver final : public Solver {
     return r;
   }
 
-  // Symplectic position-Verlet predictor-corrector (Leimkuhler et al. 1996; Monaghan 2005):
-  //   r^{n+½} = r^n + ½Δt v^n,  v^{n+½} = v^n + ½Δt F^n,  ρ^{n+½} = ρ^n + ½Δt R^n;
-  //   v^{n+1} = v^n + Δt F^{n+½},  r^{n+1} = r^n + ½Δt (v^n + v^{n+1}),  ρ^{n+1} = ρ^n + Δt R^{n+½}.
+  // Symplectic (physics/integration.hpp): the predictor moves the state to n + ½ in place (the
+  // start of the step kept in *_old), the corrector writes n + 1 into the alternate buffers.
   StepResult symplectic_step(double dt_cap) {
     sort_and_evaluate(false);  // the predictor rewrites *_old
     if (open()) extrapolate_buffers();
@@ -358,63 +346,34 @@ class CpuSolver final : public Solver {
     const double dt = r.dt;
     const float rho0 = float(limits_.rho0);
     const PrescribedMotion* motions = motions_.data();
-    const bool shifting = passes_->shifting;
     const std::ptrdiff_t n = std::ptrdiff_t(s_.size());
-    // Predictor: keep the state at n in *_old, move the current state to n+½.
+    {
+      const StepView<D> v = step_view();
 #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      for (int d = 0; d < D; ++d) {
-        s_.pos_old[d][i] = s_.pos[d][i];
-        s_.vel_old[d][i] = s_.vel[d][i];
-      }
-      s_.rho_old[i] = s_.rho[i];
-      if (is_fluid(i)) {
-        const std::uint8_t z = zone(i);
-        if (is_parked(z)) continue;
-        const bool forced = integrates_forces(z);
-        for (int d = 0; d < D; ++d) {
-          s_.pos[d][i] = limits_.wrap(d, st.predict_position(s_.pos[d][i], s_.vel[d][i]));
-          if (forced) s_.vel[d][i] = st.predict(s_.vel[d][i], der_.acc[d][i]);
-        }
-        if (forced) s_.rho[i] = st.predict(s_.rho[i], der_.drho[i]);
-      } else {
-        s_.rho[i] = boundary_density(st.predict(s_.rho[i], der_.drho[i]), rho0);
-        const std::uint16_t b = s_.body[i];
-        for (int d = 0; d < D; ++d) {
-          s_.pos[d][i] = limits_.wrap(d, s_.pos[d][i] + body_displacement(motions, b, t_, 0.5 * dt, d));
-          s_.vel[d][i] = float(body_velocity(motions, b, t_ + 0.5 * dt, d));
-        }
+      for (std::ptrdiff_t i = 0; i < n; ++i) {
+        const int k = int(i);
+        keep_start_of_step<D>(v, k);
+        const bool fluid = is_fluid(i);
+        if (fluid && is_parked(v.zone_of(k))) continue;  // it stays where it is
+        ParticleUpdate<D> u = fluid ? symplectic_predict_fluid<D>(v, k, st)
+                                    : symplectic_predict_wall<D>(v, k, st, motions, t_, rho0);
+        write_update<D>(limits_, v.pos, v.vel, v.rho, k, u, v.pos_old);
       }
     }
     sort_and_evaluate();
+    const StepView<D> v = step_view();
+    GuardFinding found;
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-      if (is_fluid(i)) {
-        double p[D];
-        float u[D];
-        const std::uint8_t z = zone(i);
-        const bool forced = integrates_forces(z), parked = is_parked(z);
-        for (int d = 0; d < D; ++d) {
-          u[d] = forced ? st.correct(s_.vel_old[d][i], der_.acc[d][i]) : s_.vel_old[d][i];
-          p[d] = parked ? s_.pos_old[d][i] : st.correct_position(s_.pos_old[d][i], s_.vel_old[d][i], u[d]);
-        }
-        float rho = forced ? st.correct(s_.rho_old[i], der_.drho[i]) : s_.rho_old[i];
-        if (shifting && forced) shift(i, dt, p, u, rho);
-        for (int d = 0; d < D; ++d) {
-          pos_alt_[d][i] = limits_.wrap(d, p[d]);
-          vel_alt_[d][i] = u[d];
-        }
-        rho_alt_[i] = rho;
-      } else {
-        rho_alt_[i] = boundary_density(st.correct(s_.rho_old[i], der_.drho[i]), rho0);
-        const std::uint16_t b = s_.body[i];
-        for (int d = 0; d < D; ++d) {
-          pos_alt_[d][i] = limits_.wrap(d, s_.pos_old[d][i] + body_displacement(motions, b, t_, dt, d));
-          vel_alt_[d][i] = float(body_velocity(motions, b, t_ + dt, d));
-        }
-      }
+      const int k = int(i);
+      const bool fluid = is_fluid(i);
+      ParticleUpdate<D> u = fluid ? symplectic_correct_fluid<D>(v, k, st)
+                                  : symplectic_correct_wall<D>(v, k, st, motions, t_, rho0);
+      write_update<D>(limits_, v.pos_new, v.vel_new, v.rho_new, k, u, v.pos_old);
+      double value = 0;
+      if (fluid) found.offer(i, guard_code<D>(v, limits_, k, u, phase_of(std::size_t(i)), value), value);
     }
-    if (auto f = check_new_state()) {
+    if (auto f = failure_of(found)) {
       // Back to the last good state, n.
       for (int d = 0; d < D; ++d) {
         s_.pos[d].swap(s_.pos_old[d]);
@@ -452,11 +411,8 @@ class CpuSolver final : public Solver {
     const InletGains gains = step_gains(fluctuation_, t0, t_);
     for (std::size_t i = 0; i < active; ++i) {
       if (!is_fluid(i) || is_parked(s_.zone[i])) continue;
-      const ZoneChange c = zone_after_step(planes_, Zone(s_.zone[i]), s_.pos[0][i]);
-      s_.zone[i] = std::uint8_t(c.zone);
       const int ph = phase_of(i);
-      if (c.zone == Zone::kInlet) s_.vel[0][i] *= gains.of[ph];
-      if (!c.spawn) continue;
+      if (!change_zone(planes_, s_.zone[i], s_.pos[0][i], s_.vel[0][i], gains.of[ph])) continue;
       if (used[ph] == free[ph].size()) {
         if (!failure) failure = guard::particle_budget(ph, free[ph].size());
         continue;

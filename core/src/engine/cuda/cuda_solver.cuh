@@ -447,8 +447,9 @@ class CudaSolver final : public Solver {
     v.tau = F::sps ? tau_.data() : nullptr;
     return v;
   }
-  IntegratorView<D> integrator_view() {
-    IntegratorView<D> v;
+  // The state and rates as the per-particle rules read them (engine/particle_step.hpp).
+  StepView<D> step_view() {
+    StepView<D> v{};
     for (int d = 0; d < D; ++d) {
       v.pos[d] = pos_[d].data();
       v.vel[d] = vel_[d].data();
@@ -457,18 +458,15 @@ class CudaSolver final : public Solver {
       v.pos_new[d] = pos_new_[d].data();
       v.vel_new[d] = vel_new_[d].data();
       v.acc[d] = acc_[d].data();
+      v.shift_dr[d] = F::shifting ? shift_dr_[d].data() : nullptr;
+      v.shift_dv[d] = F::shifting ? shift_dv_[d].data() : nullptr;
     }
     v.rho = rho_.data();
     v.rho_old = rho_old_.data();
     v.rho_new = rho_new_.data();
     v.body = body_.data();
     v.drho = drho_.data();
-    for (int d = 0; d < D; ++d) {
-      v.shift_dr[d] = F::shifting ? shift_dr_[d].data() : nullptr;
-      v.shift_dv[d] = F::shifting ? shift_dv_[d].data() : nullptr;
-    }
     v.shift_drho = F::shifting ? shift_drho_.data() : nullptr;
-    v.phase1_begin = phase1_begin_;
     v.zone = open() ? zone_.data() : nullptr;
     return v;
   }
@@ -565,7 +563,7 @@ class CudaSolver final : public Solver {
     choose_step_on_device<<<1, 1>>>(records_.reduction(), dt_rule_, dt_cap, records_.choice());
     const bool euler = cfg_.verlet_corrector_steps > 0 && (steps_ + 1) % cfg_.verlet_corrector_steps == 0;
     const PairPacker<F> pk = packer(false);
-    verlet_update<F><<<blocks_for(n_), kBlock>>>(integrator_view(), limits_, motions_.data(), nb_, n_, t_,
+    verlet_update<F><<<blocks_for(n_), kBlock>>>(step_view(), limits_, motions_.data(), nb_, n_, phase1_begin_, t_,
                                                   records_.choice(), euler, records_.guard(), pk);
     packed_ = pk.on();
     const StepRecords h = records_.read();
@@ -606,12 +604,12 @@ class CudaSolver final : public Solver {
       half_move = 0.5 * r.dt * speed_max_;
     }
     const PairPacker<F> pk = packer(false);
-    symplectic_predict<F><<<blocks_for(n_), kBlock>>>(integrator_view(), limits_, motions_.data(), nb_, n_, t_,
+    symplectic_predict<F><<<blocks_for(n_), kBlock>>>(step_view(), limits_, motions_.data(), nb_, n_, t_,
                                                        records_.choice(), pk);
     packed_ = pk.on();
     const bool sorted_mid_step = sort_and_evaluate(true, half_move);
-    symplectic_correct<F><<<blocks_for(n_), kBlock>>>(integrator_view(), limits_, motions_.data(), nb_, n_, t_,
-                                                       records_.choice(), records_.guard(), pk);
+    symplectic_correct<F><<<blocks_for(n_), kBlock>>>(step_view(), limits_, motions_.data(), nb_, n_, phase1_begin_,
+                                                       t_, records_.choice(), records_.guard(), pk);
     packed_ = pk.on();
     const StepRecords h = records_.read();
     StepResult r = step_from(h);

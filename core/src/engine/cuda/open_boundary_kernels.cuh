@@ -1,6 +1,7 @@
 #pragma once
-// The CUDA backend's open-boundary kernels (physics/open_boundary.hpp; the CPU's twins are
-// CpuSolver::extrapolate_buffers and open_boundary_pass). They run only in an open-boundary run.
+// The CUDA backend's open-boundary kernels (physics/open_boundary.hpp and the zone change of
+// engine/particle_step.hpp; the CPU's loops are CpuSolver::extrapolate_buffers and
+// open_boundary_pass). They run only in an open-boundary run.
 #include "integrator_kernels.cuh"
 #include "sph/engine/pair_params.hpp"
 
@@ -78,10 +79,7 @@ __global__ void open_boundary_pass(BufferView<F::dim> v, OpenBoundaryPlanes plan
   const int sp = 1 + ph;
   const std::uint32_t parked0 = v.begin[sp * stride + cells], parked1 = v.begin[sp * stride + cells + 1];
   if (std::uint32_t(i) >= parked0 && std::uint32_t(i) < parked1) return;
-  const ZoneChange ch = zone_after_step(planes, Zone(v.zone[i]), v.pos[0][i]);
-  v.zone[i] = std::uint8_t(ch.zone);
-  if (ch.zone == Zone::kInlet) v.vel[0][i] *= gains.of[ph];
-  if (!ch.spawn) return;
+  if (!change_zone(planes, v.zone[i], v.pos[0][i], v.vel[0][i], gains.of[ph])) return;
   const unsigned int k = atomicAdd(&claimed[sp], 1u);
   if (parked0 + k >= parked1) {
     if (atomicCAS(&rec->code, 0, kGuardBudget) == 0) {
