@@ -10,6 +10,7 @@
 #include <string>
 
 #include "engine/cpu/feature_passes.hpp"
+#include "engine/step_algorithm.hpp"
 #include "sph/engine/cell_list.hpp"
 #include "sph/engine/cpu/interaction_loop.hpp"
 #include "sph/engine/guard.hpp"
@@ -67,17 +68,15 @@ class CpuSolver final : public Solver {
     cells_.grid = CellGrid<D>::make(limits_, 2.0 * prm.h);
   }
 
-  double time() const override { return t_; }
-  long steps() const override { return steps_; }
+  double time() const override { return clock_.t; }
+  long steps() const override { return clock_.steps; }
   std::string device() const override { return "cpu"; }
 
-  StepResult step(double dt_cap) override {
-    return cfg_.integrator == IntegratorType::kVerlet ? verlet_step(dt_cap) : symplectic_step(dt_cap);
-  }
+  StepResult step(double dt_cap) override { return take_step(*this, cfg_, dt_cap); }
 
   Frame frame() const override {
     Frame f;
-    f.time = t_;
+    f.time = clock_.t;
     const std::size_t n = s_.size();
     f.n = n;
     f.pos.assign(3 * n, 0.0);
@@ -121,8 +120,8 @@ class CpuSolver final : public Solver {
 
   Checkpoint checkpoint() const override {
     Checkpoint c;
-    c.time = t_;
-    c.steps = steps_;
+    c.time = clock_.t;
+    c.steps = clock_.steps;
     const std::size_t n = s_.size();
     c.n = n;
     c.pos.assign(3 * n, 0.0);
@@ -170,8 +169,8 @@ class CpuSolver final : public Solver {
       s_.id[k] = std::uint32_t(k);
       if (passes_->multiphase) s_.phase[k] = scene_phase_[k];  // fixed per particle
     }
-    t_ = c.time;
-    steps_ = c.steps;
+    clock_.t = c.time;
+    clock_.steps = c.steps;
   }
 
   Diagnostics diagnostics() const override {
@@ -192,9 +191,147 @@ class CpuSolver final : public Solver {
     return g;
   }
 
+  // The step's primitives (engine/step_algorithm.hpp holds their order).
+  StepClock& clock() { return clock_; }
+  bool open() const { return !s_.zone.empty(); }
+
+  void evaluate_step_start(bool history) {
+    sort_and_evaluate(history);
+    if (open()) extrapolate_buffers();
+  }
+  void evaluate_mid_step() { sort_and_evaluate(); }
+  void choose_step(double dt_cap) {
+    chosen_ = choose_step_from_rates(dt_cap);
+    refused_.reset();
+  }
+  std::optional<StepResult> known_failure() const {
+    if (chosen_.failure) return chosen_;
+    return std::nullopt;
+  }
+  StepOutcome outcome() const {
+    StepOutcome o{chosen_, refused_.has_value()};
+    if (refused_) o.result.failure = refused_;
+    return o;
+  }
+
+  // Verlet (physics/integration.hpp): the new state into the alternate buffers, guarded.
+  void verlet_update(bool euler) {
+    ensure_alt();
+    const VerletStep st = VerletStep::make(chosen_.dt, euler);
+    const float rho0 = float(limits_.rho0);
+    const PrescribedMotion* motions = motions_.data();
+    const double t = clock_.t;
+    const StepView<D> v = step_view();
+    GuardFinding found;
+    const std::ptrdiff_t n = std::ptrdiff_t(s_.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      const int k = int(i);
+      const bool fluid = is_fluid(i);
+      ParticleUpdate<D> u = fluid ? verlet_fluid<D>(v, k, st) : verlet_wall<D>(v, k, st, motions, t, rho0);
+      write_update<D>(limits_, v.pos_new, v.vel_new, v.rho_new, k, u, v.pos);
+      double value = 0;
+      if (fluid) found.offer(i, guard_code<D>(v, limits_, k, u, phase_of(std::size_t(i)), value), value);
+    }
+    refused_ = failure_of(found);
+  }
+  void accept_verlet() {
+    for (int d = 0; d < D; ++d) {
+      s_.pos[d].swap(pos_alt_[d]);
+      s_.vel_old[d].swap(s_.vel[d]);   // old ← n
+      s_.vel[d].swap(vel_alt_[d]);     // n ← n+1
+    }
+    s_.rho_old.swap(s_.rho);
+    s_.rho.swap(rho_alt_);
+  }
+
+  // Symplectic (physics/integration.hpp): the predictor moves the state to n + ½ in place (the
+  // start of the step kept in *_old), the corrector writes n + 1 into the alternate buffers.
+  void symplectic_predict() {
+    ensure_alt();
+    const SymplecticStep st = SymplecticStep::make(chosen_.dt);
+    const float rho0 = float(limits_.rho0);
+    const PrescribedMotion* motions = motions_.data();
+    const double t = clock_.t;
+    const StepView<D> v = step_view();
+    const std::ptrdiff_t n = std::ptrdiff_t(s_.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      const int k = int(i);
+      keep_start_of_step<D>(v, k);
+      const bool fluid = is_fluid(i);
+      if (fluid && is_parked(v.zone_of(k))) continue;  // it stays where it is
+      ParticleUpdate<D> u = fluid ? symplectic_predict_fluid<D>(v, k, st)
+                                  : symplectic_predict_wall<D>(v, k, st, motions, t, rho0);
+      write_update<D>(limits_, v.pos, v.vel, v.rho, k, u, v.pos_old);
+    }
+  }
+  void symplectic_correct() {
+    const SymplecticStep st = SymplecticStep::make(chosen_.dt);
+    const float rho0 = float(limits_.rho0);
+    const PrescribedMotion* motions = motions_.data();
+    const double t = clock_.t;
+    const StepView<D> v = step_view();  // after the mid-step sort, which swapped the arrays
+    GuardFinding found;
+    const std::ptrdiff_t n = std::ptrdiff_t(s_.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      const int k = int(i);
+      const bool fluid = is_fluid(i);
+      ParticleUpdate<D> u = fluid ? symplectic_correct_fluid<D>(v, k, st)
+                                  : symplectic_correct_wall<D>(v, k, st, motions, t, rho0);
+      write_update<D>(limits_, v.pos_new, v.vel_new, v.rho_new, k, u, v.pos_old);
+      double value = 0;
+      if (fluid) found.offer(i, guard_code<D>(v, limits_, k, u, phase_of(std::size_t(i)), value), value);
+    }
+    refused_ = failure_of(found);
+  }
+  void accept_symplectic() {
+    for (int d = 0; d < D; ++d) {
+      s_.pos[d].swap(pos_alt_[d]);
+      s_.vel[d].swap(vel_alt_[d]);
+    }
+    s_.rho.swap(rho_alt_);
+  }
+  void restore_start_of_step() {
+    for (int d = 0; d < D; ++d) {
+      s_.pos[d].swap(s_.pos_old[d]);
+      s_.vel[d].swap(s_.vel_old[d]);
+    }
+    s_.rho.swap(s_.rho_old);
+  }
+
+  // After a step of an open-boundary run: each active fluid particle's zone change, and a parked
+  // particle of the same phase made an inlet particle at x - L for each that entered the domain
+  // (the parked ones of this step's sort, taken in sorted order); the inlet particles' velocity
+  // follows their phase's fluctuation from t0 to the clock's new time (inlet_fluctuation.hpp).
+  // Serial: O(n) next to the interactions' O(n · neighbours).
+  std::optional<GuardFailure> open_boundary_pass(double t0) {
+    const std::size_t n = s_.size(), active = cells_.active();
+    auto& free = free_slots_;
+    for (auto& f : free) f.clear();
+    for (std::size_t j = active; j < n; ++j) free[phase_of(j)].push_back(std::uint32_t(j));
+    // Taken by slot, whatever the sort did: a run restored from a checkpoint recycles the same slots.
+    for (auto& f : free) std::sort(f.begin(), f.end(), [&](std::uint32_t a, std::uint32_t b) { return s_.id[a] < s_.id[b]; });
+    std::array<std::size_t, kMaxPhases> used{};
+    std::optional<GuardFailure> failure;
+    const InletGains gains = step_gains(fluctuation_, t0, clock_.t);
+    for (std::size_t i = 0; i < active; ++i) {
+      if (!is_fluid(i) || is_parked(s_.zone[i])) continue;
+      const int ph = phase_of(i);
+      if (!change_zone(planes_, s_.zone[i], s_.pos[0][i], s_.vel[0][i], gains.of[ph])) continue;
+      if (used[ph] == free[ph].size()) {
+        if (!failure) failure = guard::particle_budget(ph, free[ph].size());
+        continue;
+      }
+      spawn_inlet_particle<D>(s_.pos, s_.vel, s_.vel_old, s_.rho, s_.rho_old, s_.zone, i, free[ph][used[ph]++],
+                              planes_.length, gains.of[ph]);
+    }
+    return failure;
+  }
+
  private:
   bool is_fluid(std::size_t i) const { return s_.kind[i] == std::uint8_t(ParticleKind::kFluid); }
-  bool open() const { return !s_.zone.empty(); }
   std::uint8_t zone(std::size_t i) const { return open() ? s_.zone[i] : std::uint8_t(Zone::kFluid); }
   bool integrated(std::size_t i) const { return moved_by_forces(s_, i); }
 
@@ -207,7 +344,7 @@ class CpuSolver final : public Solver {
   }
 
   // Δt from the derivatives just computed; the first failure found, if any, before any update.
-  StepResult choose_step(double dt_cap) {
+  StepResult choose_step_from_rates(double dt_cap) {
     double max_f2 = 0, max_visc = 0;
     long bad = -1;
     const std::ptrdiff_t n = std::ptrdiff_t(s_.size());
@@ -293,136 +430,6 @@ class CpuSolver final : public Solver {
     rho_alt_.resize(n);
   }
 
-  // Verlet (physics/integration.hpp): the new state into the alternate buffers, guarded, then
-  // swapped in.
-  StepResult verlet_step(double dt_cap) {
-    sort_and_evaluate();
-    if (open()) extrapolate_buffers();
-    StepResult r = choose_step(dt_cap);
-    if (r.failure) return r;
-    ensure_alt();
-    const bool euler = cfg_.verlet_corrector_steps > 0 && (steps_ + 1) % cfg_.verlet_corrector_steps == 0;
-    const VerletStep st = VerletStep::make(r.dt, euler);
-    const float rho0 = float(limits_.rho0);
-    const PrescribedMotion* motions = motions_.data();
-    const StepView<D> v = step_view();
-    GuardFinding found;
-    const std::ptrdiff_t n = std::ptrdiff_t(s_.size());
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      const int k = int(i);
-      const bool fluid = is_fluid(i);
-      ParticleUpdate<D> u = fluid ? verlet_fluid<D>(v, k, st) : verlet_wall<D>(v, k, st, motions, t_, rho0);
-      write_update<D>(limits_, v.pos_new, v.vel_new, v.rho_new, k, u, v.pos);
-      double value = 0;
-      if (fluid) found.offer(i, guard_code<D>(v, limits_, k, u, phase_of(std::size_t(i)), value), value);
-    }
-    if (auto f = failure_of(found)) {
-      r.failure = f;
-      return r;
-    }
-    for (int d = 0; d < D; ++d) {
-      s_.pos[d].swap(pos_alt_[d]);
-      s_.vel_old[d].swap(s_.vel[d]);   // old ← n
-      s_.vel[d].swap(vel_alt_[d]);     // n ← n+1
-    }
-    s_.rho_old.swap(s_.rho);
-    s_.rho.swap(rho_alt_);
-    t_ += r.dt;
-    ++steps_;
-    if (open()) r.failure = open_boundary_pass(t_ - r.dt);
-    return r;
-  }
-
-  // Symplectic (physics/integration.hpp): the predictor moves the state to n + ½ in place (the
-  // start of the step kept in *_old), the corrector writes n + 1 into the alternate buffers.
-  StepResult symplectic_step(double dt_cap) {
-    sort_and_evaluate(false);  // the predictor rewrites *_old
-    if (open()) extrapolate_buffers();
-    StepResult r = choose_step(dt_cap);
-    if (r.failure) return r;
-    ensure_alt();
-    const SymplecticStep st = SymplecticStep::make(r.dt);
-    const double dt = r.dt;
-    const float rho0 = float(limits_.rho0);
-    const PrescribedMotion* motions = motions_.data();
-    const std::ptrdiff_t n = std::ptrdiff_t(s_.size());
-    {
-      const StepView<D> v = step_view();
-#pragma omp parallel for schedule(static)
-      for (std::ptrdiff_t i = 0; i < n; ++i) {
-        const int k = int(i);
-        keep_start_of_step<D>(v, k);
-        const bool fluid = is_fluid(i);
-        if (fluid && is_parked(v.zone_of(k))) continue;  // it stays where it is
-        ParticleUpdate<D> u = fluid ? symplectic_predict_fluid<D>(v, k, st)
-                                    : symplectic_predict_wall<D>(v, k, st, motions, t_, rho0);
-        write_update<D>(limits_, v.pos, v.vel, v.rho, k, u, v.pos_old);
-      }
-    }
-    sort_and_evaluate();
-    const StepView<D> v = step_view();
-    GuardFinding found;
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      const int k = int(i);
-      const bool fluid = is_fluid(i);
-      ParticleUpdate<D> u = fluid ? symplectic_correct_fluid<D>(v, k, st)
-                                  : symplectic_correct_wall<D>(v, k, st, motions, t_, rho0);
-      write_update<D>(limits_, v.pos_new, v.vel_new, v.rho_new, k, u, v.pos_old);
-      double value = 0;
-      if (fluid) found.offer(i, guard_code<D>(v, limits_, k, u, phase_of(std::size_t(i)), value), value);
-    }
-    if (auto f = failure_of(found)) {
-      // Back to the last good state, n.
-      for (int d = 0; d < D; ++d) {
-        s_.pos[d].swap(s_.pos_old[d]);
-        s_.vel[d].swap(s_.vel_old[d]);
-      }
-      s_.rho.swap(s_.rho_old);
-      r.failure = f;
-      return r;
-    }
-    for (int d = 0; d < D; ++d) {
-      s_.pos[d].swap(pos_alt_[d]);
-      s_.vel[d].swap(vel_alt_[d]);
-    }
-    s_.rho.swap(rho_alt_);
-    t_ += dt;
-    ++steps_;
-    if (open()) r.failure = open_boundary_pass(t_ - dt);
-    return r;
-  }
-
-  // After a step of an open-boundary run: each active fluid particle's zone change, and a parked
-  // particle of the same phase made an inlet particle at x - L for each that entered the domain
-  // (the parked ones of this step's sort, taken in sorted order); the inlet particles' velocity
-  // follows their phase's fluctuation from t0 to t_ (inlet_fluctuation.hpp). Serial: O(n) next
-  // to the interactions' O(n · neighbours).
-  std::optional<GuardFailure> open_boundary_pass(double t0) {
-    const std::size_t n = s_.size(), active = cells_.active();
-    auto& free = free_slots_;
-    for (auto& f : free) f.clear();
-    for (std::size_t j = active; j < n; ++j) free[phase_of(j)].push_back(std::uint32_t(j));
-    // Taken by slot, whatever the sort did: a run restored from a checkpoint recycles the same slots.
-    for (auto& f : free) std::sort(f.begin(), f.end(), [&](std::uint32_t a, std::uint32_t b) { return s_.id[a] < s_.id[b]; });
-    std::array<std::size_t, kMaxPhases> used{};
-    std::optional<GuardFailure> failure;
-    const InletGains gains = step_gains(fluctuation_, t0, t_);
-    for (std::size_t i = 0; i < active; ++i) {
-      if (!is_fluid(i) || is_parked(s_.zone[i])) continue;
-      const int ph = phase_of(i);
-      if (!change_zone(planes_, s_.zone[i], s_.pos[0][i], s_.vel[0][i], gains.of[ph])) continue;
-      if (used[ph] == free[ph].size()) {
-        if (!failure) failure = guard::particle_budget(ph, free[ph].size());
-        continue;
-      }
-      spawn_inlet_particle<D>(s_.pos, s_.vel, s_.vel_old, s_.rho, s_.rho_old, s_.zone, i, free[ph][used[ph]++],
-                              planes_.length, gains.of[ph]);
-    }
-    return failure;
-  }
-
   int phase_of(std::size_t i) const { return passes_->multiphase ? s_.phase[i] : 0; }
 
   void extrapolate_buffers() { passes_->extrapolate_buffers(s_, cells_, planes_, outlet_); }
@@ -446,8 +453,9 @@ class CpuSolver final : public Solver {
   OutletPressure outlet_{};
   InletFluctuation fluctuation_{};
   std::array<std::vector<std::uint32_t>, kMaxPhases> free_slots_;  // open_boundary_pass's scratch
-  double t_ = 0;
-  long steps_ = 0;
+  StepClock clock_;
+  StepResult chosen_;                      // the step's Δt choice
+  std::optional<GuardFailure> refused_;    // the guard's verdict on the step's new state
 };
 
 extern template class CpuSolver<2>;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "device_array.cuh"
+#include "engine/step_algorithm.hpp"
 #include "integrator_kernels.cuh"
 #include "kernels.cuh"
 #include "open_boundary_kernels.cuh"
@@ -147,20 +148,18 @@ class CudaSolver final : public Solver {
     u32buf_.resize(n_);
   }
 
-  double time() const override { return t_; }
+  double time() const override { return clock_.t; }
   std::string neighbour_search() const override {
-    return lists_.on() ? lists_.describe(prm_.h, steps_) : Solver::neighbour_search();
+    return lists_.on() ? lists_.describe(prm_.h, clock_.steps) : Solver::neighbour_search();
   }
-  long steps() const override { return steps_; }
+  long steps() const override { return clock_.steps; }
   std::string device() const override { return device_name_; }
 
-  StepResult step(double dt_cap) override {
-    return cfg_.integrator == IntegratorType::kVerlet ? verlet_step(dt_cap) : symplectic_step(dt_cap);
-  }
+  StepResult step(double dt_cap) override { return take_step(*this, cfg_, dt_cap); }
 
   Frame frame() const override {
     Frame f;
-    f.time = t_;
+    f.time = clock_.t;
     f.n = std::size_t(n_);
     std::vector<std::uint32_t> id;
     id_.download(id);
@@ -221,8 +220,8 @@ class CudaSolver final : public Solver {
 
   Checkpoint checkpoint() const override {
     Checkpoint c;
-    c.time = t_;
-    c.steps = steps_;
+    c.time = clock_.t;
+    c.steps = clock_.steps;
     c.n = std::size_t(n_);
     std::vector<std::uint32_t> id;
     id_.download(id);
@@ -304,8 +303,8 @@ class CudaSolver final : public Solver {
       for (int i = 0; i < n_; ++i) hz[i] = c.zone[order[i]];
       zone_.upload(hz);
     }
-    t_ = c.time;
-    steps_ = c.steps;
+    clock_.t = c.time;
+    clock_.steps = c.steps;
   }
 
   ForceSnapshot forces() override {
@@ -332,6 +331,107 @@ class CudaSolver final : public Solver {
       }
     }
     return f;
+  }
+
+  // The step's primitives (engine/step_algorithm.hpp holds their order). Δt is chosen on the
+  // device and the integrator runs right behind it; the host waits once a step, for the records
+  // of the whole step (outcome), except where the Symplectic predictor needs Δt on the host first.
+  StepClock& clock() { return clock_; }
+  bool open() const { return cfg_.open_boundary.enabled; }
+
+  void evaluate_step_start(bool history) {
+    records_.reset();
+    sort_and_evaluate(history, 0, true);
+    extrapolate();
+  }
+  void choose_step(double dt_cap) {
+    choose_step_on_device<<<1, 1>>>(records_.reduction(), dt_rule_, dt_cap, records_.choice());
+    half_move_ = 0;
+  }
+  // With the lists, the Symplectic mid-step search needs the predictor's move bound: every
+  // particle moves by at most ½Δt·max|v| (a body by its speed over the half step).
+  std::optional<StepResult> known_failure() {
+    if (cfg_.integrator != IntegratorType::kSymplectic || !lists_.on()) return std::nullopt;
+    const StepResult r = step_from(records_.read());
+    if (r.failure) return r;
+    half_move_ = 0.5 * r.dt * speed_max_;
+    return std::nullopt;
+  }
+  void evaluate_mid_step() { sorted_mid_step_ = sort_and_evaluate(true, half_move_); }
+
+  void verlet_update(bool euler) {
+    const PairPacker<F> pk = packer(false);
+    verlet_update_kernel<F><<<blocks_for(n_), kBlock>>>(step_view(), limits_, motions_.data(), nb_, n_,
+                                                         phase1_begin_, clock_.t, records_.choice(), euler,
+                                                         records_.guard(), pk);
+    packed_ = pk.on();
+  }
+  void symplectic_predict() {
+    const PairPacker<F> pk = packer(false);
+    symplectic_predict_kernel<F><<<blocks_for(n_), kBlock>>>(step_view(), limits_, motions_.data(), nb_, n_,
+                                                              clock_.t, records_.choice(), pk);
+    packed_ = pk.on();
+  }
+  void symplectic_correct() {
+    const PairPacker<F> pk = packer(false);
+    symplectic_correct_kernel<F><<<blocks_for(n_), kBlock>>>(step_view(), limits_, motions_.data(), nb_, n_,
+                                                              phase1_begin_, clock_.t, records_.choice(),
+                                                              records_.guard(), pk);
+    packed_ = pk.on();
+  }
+
+  // A refused Δt: the update kernels skipped, the state is n's. A refused state: its largest move
+  // is not kept.
+  StepOutcome outcome() {
+    const StepRecords h = records_.read();
+    StepOutcome o{step_from(h)};
+    if (o.result.failure) return o;
+    if (auto f = guard_failure(h.guard, step_move_)) {
+      o.result.failure = f;
+      o.state_refused = true;
+    }
+    return o;
+  }
+  void accept_verlet() {
+    lists_.add_move(step_move_);
+    for (int d = 0; d < D; ++d) {
+      pos_[d].swap(pos_new_[d]);
+      vel_old_[d].swap(vel_[d]);
+      vel_[d].swap(vel_new_[d]);
+    }
+    rho_old_.swap(rho_);
+    rho_.swap(rho_new_);
+  }
+  void accept_symplectic() {
+    // step_move runs from state n; lists built at n + ½ are at most half_move from it.
+    if (sorted_mid_step_) lists_.set_move(half_move_ + step_move_);
+    else lists_.add_move(step_move_);
+    for (int d = 0; d < D; ++d) {
+      pos_[d].swap(pos_new_[d]);
+      vel_[d].swap(vel_new_[d]);
+    }
+    rho_.swap(rho_new_);
+  }
+  void restore_start_of_step() {
+    for (int d = 0; d < D; ++d) {
+      pos_[d].swap(pos_old_[d]);
+      vel_[d].swap(vel_old_[d]);
+    }
+    rho_.swap(rho_old_);
+  }
+
+  // Open boundaries, after a step from t0: zone changes, the inlet's new particles and the
+  // inlet's fluctuation from t0 to the clock's new time (inlet_fluctuation.hpp).
+  std::optional<GuardFailure> open_boundary_pass(double t0) {
+    if (n_ == nb_) return std::nullopt;
+    records_.reset_guard();
+    check(cudaMemsetAsync(claimed_.data(), 0, sizeof(unsigned int) * kSpecies<F>), "claims reset");
+    const InletGains gains = step_gains(fluctuation_, t0, clock_.t);
+    open_boundary_kernel<F><<<blocks_for(n_ - nb_), kBlock>>>(buffer_view(), planes_, gains, grid_.cells, grid_.stride,
+                                                              nb_, n_, claimed_.data(), records_.guard());
+    const GuardRecord g = records_.read_guard();
+    if (g.code == kGuardBudget) return guard::particle_budget(g.particle, std::size_t(g.value));
+    return std::nullopt;
   }
 
  private:
@@ -471,8 +571,6 @@ class CudaSolver final : public Solver {
     return v;
   }
 
-  bool open() const { return cfg_.open_boundary.enabled; }
-
   BufferView<D> buffer_view() {
     BufferView<D> v;
     for (int d = 0; d < D; ++d) {
@@ -496,20 +594,6 @@ class CudaSolver final : public Solver {
     const float support2 = float(4.0 * prm_.h * prm_.h);
     extrapolate_buffers<F><<<blocks_for(n_ - nb_), kBlock>>>(grid_, buffer_view(), pair_, eos_, planes_, outlet_, nb_, n_,
                                                              support2);
-  }
-
-  // Open boundaries, after a step from t0: zone changes, the inlet's new particles and the
-  // inlet's fluctuation from t0 to t_ (inlet_fluctuation.hpp).
-  std::optional<GuardFailure> open_boundary_step(double t0) {
-    if (!open() || n_ == nb_) return std::nullopt;
-    records_.reset_guard();
-    check(cudaMemsetAsync(claimed_.data(), 0, sizeof(unsigned int) * kSpecies<F>), "claims reset");
-    open_boundary_pass<F><<<blocks_for(n_ - nb_), kBlock>>>(buffer_view(), planes_, step_gains(fluctuation_, t0, t_),
-                                                            grid_.cells, grid_.stride, nb_, n_, claimed_.data(),
-                                                            records_.guard());
-    const GuardRecord g = records_.read_guard();
-    if (g.code == kGuardBudget) return guard::particle_budget(g.particle, std::size_t(g.value));
-    return std::nullopt;
   }
 
   // The packing of the state for the passes (PairPacker). `always`: for offsets_and_pressure;
@@ -554,90 +638,6 @@ class CudaSolver final : public Solver {
     return guard::left_domain(pid, g.value);
   }
 
-  // Δt is chosen on the device and the integrator runs right behind it; the host waits once, for
-  // the records of the whole step.
-  StepResult verlet_step(double dt_cap) {
-    records_.reset();
-    sort_and_evaluate(true, 0, true);
-    extrapolate();
-    choose_step_on_device<<<1, 1>>>(records_.reduction(), dt_rule_, dt_cap, records_.choice());
-    const bool euler = cfg_.verlet_corrector_steps > 0 && (steps_ + 1) % cfg_.verlet_corrector_steps == 0;
-    const PairPacker<F> pk = packer(false);
-    verlet_update<F><<<blocks_for(n_), kBlock>>>(step_view(), limits_, motions_.data(), nb_, n_, phase1_begin_, t_,
-                                                  records_.choice(), euler, records_.guard(), pk);
-    packed_ = pk.on();
-    const StepRecords h = records_.read();
-    StepResult r = step_from(h);
-    if (r.failure) return r;
-    double step_move = 0;
-    if (auto f = guard_failure(h.guard, step_move)) {
-      r.failure = f;
-      return r;
-    }
-    lists_.add_move(step_move);
-    for (int d = 0; d < D; ++d) {
-      pos_[d].swap(pos_new_[d]);
-      vel_old_[d].swap(vel_[d]);
-      vel_[d].swap(vel_new_[d]);
-    }
-    rho_old_.swap(rho_);
-    rho_.swap(rho_new_);
-    t_ += r.dt;
-    ++steps_;
-    r.failure = open_boundary_step(t_ - r.dt);
-    return r;
-  }
-
-  // Δt is chosen on the device, as for Verlet. With lists, the mid-step search needs the
-  // predictor's move bound, so the host waits for Δt there too; with cells it waits once a step.
-  StepResult symplectic_step(double dt_cap) {
-    records_.reset();
-    sort_and_evaluate(false, 0, true);  // the predictor rewrites *_old
-    extrapolate();
-    choose_step_on_device<<<1, 1>>>(records_.reduction(), dt_rule_, dt_cap, records_.choice());
-    double half_move = 0;
-    if (lists_.on()) {
-      const StepRecords h = records_.read();
-      const StepResult r = step_from(h);
-      if (r.failure) return r;
-      // The predictor moves every particle by at most ½Δt·max|v| (a body by its speed over the half step).
-      half_move = 0.5 * r.dt * speed_max_;
-    }
-    const PairPacker<F> pk = packer(false);
-    symplectic_predict<F><<<blocks_for(n_), kBlock>>>(step_view(), limits_, motions_.data(), nb_, n_, t_,
-                                                       records_.choice(), pk);
-    packed_ = pk.on();
-    const bool sorted_mid_step = sort_and_evaluate(true, half_move);
-    symplectic_correct<F><<<blocks_for(n_), kBlock>>>(step_view(), limits_, motions_.data(), nb_, n_, phase1_begin_,
-                                                       t_, records_.choice(), records_.guard(), pk);
-    packed_ = pk.on();
-    const StepRecords h = records_.read();
-    StepResult r = step_from(h);
-    if (r.failure) return r;  // the predictor and the corrector left the state as it was
-    double step_move = 0;
-    if (auto f = guard_failure(h.guard, step_move)) {
-      for (int d = 0; d < D; ++d) {
-        pos_[d].swap(pos_old_[d]);
-        vel_[d].swap(vel_old_[d]);
-      }
-      rho_.swap(rho_old_);
-      r.failure = f;
-      return r;
-    }
-    // step_move runs from state n; lists built at n + ½ are at most half_move from it.
-    if (sorted_mid_step) lists_.set_move(half_move + step_move);
-    else lists_.add_move(step_move);
-    for (int d = 0; d < D; ++d) {
-      pos_[d].swap(pos_new_[d]);
-      vel_[d].swap(vel_new_[d]);
-    }
-    rho_.swap(rho_new_);
-    t_ += r.dt;
-    ++steps_;
-    r.failure = open_boundary_step(t_ - r.dt);
-    return r;
-  }
-
   SimulationConfig cfg_;
   ResolvedParams prm_;
   PairParams<F> pair_;
@@ -655,8 +655,7 @@ class CudaSolver final : public Solver {
   OutletPressure outlet_{};
   InletFluctuation fluctuation_{};
   StateLimits<D> limits_{};
-  double t_ = 0;
-  long steps_ = 0;
+  StepClock clock_;
   NeighbourLists<F> lists_;
   // Whether near_ and state_ hold the current state (packed by offsets_and_pressure or by the
   // integrator), so that a step that does not sort skips offsets_and_pressure.
@@ -665,6 +664,10 @@ class CudaSolver final : public Solver {
   // (Symplectic with lists only), bodies' speeds included, and the fastest prescribed motion.
   double speed_max_ = 0;
   double body_speed_max_ = 0;
+  // The step in progress: the predictor's move bound, whether the mid-step evaluation sorted, and
+  // the step's largest move (the lists' skin).
+  double half_move_ = 0, step_move_ = 0;
+  bool sorted_mid_step_ = false;
 
   std::array<DeviceArray<double>, D> pos_, pos_old_, pos_new_;
   std::array<DeviceArray<float>, D> vel_, vel_old_, vel_new_, acc_, wall_vel_, shift_dr_, shift_dv_;

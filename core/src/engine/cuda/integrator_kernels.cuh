@@ -46,7 +46,7 @@ __device__ __forceinline__ float store_update(const StepView<F::dim>& v, const S
 // Every thread reaches the end (no early return), where the step's largest move is reduced a
 // block at a time.
 template <class F>
-__global__ void verlet_update(StepView<F::dim> v, StateLimits<F::dim> lim, const PrescribedMotion* motions, int nb,
+__global__ void verlet_update_kernel(StepView<F::dim> v, StateLimits<F::dim> lim, const PrescribedMotion* motions, int nb,
                               int n, int phase1_begin, double t, const StepChoice* choice, bool euler,
                               GuardRecord* rec, PairPacker<F> pk) {
   constexpr int D = F::dim;
@@ -56,7 +56,8 @@ __global__ void verlet_update(StepView<F::dim> v, StateLimits<F::dim> lim, const
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   float move2 = 0.f;
   if (i < n) {
-    ParticleUpdate<D> u = i >= nb ? verlet_fluid<D>(v, i, st) : verlet_wall<D>(v, i, st, motions, t, float(lim.rho0));
+    ParticleUpdate<D> u =
+        i >= nb ? verlet_fluid<D>(v, i, st) : verlet_wall<D>(v, i, st, motions, t, float(lim.rho0));
     move2 = store_update<F>(v, lim, v.pos, i, nb, phase1_begin, u, pk, rec);
   }
   block_max_to<1>({{&rec->max_move2_bits}, {move2}});
@@ -64,7 +65,7 @@ __global__ void verlet_update(StepView<F::dim> v, StateLimits<F::dim> lim, const
 
 // Symplectic predictor: *_old ← state n; state ← n + ½ (with the lists, packed for the passes).
 template <class F>
-__global__ void symplectic_predict(StepView<F::dim> v, StateLimits<F::dim> lim, const PrescribedMotion* motions,
+__global__ void symplectic_predict_kernel(StepView<F::dim> v, StateLimits<F::dim> lim, const PrescribedMotion* motions,
                                    int nb, int n, double t, const StepChoice* choice, PairPacker<F> pk) {
   constexpr int D = F::dim;
   const StepChoice c = *choice;
@@ -81,9 +82,9 @@ __global__ void symplectic_predict(StepView<F::dim> v, StateLimits<F::dim> lim, 
 }
 
 // Symplectic corrector: the new state from *_old and the half-step derivatives, into *_new (and
-// packed, as in verlet_update); the step's largest move (from state n) reduced as there.
+// packed, as in verlet_update_kernel); the step's largest move (from state n) reduced as there.
 template <class F>
-__global__ void symplectic_correct(StepView<F::dim> v, StateLimits<F::dim> lim, const PrescribedMotion* motions,
+__global__ void symplectic_correct_kernel(StepView<F::dim> v, StateLimits<F::dim> lim, const PrescribedMotion* motions,
                                    int nb, int n, int phase1_begin, double t, const StepChoice* choice,
                                    GuardRecord* rec, PairPacker<F> pk) {
   constexpr int D = F::dim;

@@ -70,7 +70,7 @@ __global__ void extrapolate_buffers(DeviceGrid<F::dim> g, BufferView<F::dim> v, 
 // A parked particle decides from its index, not its zone, so a slot being claimed is never read.
 // Inlet particles, old and new, take the step's gain of their phase's fluctuation.
 template <class F>
-__global__ void open_boundary_pass(BufferView<F::dim> v, OpenBoundaryPlanes planes, InletGains gains, int cells,
+__global__ void open_boundary_kernel(BufferView<F::dim> v, OpenBoundaryPlanes planes, InletGains gains, int cells,
                                    int stride, int nb, int n, unsigned int* claimed, GuardRecord* rec) {
   constexpr int D = F::dim;
   const int i = nb + blockIdx.x * blockDim.x + threadIdx.x;
