@@ -6,8 +6,8 @@
 // measures it. A run stopped by the stability guard
 // also prints where: the offending particle and the five largest density errors of the last frame.
 // Then the run's largest density error and mass change (with open boundaries, of the fluid
-// between the planes), and, for a case with flow_regime, the last frame's measures and the label
-// of every output frame. --wall-limit S cancels the run after S wall seconds, so a call with a
+// between the planes), a case's errors against its reference (the exact or published answer), and,
+// for a case with flow_regime, the last frame's measures and the label of every output frame. --wall-limit S cancels the run after S wall seconds, so a call with a
 // time limit still gets the summary of how far it went (status "cancelled").
 // --steps N stops after N steps (a throughput sample of a long case); --threads N sets the CPU's
 // OpenMP threads; --neighbour-skin S the GPU lists' skin in units of h (0: the cell walk).
@@ -108,6 +108,12 @@ static int run_bench(int argc, char** argv) {
   std::printf("  max |rho/rho0 - 1| %.4f, %s %+.3f %%, governing dt limit %s\n", s.max_density_error,
               cfg.open_boundary.enabled ? "fluid mass between the planes (inflow less outflow)" : "mass",
               s.initial_mass > 0 ? 100 * (s.final_mass / s.initial_mass - 1) : 0.0, s.governing_dt_limit.c_str());
+  // A case with a reference (an exact or published answer): what the run measured against it.
+  if (!s.errors.empty()) {
+    std::printf("  reference:");
+    for (const auto& [name, value] : s.errors) std::printf(" %s %.4g", name.c_str(), value);
+    std::printf("\n");
+  }
   if (s.regime_measures) {
     const sph::RegimeMeasures& m = *s.regime_measures;
     std::printf("  regime %s (%s): holdup %.3f, interface mean %.3g m std %.3g m slope %.3g wavelength %.3g m, "
