@@ -7,8 +7,8 @@
 #                              (correctness only: no timing is read from them)
 #     sweep:FILE[:X:Y][,FILE…]  bench/gpu_sweep.sh on those sweep files (resumable on a warm machine)
 #     profile:WHAT             bench/gpu_profile.sh WHAT (2d, 3d, yjunction)
-#     ab:SET                   bench/run.sh ab over that set of bench/sets.txt: the candidate pack
-#                              build/gpu_cand.tar.xz against build/gpu_bins.tar.xz
+#     ab:SET[:CAND:BASE]       bench/run.sh ab over that set of bench/sets.txt: the candidate pack
+#                              CAND (default build/gpu_cand.tar.xz) against BASE (build/gpu_bins.tar.xz)
 # SPH_BATCH_S: the seconds the whole command may take (default 570, under the tool's 600); each
 # step gets what is left, less 25 s kept for the archive. Needs the packs carried:
 # build/gpu_bins.tar.xz (bench/pack_gpu_binaries.sh) and, for sweeps, build/gpu-dash.tar.xz
@@ -38,9 +38,10 @@ for step in "$@"; do
       IFS=, read -r -a files <<< "${step#sweep:}"
       OUT="$work/sweeps" SPH_SWEEP_DEADLINE_S="$(( $(left) - 20 ))" bash bench/gpu_sweep.sh "${files[@]}" ;;
     ab:*)
-      mkdir -p "$work/ab"
-      SPH_BINS_TAR=build/gpu_bins.tar.xz CAND=build/gpu_cand.tar.xz SPH_AB_SET="${step#ab:}" OUT="$work/ab" \
-        SPH_BENCH_TIMEOUT=$(( $(left) / 4 )) bash bench/run.sh ab | tail -40 ;;
+      IFS=: read -r _ set cand base <<< "$step"
+      mkdir -p "$work/ab-$set"
+      SPH_BINS_TAR="${base:-build/gpu_bins.tar.xz}" CAND="${cand:-build/gpu_cand.tar.xz}" SPH_AB_SET="$set" \
+        OUT="$work/ab-$set" SPH_BENCH_TIMEOUT=$(( $(left) / 4 )) bash bench/run.sh ab | tail -40 ;;
     profile:*)
       mkdir -p "$work/profile"
       OUT="$work/profile" SPH_PROFILE_TIMEOUT="$(( $(left) / 2 ))" bash bench/gpu_profile.sh "${step#profile:}" ;;
