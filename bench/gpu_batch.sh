@@ -6,6 +6,7 @@
 #     checks                   the `gpu` tests and the validation cases on the card, side by side
 #                              (correctness only: no timing is read from them)
 #     sweep:FILE[:X:Y][,FILE…]  bench/gpu_sweep.sh on those sweep files (resumable on a warm machine)
+#     set:SET                  bench/run.sh SET (a set of bench/sets.txt) with the pack SPH_BINS_TAR
 #     profile:WHAT             bench/gpu_profile.sh WHAT (2d, 3d, yjunction)
 #     ab:SET[:CAND:BASE]       bench/run.sh ab over that set of bench/sets.txt: the candidate pack
 #                              CAND (default build/gpu_cand.tar.xz) against BASE (build/gpu_bins.tar.xz)
@@ -42,6 +43,9 @@ for step in "$@"; do
       mkdir -p "$work/ab-$set"
       SPH_BINS_TAR="${base:-build/gpu_bins.tar.xz}" CAND="${cand:-build/gpu_cand.tar.xz}" SPH_AB_SET="$set" \
         OUT="$work/ab-$set" SPH_BENCH_TIMEOUT=$(( $(left) / 4 )) bash bench/run.sh ab | tail -40 ;;
+    set:*)
+      mkdir -p "$work/set-${step#set:}"
+      OUT="$work/set-${step#set:}" SPH_BENCH_TIMEOUT=$(( $(left) / 3 )) bash bench/run.sh "${step#set:}" | tail -40 ;;
     profile:*)
       mkdir -p "$work/profile"
       OUT="$work/profile" SPH_PROFILE_TIMEOUT="$(( $(left) / 2 ))" bash bench/gpu_profile.sh "${step#profile:}" ;;

@@ -149,6 +149,18 @@ TEST(SurfaceTension, CapillaryTensor) {
   EXPECT_FLOAT_EQ(t3(0, 2), t3(2, 0));
 }
 
+// The capillary divergence is exact for a uniform Π: two neighbours with the same tensor give no
+// force, however the particles lie (the symmetric form would give 2Π·Σ V_b ∇W ≠ 0 here).
+TEST(SurfaceTension, CapillaryForceVanishesForUniformTensor) {
+  const auto t = sph::capillary_tensor<2>(sph::Vec<2>{{0.f, 50.f}}, 0.07f, 1e-3f);
+  const sph::Vec<2> a = sph::capillary_pair<2>(t, t, 1e-4f, 1000.f, 1000.f, -100.f, sph::Vec<2>{{3e-4f, 1e-4f}});
+  EXPECT_FLOAT_EQ(a[0], 0.f);
+  EXPECT_FLOAT_EQ(a[1], 0.f);
+  // Π_b larger along x (b to the left of a): the tension pulls a towards b.
+  const auto tb = sph::capillary_tensor<2>(sph::Vec<2>{{0.f, 100.f}}, 0.07f, 1e-3f);
+  EXPECT_LT(sph::capillary_pair<2>(t, tb, 1e-4f, 1000.f, 1000.f, -100.f, sph::Vec<2>{{3e-4f, 0.f}})[0], 0.f);
+}
+
 TEST(SurfaceTension, ColourGradientOnlyAcrossPhases) {
   sph::Vec<2> g = sph::Vec<2>::zero();
   sph::colour_gradient_pair<2>(1e-4f, -100.f, sph::Vec<2>{{0.f, -0.01f}}, 0, 0, g);
@@ -257,9 +269,9 @@ TEST(TwoPhaseScene, StackedLayersStartHydrostatic) {
 
 namespace {
 
-// A periodic two-phase box without walls or gravity: the pair terms (pressure, viscosity,
-// SPS stress, cohesion, surface tension) exchange momentum in equal and opposite amounts, so twenty steps keep
-// the total momentum; with shifting the particles move but nothing breaks.
+// A periodic two-phase box without walls or gravity: the pair terms (pressure, viscosity, SPS
+// stress, cohesion) exchange momentum in equal and opposite amounts, so twenty steps keep the
+// total momentum; with shifting the particles move but nothing breaks.
 TEST(TwoPhaseSolver, ConservesMomentumWithoutWallsOrGravity) {
   for (auto visc : {sph::ViscosityType::kArtificial, sph::ViscosityType::kLaminar, sph::ViscosityType::kLaminarSps}) {
     const int laminar = int(visc);
@@ -267,6 +279,9 @@ TEST(TwoPhaseSolver, ConservesMomentumWithoutWallsOrGravity) {
     c.gravity = {0, 0, 0};
     c.viscosity = visc;
     c.max_density_error = 0.5;
+    // Surface tension's divergence is the difference form (physics/surface_tension.hpp), exact for
+    // a uniform Π and not pairwise antisymmetric: every other term must conserve momentum exactly.
+    c.multiphase.surface_tension = 0;
     sph::InitialParticles scene = sph::test::random_two_phase_scene(c, 5);
     for (std::size_t i = 0; i < scene.size(); ++i) {  // no walls
       if (scene.kind[i] == 0) {

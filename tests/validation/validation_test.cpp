@@ -172,9 +172,9 @@ TEST(Validation, LayersAirWater2D) {
   EXPECT_LT(err(s, "velocity_max_m_s"), 0.06);
 }
 
-// A 2D drop at rest: the pressure jump against Laplace's σ/R within 5% (the bound) at
-// two radii, 2.5 and 1.5 mm. Coarse (dp 2.5e-4: R/10 and R/6): measured 0.027 and 0.014, spurious
-// velocities 1.1e-3 m/s; fine (dp 1.25e-4): 0.023 at R = 2.5 mm, 6.8e-4 m/s.
+// A 2D drop at rest: the pressure jump against Laplace's σ/R within 5% at two radii, 2.5 and
+// 1.5 mm. Coarse (dp 2.5e-4: R/10 and R/6): measured 0.037 and 0.017, spurious velocities
+// 1.1e-3 m/s; fine (dp 1.25e-4): 0.0024 at R = 2.5 mm, 5.6e-4 m/s.
 TEST(Validation, Droplet2D) {
   SKIP_IF_NO_DEVICE();
   for (const char* radius : {"0.0025", "0.0015"}) {
@@ -190,9 +190,9 @@ TEST(Validation, Droplet2D) {
 // A static drop's spurious currents (the largest speed, R = 2.5 mm, 8 capillary times
 // sqrt(rho R^3 / sigma) = 0.015 s at t = 0.12 s) fall as the spacing halves: R/10 then R/20 (and
 // R/40 with SPH_FINE). A surface-tension model whose parasitic flow does not fall with resolution
-// is not converging. Measured (CPU, 2 threads): 1.13e-3, 5.78e-4 m/s (capillary numbers
-// mu |u|max / sigma 1.6e-3, 8.3e-4); at R/40 6.83e-3 m/s, so the SPH_FINE run fails: the
-// model's parasitic flow grows again there (docs/validation.md).
+// is not converging. Measured (CPU, 2 threads): 1.08e-3, 5.62e-4 m/s (capillary numbers
+// mu |u|max / sigma 1.5e-3, 8.0e-4); at R/40 4.8e-4 m/s (an H200). With the symmetric capillary
+// divergence the R/40 run gave 6.8e-3 m/s and failed here (docs/validation.md).
 TEST(Validation, DropletSpuriousCurrentsFallWithResolution) {
   SKIP_IF_NO_DEVICE();
   std::vector<const char*> spacings{"2.5e-4", "1.25e-4"};

@@ -3,7 +3,14 @@
 // §3.3; docs/physics.md). With the colour C = 1 in phase 1 and 0 in phase 0:
 //   ∇C_a = Σ_b V_b (C_b - C_a) ∇_a W_ab        (fluid neighbours; zero without other-phase ones)
 //   Π_a  = σ (|∇C_a|²/d · I - ∇C_a ⊗ ∇C_a) / |∇C_a|
-//   dv_a/dt += Σ_b m_b (Π_a + Π_b)/(ρ_a ρ_b) · ∇_a W_ab
+//   dv_a/dt += Σ_b m_b (Π_b - Π_a)/(ρ_a ρ_b) · ∇_a W_ab
+// The divergence is the difference form, exact for a uniform Π (the SPH gradient of Monaghan 2005,
+// Rep. Prog. Phys. 68, 1703, that vanishes for a constant field). The symmetric form
+// Σ_b m_b (Π_a + Π_b)/(ρ_a ρ_b)·∇_a W_ab of Hu & Adams 2006 conserves momentum exactly but carries
+// 2Π_a·Σ_b V_b ∇_a W_ab/ρ_a, which a disordered interface does not zero: about σ/h² against the
+// physical σ/(R h), so it grows under refinement. A drop at rest (docs/validation.md) showed it:
+// at R/40 its spurious currents grew to 12 times R/20's with the symmetric form and fall below
+// R/20's with this one; momentum is then conserved to the kernel sums' accuracy.
 // Π is the traceless part of the tension tensor σ(I - n⊗n)|∇C|; their difference is isotropic
 // and zero on both sides of the interface, so it changes no pressure jump (a drop still carries
 // Δp = σ/R in 2D). The sign: Π acts like a stress (tension), the opposite of pressure's.
@@ -38,18 +45,6 @@ struct SymTensor {
   }
 };
 
-// (A + B)·v
-template <int D>
-SPH_HD Vec<D> sum_dot(const SymTensor<D>& a, const SymTensor<D>& b, const Vec<D>& v) {
-  Vec<D> r;
-  for (int i = 0; i < D; ++i) {
-    float s = 0.f;
-    for (int j = 0; j < D; ++j) s += (a(i, j) + b(i, j)) * v[j];
-    r[i] = s;
-  }
-  return r;
-}
-
 // Colour of a fluid particle of phase `phase`.
 SPH_HD float colour(int phase) { return phase == 1 ? 1.f : 0.f; }
 
@@ -74,11 +69,23 @@ SPH_HD SymTensor<D> capillary_tensor(const Vec<D>& grad, float sigma, float min_
   return t;
 }
 
+// (B - A)·v
+template <int D>
+SPH_HD Vec<D> difference_dot(const SymTensor<D>& a, const SymTensor<D>& b, const Vec<D>& v) {
+  Vec<D> r;
+  for (int i = 0; i < D; ++i) {
+    float s = 0.f;
+    for (int j = 0; j < D; ++j) s += (b(i, j) - a(i, j)) * v[j];
+    r[i] = s;
+  }
+  return r;
+}
+
 // The capillary acceleration a gets from fluid neighbour b; m_b of b's phase.
 template <int D>
 SPH_HD Vec<D> capillary_pair(const SymTensor<D>& pi_a, const SymTensor<D>& pi_b, float mass_b, float rho_a,
                              float rho_b, float fac, const Vec<D>& r_ab) {
-  return (mass_b * fac / (rho_a * rho_b)) * sum_dot(pi_a, pi_b, r_ab);
+  return (mass_b * fac / (rho_a * rho_b)) * difference_dot(pi_a, pi_b, r_ab);
 }
 
 // Capillary time-step limit (Brackbill et al. 1992): 0.25 sqrt(ρ̄ h³ / (2π σ)), ρ̄ the mean of
