@@ -103,6 +103,7 @@ SimulationConfig to_config(const v1::CaseSpec& c) {
     if (b.has_sphere()) {
       fb.sphere.center = to_vec(b.sphere().center());
       fb.sphere.radius = b.sphere().radius();
+      if (b.sphere().has_stretch()) fb.sphere.stretch = to_vec(b.sphere().stretch());
       fb.outside_sphere = b.outside_sphere();
     }
     s.fluid.push_back(fb);

@@ -219,7 +219,16 @@ void check_blocks(const Scene& s, Checker& k) {
     k.box(p + ".box", c.fluid_blocks(i).has_box(), c.fluid_blocks(i).box(), ndim, dpv);
     k.vec(p + ".velocity", c.fluid_blocks(i).velocity(), ndim);
     if (c.fluid_blocks(i).has_sphere()) {
-      k.vec(p + ".sphere.center", c.fluid_blocks(i).sphere().center(), ndim);
+      const v1::Sphere& sp = c.fluid_blocks(i).sphere();
+      k.vec(p + ".sphere.center", sp.center(), ndim);
+      if (sp.has_stretch()) {
+        k.vec(p + ".sphere.stretch", sp.stretch(), ndim);
+        const double st[3] = {sp.stretch().x(), sp.stretch().y(), sp.stretch().z()};
+        const char* ax[3] = {"x", "y", "z"};
+        for (int d = 0; d < ndim; ++d)
+          if (!(st[d] > 0))
+            k.fail(p + ".sphere.stretch." + ax[d], value_text(st[d]), "must be > 0: the semi-axis is radius × stretch");
+      }
     } else if (c.fluid_blocks(i).outside_sphere()) {
       k.fail(p + ".outside_sphere", "true", "needs a sphere");
     }

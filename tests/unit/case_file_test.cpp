@@ -2,6 +2,7 @@
 // field's path, the value and the reason.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 
 #include <cmath>
@@ -382,6 +383,35 @@ TEST(CaseFile, InclinationTurnsGravity) {
   sph::caselib::set_field(s, "fluid_blocks[0].sphere", "{center: {x: 0.5, y: 0.2}, radius: 0.1}");
   sph::caselib::set_field(s, "fluid_blocks[0].rotation", "{angle_deg: 10}");
   EXPECT_TRUE(has_error(sph::caselib::validate(s), "fluid_blocks[0].rotation"));
+}
+
+// sphere.stretch: the drop of cases/droplet_2d.yaml made an ellipse of semi-axes 1.2 R and R/1.2
+// (the area of the circle) holds π a b / dp² particles, and with its outside block the box is
+// still filled once; a stretch of 0 or below names its axis.
+TEST(CaseFile, StretchedSphereIsAnEllipse) {
+  auto c = sph::caselib::load_case_file(std::string(SPH_CASES_DIR) + "/droplet_2d.yaml");
+  for (const char* b : {"fluid_blocks[0]", "fluid_blocks[1]"})
+    sph::caselib::set_field(c, std::string(b) + ".sphere.stretch", "{x: 1.2, y: 0.8333333333}");
+  const auto cfg = sph::caselib::to_config(c);
+  EXPECT_DOUBLE_EQ(cfg.fluid[1].sphere.stretch[0], 1.2);
+  const auto scene = sph::build_scene(cfg, sph::smoothing_length(cfg.dims, cfg.dp, cfg.coefh), sph::scene_sound_speeds(cfg));
+  std::size_t drop = 0;
+  double xmax = 0, ymax = 0;
+  for (std::size_t i = 0; i < scene.size(); ++i)
+    if (scene.phase[i] == 1) {
+      ++drop;
+      xmax = std::max(xmax, std::abs(scene.pos[i][0] - 0.005));
+      ymax = std::max(ymax, std::abs(scene.pos[i][1] - 0.005));
+    }
+  const double area = 3.14159265358979323846 * 0.0025 * 0.0025;
+  EXPECT_NEAR(double(drop) * cfg.dp * cfg.dp, area, 0.02 * area);
+  EXPECT_NEAR(xmax, 1.2 * 0.0025, cfg.dp);
+  EXPECT_NEAR(ymax, 0.0025 / 1.2, cfg.dp);
+  EXPECT_EQ(scene.size(), std::size_t(std::lround(0.01 / cfg.dp) * std::lround(0.01 / cfg.dp)));
+  EXPECT_TRUE(has_error(errors_with("fluid_blocks[0].sphere", "{center: {x: 0.5, y: 0.2}, radius: 0.1, stretch: {x: 0, y: 1}}"),
+                        "fluid_blocks[0].sphere.stretch.x"));
+  EXPECT_TRUE(has_error(errors_with("fluid_blocks[0].sphere", "{center: {x: 0.5, y: 0.2}, radius: 0.1, stretch: {x: 1, y: -2}}"),
+                        "fluid_blocks[0].sphere.stretch.y"));
 }
 
 // open_boundaries: each bad field named; the shipped channel translates to planes and bands.

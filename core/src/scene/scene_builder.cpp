@@ -304,11 +304,7 @@ InitialParticles build_scene(const SimulationConfig& cfg, double h, const std::v
         add(p, f.velocity, rho0[std::size_t(f.phase)], fluid_kind, 0, f.phase);
         return;
       }
-      if (f.sphere.radius > 0) {
-        double r2 = 0;
-        for (int d = 0; d < dims; ++d) r2 += (p[d] - f.sphere.center[d]) * (p[d] - f.sphere.center[d]);
-        if ((r2 < f.sphere.radius * f.sphere.radius) == f.outside_sphere) return;
-      }
+      if (f.sphere.radius > 0 && f.sphere.contains(p, dims) == f.outside_sphere) return;
       if (f.wave.wavelength > 0) {
         const double y = f.wave.level + f.wave.amplitude * std::cos(2 * 3.14159265358979323846 * p[0] / f.wave.wavelength);
         if ((p[dims - 1] < y) == f.above_wave) return;

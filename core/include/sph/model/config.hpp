@@ -30,10 +30,21 @@ struct Motion {
   double stop_time = 1e300; // s
 };
 
-// A sphere (a circle in 2D).
+// A sphere (a circle in 2D); an ellipsoid (ellipse) of semi-axes radius·stretch[d].
 struct Sphere {
-  Vec3d center{0, 0, 0};  // m
-  double radius = 0;      // m; 0: no sphere
+  Vec3d center{0, 0, 0};   // m
+  double radius = 0;       // m; 0: no sphere
+  Vec3d stretch{1, 1, 1};  // per axis, > 0
+
+  // Whether p lies inside, on `dims` axes.
+  bool contains(const Vec3d& p, int dims) const {
+    double q = 0;
+    for (int d = 0; d < dims; ++d) {
+      const double s = (p[d] - center[d]) / (radius * stretch[d]);
+      q += s * s;
+    }
+    return q < 1;
+  }
 };
 
 // A wavy level across the vertical axis (y in 2D, z in 3D): level + amplitude·cos(2π x/wavelength).
