@@ -221,19 +221,9 @@ class CpuSolver final : public Solver {
     const float rho0 = float(limits_.rho0);
     const PrescribedMotion* motions = motions_.data();
     const double t = clock_.t;
-    const StepView<D> v = step_view();
-    GuardFinding found;
-    const std::ptrdiff_t n = std::ptrdiff_t(s_.size());
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      const int k = int(i);
-      const bool fluid = is_fluid(i);
-      ParticleUpdate<D> u = fluid ? verlet_fluid<D>(v, k, st) : verlet_wall<D>(v, k, st, motions, t, rho0);
-      write_update<D>(limits_, v.pos_new, v.vel_new, v.rho_new, k, u, v.pos);
-      double value = 0;
-      if (fluid) found.offer(i, guard_code<D>(v, limits_, k, u, phase_of(std::size_t(i)), value), value);
-    }
-    refused_ = failure_of(found);
+    guarded_update([&](const StepView<D>& v, int k, bool fluid) {
+      return fluid ? verlet_fluid<D>(v, k, st) : verlet_wall<D>(v, k, st, motions, t, rho0);
+    });
   }
   void accept_verlet() {
     for (int d = 0; d < D; ++d) {
@@ -271,20 +261,9 @@ class CpuSolver final : public Solver {
     const float rho0 = float(limits_.rho0);
     const PrescribedMotion* motions = motions_.data();
     const double t = clock_.t;
-    const StepView<D> v = step_view();  // after the mid-step sort, which swapped the arrays
-    GuardFinding found;
-    const std::ptrdiff_t n = std::ptrdiff_t(s_.size());
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      const int k = int(i);
-      const bool fluid = is_fluid(i);
-      ParticleUpdate<D> u = fluid ? symplectic_correct_fluid<D>(v, k, st)
-                                  : symplectic_correct_wall<D>(v, k, st, motions, t, rho0);
-      write_update<D>(limits_, v.pos_new, v.vel_new, v.rho_new, k, u, v.pos_old);
-      double value = 0;
-      if (fluid) found.offer(i, guard_code<D>(v, limits_, k, u, phase_of(std::size_t(i)), value), value);
-    }
-    refused_ = failure_of(found);
+    guarded_update([&](const StepView<D>& v, int k, bool fluid) {
+      return fluid ? symplectic_correct_fluid<D>(v, k, st) : symplectic_correct_wall<D>(v, k, st, motions, t, rho0);
+    });
   }
   void accept_symplectic() {
     for (int d = 0; d < D; ++d) {
@@ -419,6 +398,26 @@ class CpuSolver final : public Solver {
     if (g.code == kGuardNonFinite) return guard::non_finite_state(pid);
     if (g.code == kGuardDensity) return guard::density_error(pid, g.value, cfg_.max_density_error);
     return guard::left_domain(pid, g.value);
+  }
+
+  // Every particle's new state by `rule(view, index, fluid)` into the alternate buffers, each
+  // fluid one guarded; the guard's first failure, if any, is the step's refusal. The view is
+  // taken here, after any sort of the step (which swaps the arrays).
+  template <class Rule>
+  void guarded_update(const Rule& rule) {
+    const StepView<D> v = step_view();
+    GuardFinding found;
+    const std::ptrdiff_t n = std::ptrdiff_t(s_.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      const int k = int(i);
+      const bool fluid = is_fluid(i);
+      ParticleUpdate<D> u = rule(v, k, fluid);
+      write_update<D>(limits_, v.pos_new, v.vel_new, v.rho_new, k, u, v.pos);
+      double value = 0;
+      if (fluid) found.offer(i, guard_code<D>(v, limits_, k, u, phase_of(std::size_t(i)), value), value);
+    }
+    refused_ = failure_of(found);
   }
 
   void ensure_alt() {
